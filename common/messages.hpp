@@ -1,0 +1,81 @@
+#pragma once
+// What the parts of a mission tell each other, as plain structs. The DDS executables convert
+// these to and from the wire types in idl/; the in-process runner passes them directly.
+#include "types.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace uavcov {
+
+// One measurement of a target by a UAV's camera.
+struct Observation {
+  TargetId target = 0;
+  double time = 0.0;             // s, sim time of the measurement
+  Vec2 position = Vec2::Zero();  // measured, m
+  Vec2 velocity = Vec2::Zero();  // measured (error up to epsilon), m/s
+};
+
+// What one UAV's camera saw at one tick (world -> that UAV).
+struct CameraFrame {
+  UavId uav = 0;
+  Tick tick = 0;
+  double time = 0.0;
+  std::vector<Observation> seen;
+  std::int32_t occluded = 0;  // targets inside the footprint that the terrain hid
+};
+
+enum class UavMode : std::uint8_t {
+  idle = 0,        // no eligible pursuit target: hovering
+  pursuing = 1,    // flying the guidance law towards the pursuit target
+  avoiding = 2,    // yielding to a teammate with a smaller id within d_safe
+  coverage = 3,    // flying the boustrophedon baseline
+  no_world = 4,    // the world (camera and clock) is silent: holding position
+  searching = 5,   // looking for a target that was not where it was predicted
+};
+
+// A UAV's state (UAV -> world, monitor, team). Sent in answer to camera frame k: the pose is
+// the one at tick k + 1, and `observed` carries what the UAV saw in frame k, so that teammates
+// learn it one tick later without a second message.
+struct UavState {
+  UavId uav = 0;
+  Tick tick = 0;                 // tick of the pose
+  double time = 0.0;             // s
+  Vec2 position = Vec2::Zero();  // m
+  Vec2 heading{1.0, 0.0};        // unit
+  double speed = 0.0;            // v applied over the last interval, m/s
+  double turn_rate = 0.0;        // signed |u|, rad/s
+  TargetId pursuit = 0;          // 0: none
+  double pursuit_since = 0.0;    // s, when the pursuit target was chosen
+  UavMode mode = UavMode::idle;
+  std::vector<Observation> observed;
+};
+
+// One target in a UAV's belief: the freshest measurement the team has of it.
+struct TargetBeliefEntry {
+  TargetId target = 0;
+  double last_seen = 0.0;  // s: the last time any UAV of the team saw it (or the briefing)
+  Observation measurement;  // the measurement that last_seen refers to
+  UavId observer = 0;       // 0: the mission briefing
+};
+
+// A periodic snapshot of a UAV's whole belief (UAV -> team, monitor), so that a teammate that
+// missed messages or joined late resynchronises.
+struct BeliefSnapshot {
+  UavId uav = 0;
+  double time = 0.0;
+  std::vector<TargetBeliefEntry> targets;
+};
+
+// Ground truth of one target at one tick (world -> monitor).
+struct TargetTruth {
+  TargetId target = 0;
+  Tick tick = 0;
+  double time = 0.0;
+  Vec3 position = Vec3::Zero();  // on the ground, m
+  Vec2 velocity = Vec2::Zero();  // m/s
+};
+
+const char* to_string(UavMode mode);
+
+}  // namespace uavcov

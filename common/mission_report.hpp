@@ -1,0 +1,105 @@
+#pragma once
+// Everything a run reports, and the recorder that computes it tick by tick from ground truth and
+// the UAVs' published states. The in-process runner and uavcov-monitor both fill it, so the two
+// write the same report for the same run.
+#include "messages.hpp"
+#include "revisit_statistics.hpp"
+#include "scenario.hpp"
+#include "terrain.hpp"
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace uavcov {
+
+struct UavReport {
+  UavId id = 0;
+  double distance = 0.0;        // flown, m
+  double hold_time = 0.0;       // yielding to a teammate (collision rule), s
+  double idle_time = 0.0;       // without a pursuit target, s
+  int pursuit_switches = 0;
+  Tick states = 0;              // states recorded
+  std::optional<double> last_state_time;  // s
+};
+
+struct TargetReport {
+  TargetRevisitStats truth;     // ground truth
+  int occluded_ticks = 0;       // inside some footprint but hidden by the terrain
+  TargetRevisitStats claimed;   // from what the UAVs said they observed
+};
+
+struct TrajectoryRow {
+  double time = 0.0;
+  bool is_uav = true;
+  std::int32_t id = 0;
+  Vec3 position = Vec3::Zero();
+  double heading = 0.0;  // rad (UAVs)
+  double speed = 0.0;    // m/s
+  TargetId pursuit = 0;  // UAVs
+  UavMode mode = UavMode::idle;
+};
+
+// Samples received against expected on one topic (the monitor fills it; the in-process runner
+// delivers everything).
+struct TopicAccount {
+  std::int64_t expected = 0;
+  std::int64_t received = 0;
+  std::int64_t dropped_malformed = 0;
+};
+
+struct MissionReport {
+  std::string scenario;
+  std::string algorithm;
+  std::uint64_t seed = 0;
+  double duration = 0.0;   // planned, s
+  double dt = 0.0;
+  std::string runner;      // "in-process" or "distributed"
+  double observed_from = 0.0;  // the period the statistics cover, s
+  double observed_to = 0.0;
+  Tick ticks_recorded = 0;
+  std::vector<Tick> ticks_missed;  // ticks with no ground truth (distributed runs)
+  double max_revisit = 0.0;        // tau, s
+  double max_claimed_revisit = 0.0;
+  std::vector<TargetReport> targets;
+  std::vector<UavReport> uavs;
+  std::optional<double> min_separation;  // m, absent with one UAV
+  std::vector<Visit> visits;
+  std::vector<Gap> gaps;
+  std::vector<TrajectoryRow> trajectories;
+  std::map<std::string, TopicAccount> topics;
+  std::map<std::string, double> counters;  // e.g. barrier timeouts, wall time
+};
+
+class MissionRecorder {
+ public:
+  MissionRecorder(const Scenario& scenario, std::shared_ptr<const Terrain> terrain,
+                  Tick first_tick = 0);
+
+  // One tick: the ground truth and the UAVs' states whose pose is at this tick. Ticks come in
+  // increasing order; missing ones are reported as missed.
+  void record(Tick tick, const std::vector<TargetTruth>& truth,
+              const std::vector<UavState>& states);
+  // Closes the statistics at `last_tick` (inclusive).
+  MissionReport finish(Tick last_tick, const std::string& runner);
+
+ private:
+  Scenario scenario_;
+  std::shared_ptr<const Terrain> terrain_;
+  Tick first_tick_;
+  Tick next_expected_;
+  Tick ticks_recorded_ = 0;
+  std::vector<Tick> missed_;
+  RevisitTracker truth_tracker_;
+  RevisitTracker claim_tracker_;
+  std::vector<int> occluded_ticks_;
+  std::map<UavId, UavReport> uavs_;
+  std::map<UavId, UavState> last_state_;
+  std::optional<double> min_separation_;
+  std::vector<TrajectoryRow> trajectories_;
+  Tick trajectory_every_ = 1;
+};
+
+}  // namespace uavcov

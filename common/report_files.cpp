@@ -1,0 +1,216 @@
+#include "report_files.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <ostream>
+#include <sstream>
+#include <stdexcept>
+
+namespace uavcov {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+// Fixed formatting: byte-identical files for identical runs, readable by people and pandas.
+std::string fixed(double value, int decimals) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
+  return buffer;
+}
+
+Json optional_number(const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); }
+
+Json stats_json(const TargetRevisitStats& s) {
+  return Json{{"id", s.id},
+              {"visits", s.visits},
+              {"first_visit_s", optional_number(s.first_visit)},
+              {"max_gap_s", s.max_gap},
+              {"mean_gap_s", s.mean_gap},
+              {"p95_gap_s", s.p95_gap},
+              {"gaps", s.gap_count}};
+}
+
+void write_file(const std::filesystem::path& path, const std::string& text) {
+  const std::filesystem::path temporary = path.string() + ".partial";
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.flush();
+    if (!out) throw std::runtime_error("cannot write " + temporary.string());
+  }
+  std::error_code ec;
+  std::filesystem::rename(temporary, path, ec);
+  if (ec) throw std::runtime_error("cannot rename " + temporary.string() + ": " + ec.message());
+}
+
+std::string join_ids(const std::vector<UavId>& ids) {
+  std::string s;
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    if (i) s += ';';
+    s += std::to_string(ids[i]);
+  }
+  return s;
+}
+
+}  // namespace
+
+std::string report_json(const MissionReport& r) {
+  Json j;
+  j["schema"] = kReportSchema;
+  j["scenario"] = r.scenario;
+  j["algorithm"] = r.algorithm;
+  j["seed"] = r.seed;
+  j["runner"] = r.runner;
+  j["duration_s"] = r.duration;
+  j["dt_s"] = r.dt;
+  j["observed_from_s"] = r.observed_from;
+  j["observed_to_s"] = r.observed_to;
+  j["ticks_recorded"] = r.ticks_recorded;
+  j["ticks_missed"] = r.ticks_missed.size();
+  j["max_revisit_s"] = r.max_revisit;
+  j["max_claimed_revisit_s"] = r.max_claimed_revisit;
+  Json targets = Json::array();
+  for (const TargetReport& t : r.targets) {
+    Json tj = stats_json(t.truth);
+    tj["occluded_ticks"] = t.occluded_ticks;
+    tj["claimed"] = Json{{"visits", t.claimed.visits}, {"max_gap_s", t.claimed.max_gap}};
+    targets.push_back(tj);
+  }
+  j["targets"] = targets;
+  Json uavs = Json::array();
+  for (const UavReport& u : r.uavs) {
+    uavs.push_back(Json{{"id", u.id},
+                        {"distance_m", u.distance},
+                        {"hold_s", u.hold_time},
+                        {"idle_s", u.idle_time},
+                        {"pursuit_switches", u.pursuit_switches},
+                        {"states", u.states},
+                        {"last_state_s", optional_number(u.last_state_time)}});
+  }
+  j["uavs"] = uavs;
+  j["min_separation_m"] = optional_number(r.min_separation);
+  Json topics = Json::object();
+  for (const auto& [name, a] : r.topics) {
+    topics[name] = Json{{"expected", a.expected},
+                        {"received", a.received},
+                        {"dropped_malformed", a.dropped_malformed}};
+  }
+  j["topics"] = topics;
+  Json counters = Json::object();
+  for (const auto& [name, value] : r.counters) counters[name] = value;
+  j["counters"] = counters;
+  return j.dump(2) + "\n";
+}
+
+std::string visits_csv(const MissionReport& r) {
+  std::ostringstream out;
+  out << "target_id,start_s,end_s,uav_ids\n";
+  for (const Visit& v : r.visits) {
+    out << v.target << ',' << fixed(v.start, 3) << ',' << fixed(v.end, 3) << ',' << join_ids(v.uavs)
+        << '\n';
+  }
+  return out.str();
+}
+
+std::string gaps_csv(const MissionReport& r) {
+  std::ostringstream out;
+  out << "target_id,start_s,end_s,length_s,kind\n";
+  for (const Gap& g : r.gaps) {
+    out << g.target << ',' << fixed(g.start, 3) << ',' << fixed(g.end, 3) << ','
+        << fixed(g.length(), 3) << ',' << to_string(g.kind) << '\n';
+  }
+  return out.str();
+}
+
+std::string trajectories_csv(const MissionReport& r) {
+  std::ostringstream out;
+  out << "time_s,entity,id,x_m,y_m,z_m,heading_rad,speed_mps,pursuit_target,mode\n";
+  for (const TrajectoryRow& t : r.trajectories) {
+    out << fixed(t.time, 3) << ',' << (t.is_uav ? "uav" : "target") << ',' << t.id << ','
+        << fixed(t.position.x(), 4) << ',' << fixed(t.position.y(), 4) << ','
+        << fixed(t.position.z(), 4) << ',' << fixed(t.heading, 5) << ',' << fixed(t.speed, 4)
+        << ',' << (t.is_uav ? std::to_string(t.pursuit) : std::string()) << ','
+        << (t.is_uav ? to_string(t.mode) : "") << '\n';
+  }
+  return out.str();
+}
+
+std::string report_markdown(const MissionReport& r) {
+  std::ostringstream out;
+  out << "# uavcov report: " << r.scenario << "\n\n";
+  out << "| | |\n|---|---|\n";
+  out << "| algorithm | " << r.algorithm << " |\n";
+  out << "| seed | " << r.seed << " |\n";
+  out << "| runner | " << r.runner << " |\n";
+  out << "| period observed | " << fixed(r.observed_from, 1) << " s to " << fixed(r.observed_to, 1)
+      << " s |\n";
+  out << "| ticks recorded / missed | " << r.ticks_recorded << " / " << r.ticks_missed.size()
+      << " |\n";
+  out << "| **max revisit time tau** | **" << fixed(r.max_revisit, 1) << " s** |\n";
+  out << "| tau the UAVs claim | " << fixed(r.max_claimed_revisit, 1) << " s |\n";
+  out << "| smallest separation | "
+      << (r.min_separation ? fixed(*r.min_separation, 2) + " m" : std::string("n/a")) << " |\n\n";
+  out << "## Targets (ground truth)\n\n";
+  out << "| target | visits | first visit (s) | mean gap (s) | p95 gap (s) | max gap (s) | occluded ticks | claimed visits |\n";
+  out << "|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const TargetReport& t : r.targets) {
+    out << "| " << t.truth.id << " | " << t.truth.visits << " | "
+        << (t.truth.first_visit ? fixed(*t.truth.first_visit, 1) : std::string("never")) << " | "
+        << fixed(t.truth.mean_gap, 1) << " | " << fixed(t.truth.p95_gap, 1) << " | "
+        << fixed(t.truth.max_gap, 1) << " | " << t.occluded_ticks << " | " << t.claimed.visits
+        << " |\n";
+  }
+  out << "\n## UAVs\n\n| UAV | distance (m) | holding (s) | idle (s) | pursuit switches |\n";
+  out << "|---:|---:|---:|---:|---:|\n";
+  for (const UavReport& u : r.uavs) {
+    out << "| " << u.id << " | " << fixed(u.distance, 1) << " | " << fixed(u.hold_time, 1) << " | "
+        << fixed(u.idle_time, 1) << " | " << u.pursuit_switches << " |\n";
+  }
+  if (!r.topics.empty()) {
+    out << "\n## Bus accounting\n\n| topic | expected | received | malformed dropped |\n";
+    out << "|---|---:|---:|---:|\n";
+    for (const auto& [name, a] : r.topics) {
+      out << "| " << name << " | " << a.expected << " | " << a.received << " | "
+          << a.dropped_malformed << " |\n";
+    }
+  }
+  if (!r.counters.empty()) {
+    out << "\n## Counters\n\n| counter | value |\n|---|---:|\n";
+    for (const auto& [name, value] : r.counters) out << "| " << name << " | " << value << " |\n";
+  }
+  return out.str();
+}
+
+void write_report_folder(const std::filesystem::path& folder, const MissionReport& report) {
+  std::error_code ec;
+  std::filesystem::create_directories(folder, ec);
+  if (ec) throw std::runtime_error("cannot create " + folder.string() + ": " + ec.message());
+  write_file(folder / "visits.csv", visits_csv(report));
+  write_file(folder / "gaps.csv", gaps_csv(report));
+  write_file(folder / "trajectories.csv", trajectories_csv(report));
+  write_file(folder / "report.md", report_markdown(report));
+  // Last: a report.json present means the folder is complete.
+  write_file(folder / "report.json", report_json(report));
+}
+
+void print_summary(std::ostream& out, const MissionReport& r) {
+  out << r.scenario << " (" << r.algorithm << ", seed " << r.seed << ", " << r.runner << ", "
+      << fixed(r.observed_from, 0) << "-" << fixed(r.observed_to, 0) << " s)\n";
+  out << "  target  visits  first(s)  mean gap(s)  max gap(s)\n";
+  for (const TargetReport& t : r.targets) {
+    char line[128];
+    std::snprintf(line, sizeof line, "  %6d  %6d  %8s  %11.1f  %10.1f\n", t.truth.id, t.truth.visits,
+                  t.truth.first_visit ? fixed(*t.truth.first_visit, 1).c_str() : "never",
+                  t.truth.mean_gap, t.truth.max_gap);
+    out << line;
+  }
+  out << "  max revisit time tau = " << fixed(r.max_revisit, 1) << " s";
+  if (r.min_separation) out << ", smallest separation " << fixed(*r.min_separation, 2) << " m";
+  out << '\n';
+}
+
+}  // namespace uavcov

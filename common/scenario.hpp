@@ -1,0 +1,145 @@
+#pragma once
+// The scenario model: everything a mission needs, in SI units (metres, seconds, radians).
+// Loaded from YAML by scenario_loader.hpp; the schema is documented in docs/scenario.md.
+#include "types.hpp"
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace uavcov {
+
+enum class Algorithm {
+  single_uav,     // the paper's Algorithm 1
+  gamma_matrix,   // Algorithm 2: greedy matching on the N-by-M matrix of gamma
+  voronoi,        // Algorithm 3: pursuit target chosen inside the own Voronoi cell
+  coverage_path,  // the figure 7 baseline: a boustrophedon path, no target selection
+};
+
+// Shape of the uncertainty beta after the hold time T (condition (13) holds for each).
+enum class BetaShape {
+  linear,       // (14): t - t1 - T
+  quadratic,    // rate (t - t1 - T)^2: slow at first, then fast
+  exponential,  // exp(rate (t - t1 - T)) - 1
+};
+
+enum class PathKind {
+  polyline,        // open: the target stops at the last point
+  loop,            // closed polyline: the last point joins the first
+  back_and_forth,  // open polyline travelled forwards, then backwards, forever
+  circle,          // centre and radius, counter-clockwise unless clockwise is set
+};
+
+// What a UAV that must yield to a teammate within d_safe does (the paper allows both).
+enum class AvoidanceMode { hold, back_away };
+
+enum class TerrainKind { flat, procedural, grid_file };
+
+struct RegionSpec {
+  double width = 100.0;   // x extent from 0, m
+  double height = 100.0;  // y extent from 0, m
+};
+
+struct PathSpec {
+  PathKind kind = PathKind::loop;
+  std::vector<Vec2> points;  // polyline, loop, back_and_forth
+  Vec2 center = Vec2::Zero();  // circle
+  double radius = 0.0;         // circle, m
+  bool clockwise = false;      // circle
+};
+
+struct TargetSpec {
+  TargetId id = 0;
+  PathSpec path;
+  double speed = 0.2;            // nominal speed along the path, m/s
+  double phase = 0.0;            // start position as a fraction [0, 1) of the path's period
+  double speed_variation = 0.1;  // the speed is "about constant": +- this fraction, seeded
+};
+
+struct UavSpec {
+  UavId id = 0;
+  Vec2 position = Vec2::Zero();  // m
+  double heading = 0.0;          // rad, from +x counter-clockwise
+};
+
+struct UavLimits {
+  double vmax = 1.0;     // m/s, (3)
+  double umax = 0.2;     // rad/s, (3): |u| bounds the turn rate of the unit heading
+  double d_safe = 5.0;   // m, collision-avoidance distance of Algorithm 2
+  AvoidanceMode avoidance = AvoidanceMode::back_away;
+};
+
+struct CameraSpec {
+  double altitude = 20.0;        // Z, m above the datum z = 0
+  double fov = kPi / 2.0;        // alpha, rad, in (0, pi)
+};
+
+struct UncertaintySpec {
+  BetaShape shape = BetaShape::linear;
+  double hold = 10.0;  // T, s
+  double rate = 0.1;   // exponential: 1/s; quadratic: 1/s (beta = rate * s^2)
+};
+
+struct EstimationSpec {
+  double speed_error = 0.1;     // epsilon, m/s: bound of the measured speed error
+  double position_error = 0.0;  // m: bound of the measured position error
+  bool paths_known = true;      // the paper's assumption
+};
+
+struct TerrainSpec {
+  TerrainKind kind = TerrainKind::flat;
+  double z_safe = 5.0;  // Z_safe of (21), m
+  // procedural
+  std::uint64_t seed = 1;
+  int hills = 6;
+  double max_height = 8.0;     // m
+  double hill_radius = 15.0;   // m
+  int ridges = 0;
+  double resolution = 1.0;     // grid cell size, m
+  // grid_file (.asc or GeoTIFF), resolved against the scenario file's folder
+  std::string file;
+  double height_scale = 1.0;
+  double height_offset = 0.0;
+};
+
+struct CoveragePathSpec {
+  double lane_spacing = 0.0;  // m; 0 means 2 R (footprints of adjacent lanes touch)
+  double margin = 0.0;        // m; 0 means R (the first lane is R from the edge)
+};
+
+struct OutputSpec {
+  double trajectory_period = 0.0;  // s between trajectory rows; 0 means every tick
+};
+
+struct Scenario {
+  std::string name;
+  std::string description;
+  std::string source_path;  // file it was loaded from, for messages and relative paths
+  double duration = 500.0;  // s
+  double dt = 0.1;          // delta, the sampling time, s
+  std::uint64_t seed = 1;
+  Algorithm algorithm = Algorithm::voronoi;
+  RegionSpec region;
+  TerrainSpec terrain;
+  CameraSpec camera;
+  UavLimits uav;
+  UncertaintySpec uncertainty;
+  EstimationSpec estimation;
+  CoveragePathSpec coverage_path;
+  OutputSpec output;
+  std::vector<UavSpec> uavs;
+  std::vector<TargetSpec> targets;
+
+  // Number of ticks after tick 0; tick k is at time k * dt.
+  Tick tick_count() const;
+  double time_of(Tick k) const { return static_cast<double>(k) * dt; }
+};
+
+const char* to_string(Algorithm a);
+const char* to_string(BetaShape s);
+const char* to_string(PathKind k);
+const char* to_string(AvoidanceMode m);
+const char* to_string(TerrainKind k);
+
+}  // namespace uavcov

@@ -1,0 +1,968 @@
+#include "scenario_loader.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <string_view>
+#include <utility>
+
+namespace uavcov {
+
+namespace {
+
+std::string format_what(const std::string& file, int line, const std::string& key,
+                        const std::string& expected, const std::string& found,
+                        const std::string& override_text) {
+  std::string out = file;
+  if (!override_text.empty()) {
+    out += ": --set " + override_text;
+  } else if (line > 0) {
+    out += ":" + std::to_string(line);
+  }
+  if (!key.empty()) out += ": " + key;
+  out += ": expected " + expected;
+  out += found.empty() ? std::string(", got nothing") : ", got '" + found + "'";
+  return out;
+}
+
+}  // namespace
+
+ScenarioError::ScenarioError(std::string file, int line, std::string key, std::string expected,
+                             std::string found, std::string override_text)
+    : std::runtime_error(format_what(file, line, key, expected, found, override_text)),
+      file_(std::move(file)),
+      line_(line),
+      key_(std::move(key)),
+      expected_(std::move(expected)),
+      found_(std::move(found)),
+      override_(std::move(override_text)) {}
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Longer renderings of a value are cut: the line number locates the rest.
+constexpr std::size_t kFoundMax = 60;
+
+// ---- reverse of the to_string functions ---------------------------------------------------
+
+template <typename E>
+std::optional<E> parse_enum(std::string_view s, std::initializer_list<E> all) {
+  for (E e : all) {
+    if (s == to_string(e)) return e;
+  }
+  return std::nullopt;
+}
+
+template <typename E>
+std::string enum_choices(std::initializer_list<E> all) {
+  std::string out = "one of ";
+  bool first = true;
+  for (E e : all) {
+    if (!first) out += " | ";
+    out += to_string(e);
+    first = false;
+  }
+  return out;
+}
+
+constexpr std::initializer_list<Algorithm> kAlgorithms = {
+    Algorithm::single_uav, Algorithm::gamma_matrix, Algorithm::voronoi, Algorithm::coverage_path};
+constexpr std::initializer_list<BetaShape> kBetaShapes = {BetaShape::linear, BetaShape::quadratic,
+                                                          BetaShape::exponential};
+constexpr std::initializer_list<PathKind> kPathKinds = {PathKind::polyline, PathKind::loop,
+                                                        PathKind::back_and_forth, PathKind::circle};
+constexpr std::initializer_list<AvoidanceMode> kAvoidanceModes = {AvoidanceMode::hold,
+                                                                  AvoidanceMode::back_away};
+constexpr std::initializer_list<TerrainKind> kTerrainKinds = {
+    TerrainKind::flat, TerrainKind::procedural, TerrainKind::grid_file};
+
+std::optional<Algorithm> parse_algorithm(std::string_view s) { return parse_enum(s, kAlgorithms); }
+std::optional<BetaShape> parse_beta_shape(std::string_view s) { return parse_enum(s, kBetaShapes); }
+std::optional<PathKind> parse_path_kind(std::string_view s) { return parse_enum(s, kPathKinds); }
+std::optional<AvoidanceMode> parse_avoidance(std::string_view s) {
+  return parse_enum(s, kAvoidanceModes);
+}
+std::optional<TerrainKind> parse_terrain_kind(std::string_view s) {
+  return parse_enum(s, kTerrainKinds);
+}
+
+// ---- scalar text ----------------------------------------------------------------------------
+
+std::string num(double x) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, r.ptr);
+}
+
+std::string point_text(const Vec2& p) { return "[" + num(p.x()) + ", " + num(p.y()) + "]"; }
+
+// A plain (unquoted, untagged) scalar: only these may be numbers or booleans, so that "5" in
+// quotes is reported as the string it is rather than silently converted.
+bool is_plain(const YAML::Node& n) { return n.IsScalar() && n.Tag() == "?"; }
+
+std::optional<double> to_double(std::string_view s) {
+  if (s == ".inf" || s == ".Inf" || s == ".INF" || s == "+.inf" || s == "+.Inf" || s == "+.INF") {
+    return kInf;
+  }
+  if (s == "-.inf" || s == "-.Inf" || s == "-.INF") return -kInf;
+  if (s == ".nan" || s == ".NaN" || s == ".NAN") return std::numeric_limits<double>::quiet_NaN();
+  if (s.size() > 1 && s.front() == '+' && s[1] != '-') s.remove_prefix(1);
+  if (s.empty() || !(std::isdigit(static_cast<unsigned char>(s.front())) || s.front() == '-' ||
+                     s.front() == '.')) {
+    return std::nullopt;  // also keeps from_chars' own "inf"/"nan" spellings out
+  }
+  double x = 0.0;
+  const auto r = std::from_chars(s.data(), s.data() + s.size(), x);
+  if (r.ec != std::errc{} || r.ptr != s.data() + s.size()) return std::nullopt;
+  return x;
+}
+
+template <typename Int>
+std::optional<Int> to_integer(std::string_view s) {
+  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+  Int x{};
+  const auto r = std::from_chars(s.data(), s.data() + s.size(), x);
+  if (s.empty() || r.ec != std::errc{} || r.ptr != s.data() + s.size()) return std::nullopt;
+  return x;
+}
+
+// One-line rendering of what the file holds at a node, for "got '...'".
+void render_into(const YAML::Node& n, std::string& out) {
+  if (out.size() > kFoundMax) return;
+  switch (n.Type()) {
+    case YAML::NodeType::Undefined:
+    case YAML::NodeType::Null: out += "null"; break;
+    case YAML::NodeType::Scalar: out += is_plain(n) ? n.Scalar() : "\"" + n.Scalar() + "\""; break;
+    case YAML::NodeType::Sequence: {
+      out += "[";
+      bool first = true;
+      for (const auto& e : n) {
+        if (!first) out += ", ";
+        render_into(e, out);
+        first = false;
+        if (out.size() > kFoundMax) break;
+      }
+      out += "]";
+      break;
+    }
+    case YAML::NodeType::Map: {
+      out += "{";
+      bool first = true;
+      for (auto it = n.begin(); it != n.end(); ++it) {
+        if (!first) out += ", ";
+        render_into(it->first, out);
+        out += ": ";
+        render_into(it->second, out);
+        first = false;
+        if (out.size() > kFoundMax) break;
+      }
+      out += "}";
+      break;
+    }
+  }
+}
+
+std::string render(const YAML::Node& n) {
+  if (!n.IsDefined() || n.IsNull()) return {};
+  std::string out;
+  render_into(n, out);
+  if (out.size() > kFoundMax) out = out.substr(0, kFoundMax - 3) + "...";
+  return out;
+}
+
+int line_of(const YAML::Node& n) {
+  const YAML::Mark m = n.Mark();
+  return m.is_null() ? 0 : m.line + 1;
+}
+
+// ---- locations and overrides ---------------------------------------------------------------
+
+struct Loc {
+  std::string path;        // "targets[2].path.points[1]"; empty for the document itself
+  int line = 0;            // 1-based; 0 unknown
+  bool defaulted = false;  // the key is absent and its default is being checked
+};
+
+Loc child(const Loc& parent, std::string_view key, int line) {
+  Loc l;
+  l.path = parent.path.empty() ? std::string(key) : parent.path + "." + std::string(key);
+  l.line = line;
+  return l;
+}
+
+Loc element(const Loc& parent, std::size_t i, const YAML::Node& n) {
+  Loc l;
+  l.path = parent.path + "[" + std::to_string(i) + "]";
+  l.line = line_of(n) > 0 ? line_of(n) : parent.line;
+  return l;
+}
+
+Loc absent(const Loc& parent, std::string_view key) {
+  Loc l = child(parent, key, parent.line);
+  l.defaulted = true;
+  return l;
+}
+
+// An applied --set: its text and the tree paths whose content it wrote (the target key and
+// any map it had to create on the way), so that errors there name the override.
+struct AppliedOverride {
+  std::string text;
+  std::vector<std::string> owned;
+};
+
+// p is o or lies inside it.
+bool within(std::string_view p, std::string_view o) {
+  if (p.size() < o.size() || p.substr(0, o.size()) != o) return false;
+  return p.size() == o.size() || p[o.size()] == '.' || p[o.size()] == '[';
+}
+
+struct Entry {
+  std::string key;
+  YAML::Node value;
+  Loc loc;
+};
+
+struct Field {
+  std::string_view key;
+  std::function<void(const Entry&)> handle;
+  // Non-null: the key is required, and this is the expected-text when it is missing.
+  const char* required = nullptr;
+};
+
+struct Bounds {
+  double lo;
+  double hi;
+  bool lo_open;
+  bool hi_open;
+};
+constexpr Bounds kAnyNumber{-kInf, kInf, true, true};
+constexpr Bounds kPositive{0.0, kInf, true, true};
+constexpr Bounds kNonNegative{0.0, kInf, false, true};
+constexpr Bounds kFraction{0.0, 1.0, false, true};  // [0, 1)
+constexpr Bounds kFovDeg{0.0, 180.0, true, true};
+
+bool inside(double x, const Bounds& b) {
+  if (!std::isfinite(x)) return false;
+  const bool lo_ok = b.lo_open ? x > b.lo : x >= b.lo;
+  const bool hi_ok = b.hi_open ? x < b.hi : x <= b.hi;
+  return lo_ok && hi_ok;
+}
+
+std::string describe(const Bounds& b, std::string_view unit) {
+  std::string out;
+  if (b.lo == -kInf && b.hi == kInf) {
+    out = "a finite number";
+  } else if (b.lo == 0.0 && b.hi == kInf) {
+    out = b.lo_open ? "a positive number" : "a non-negative number";
+  } else {
+    out = std::string("a number in ") + (b.lo_open ? "(" : "[") + num(b.lo) + ", " + num(b.hi) +
+          (b.hi_open ? ")" : "]");
+  }
+  if (!unit.empty()) out += " (" + std::string(unit) + ")";
+  return out;
+}
+
+// Where the values that cross-section checks need came from.
+struct TargetWhere {
+  Loc speed;
+  Loc path;
+  std::vector<Loc> points;
+  Loc center;
+  Loc radius;
+};
+struct Where {
+  Loc dt;
+  Loc team;
+  std::vector<Loc> uav_position;
+  std::vector<TargetWhere> targets;
+};
+
+// ---- the reader -----------------------------------------------------------------------------
+
+class Reader {
+ public:
+  Reader(std::string file, std::vector<AppliedOverride> overrides)
+      : file_(std::move(file)), overrides_(std::move(overrides)) {}
+
+  Scenario read(const YAML::Node& root) {
+    Scenario s;
+    s.source_path = file_;
+    const Loc top;  // missing top-level keys have no line to point at
+    where_.dt = absent(top, "dt");
+    read_map(root, top,
+             {
+                 {"name", [&](const Entry& e) { s.name = text(e, false); },
+                  "a non-empty string (required)"},
+                 {"description", [&](const Entry& e) { s.description = text(e, true); }},
+                 {"duration", [&](const Entry& e) { s.duration = number(e, kPositive, "s"); }},
+                 {"dt",
+                  [&](const Entry& e) {
+                    s.dt = number(e, kPositive, "s");
+                    where_.dt = e.loc;
+                  }},
+                 {"seed", [&](const Entry& e) { s.seed = unsigned_integer(e); }},
+                 {"algorithm",
+                  [&](const Entry& e) { s.algorithm = choice(e, parse_algorithm, kAlgorithms); }},
+                 {"region", [&](const Entry& e) { s.region = read_region(e); }},
+                 {"terrain", [&](const Entry& e) { s.terrain = read_terrain(e); }},
+                 {"camera", [&](const Entry& e) { s.camera = read_camera(e); }},
+                 {"uav", [&](const Entry& e) { s.uav = read_uav_limits(e); }},
+                 {"uncertainty", [&](const Entry& e) { s.uncertainty = read_uncertainty(e); }},
+                 {"estimation", [&](const Entry& e) { s.estimation = read_estimation(e); }},
+                 {"coverage_path", [&](const Entry& e) { s.coverage_path = read_coverage(e); }},
+                 {"output", [&](const Entry& e) { s.output = read_output(e); }},
+                 {"team", [&](const Entry& e) { s.uavs = read_team(e); },
+                  "a non-empty sequence of UAVs (required)"},
+                 {"targets", [&](const Entry& e) { s.targets = read_targets(e); },
+                  "a non-empty sequence of targets (required)"},
+             });
+    check_across(s);
+    return s;
+  }
+
+ private:
+  [[noreturn]] void fail(const Loc& at, const std::string& expected, const std::string& found,
+                         std::initializer_list<std::string_view> related = {}) const {
+    // The latest override wins, as it does when the overrides are applied.
+    for (auto ov = overrides_.rbegin(); ov != overrides_.rend(); ++ov) {
+      for (const std::string& owned : ov->owned) {
+        bool hit = within(at.path, owned);
+        for (std::string_view r : related) {
+          hit = hit || (!r.empty() && (within(r, owned) || within(owned, r)));
+        }
+        if (hit) throw ScenarioError(file_, 0, at.path, expected, found, ov->text);
+      }
+    }
+    throw ScenarioError(file_, at.line, at.path, expected, found);
+  }
+
+  static std::string key_list(const std::vector<Field>& fields) {
+    std::string out;
+    for (const Field& f : fields) out += (out.empty() ? "" : ", ") + std::string(f.key);
+    return out;
+  }
+
+  // Reads one map: every key must be one of fields, each at most once; entries are handled
+  // in document order so that the error reported is the first one in the file. A null node
+  // (a key with nothing after it) reads as an empty map. kind_path names the key that chose
+  // the allowed set, so that an unknown key caused by a --set of the kind names that override.
+  void read_map(const YAML::Node& node, const Loc& loc, const std::vector<Field>& fields,
+                std::string_view kind_path = {}) const {
+    if (node.IsDefined() && !node.IsNull() && !node.IsMap()) {
+      fail(loc, "a map with keys " + key_list(fields), render(node));
+    }
+    std::map<std::string, int, std::less<>> seen;
+    if (node.IsMap()) {
+      for (auto it = node.begin(); it != node.end(); ++it) {
+        const YAML::Node k = it->first;  // a copy: it-> hands out a temporary
+        if (!k.IsScalar()) {
+          fail(Loc{loc.path, line_of(k), false}, "a plain key, one of " + key_list(fields),
+               render(k));
+        }
+        const std::string key = k.Scalar();
+        const Loc at = child(loc, key, line_of(k) > 0 ? line_of(k) : loc.line);
+        const auto f = std::find_if(fields.begin(), fields.end(),
+                                    [&](const Field& x) { return x.key == key; });
+        if (f == fields.end()) fail(at, "one of the keys " + key_list(fields), key, {kind_path});
+        if (const auto dup = seen.find(key); dup != seen.end()) {
+          fail(at,
+               "each key at most once (" + key + " is already given on line " +
+                   std::to_string(dup->second) + ")",
+               key);
+        }
+        seen.emplace(key, at.line);
+        f->handle(Entry{key, it->second, at});
+      }
+    }
+    for (const Field& f : fields) {
+      if (f.required != nullptr && seen.find(f.key) == seen.end()) {
+        fail(child(loc, f.key, loc.line), f.required, "", {kind_path});
+      }
+    }
+  }
+
+  // ---- typed values ----
+
+  double number(const YAML::Node& n, const Loc& at, const Bounds& b, std::string_view unit) const {
+    const std::optional<double> x = is_plain(n) ? to_double(n.Scalar()) : std::nullopt;
+    if (!x || !inside(*x, b)) fail(at, describe(b, unit), render(n));
+    return *x;
+  }
+  double number(const Entry& e, const Bounds& b, std::string_view unit) const {
+    return number(e.value, e.loc, b, unit);
+  }
+
+  std::int64_t integer(const Entry& e, std::int64_t lo, std::int64_t hi,
+                       const std::string& expected) const {
+    const auto x = is_plain(e.value) ? to_integer<std::int64_t>(e.value.Scalar()) : std::nullopt;
+    if (!x || *x < lo || *x > hi) fail(e.loc, expected, render(e.value));
+    return *x;
+  }
+
+  std::uint64_t unsigned_integer(const Entry& e) const {
+    const auto x = is_plain(e.value) ? to_integer<std::uint64_t>(e.value.Scalar()) : std::nullopt;
+    if (!x) fail(e.loc, "a non-negative integer", render(e.value));
+    return *x;
+  }
+
+  bool boolean(const Entry& e) const {
+    if (is_plain(e.value)) {
+      const std::string& s = e.value.Scalar();
+      if (s == "true" || s == "True" || s == "TRUE") return true;
+      if (s == "false" || s == "False" || s == "FALSE") return false;
+    }
+    fail(e.loc, "true or false", render(e.value));
+  }
+
+  std::string text(const Entry& e, bool may_be_empty) const {
+    if (may_be_empty && e.value.IsNull()) return {};
+    if (!e.value.IsScalar() || (!may_be_empty && e.value.Scalar().empty())) {
+      fail(e.loc, may_be_empty ? "a string" : "a non-empty string", render(e.value));
+    }
+    return e.value.Scalar();
+  }
+
+  template <typename E>
+  E choice(const Entry& e, std::optional<E> (*parse)(std::string_view),
+           std::initializer_list<E> all) const {
+    std::optional<E> v;
+    if (e.value.IsScalar()) v = parse(e.value.Scalar());
+    if (!v) fail(e.loc, enum_choices(all), render(e.value));
+    return *v;
+  }
+
+  Vec2 point(const YAML::Node& n, const Loc& at) const {
+    const char* expected = "a point [x, y] of two finite numbers (m)";
+    if (!n.IsSequence() || n.size() != 2) fail(at, expected, render(n));
+    Vec2 q;
+    for (int k = 0; k < 2; ++k) {
+      const YAML::Node c = n[static_cast<std::size_t>(k)];
+      const std::optional<double> v = is_plain(c) ? to_double(c.Scalar()) : std::nullopt;
+      if (!v.has_value() || !std::isfinite(*v)) fail(at, expected, render(n));
+      q[k] = *v;
+    }
+    return q;
+  }
+
+  UavId id(const Entry& e) const {
+    return static_cast<UavId>(
+        integer(e, 1, std::numeric_limits<std::int32_t>::max(), "a positive integer id"));
+  }
+
+  // ---- sections ----
+
+  RegionSpec read_region(const Entry& e) {
+    RegionSpec r;
+    read_map(e.value, e.loc,
+             {{"width", [&](const Entry& f) { r.width = number(f, kPositive, "m"); }},
+              {"height", [&](const Entry& f) { r.height = number(f, kPositive, "m"); }}});
+    return r;
+  }
+
+  // The kind decides which other keys exist, so it is read before the rest.
+  static std::optional<Entry> find_kind(const Entry& e) {
+    if (!e.value.IsMap()) return std::nullopt;
+    for (auto it = e.value.begin(); it != e.value.end(); ++it) {
+      if (it->first.IsScalar() && it->first.Scalar() == "kind") {
+        return Entry{"kind", it->second, child(e.loc, "kind", line_of(it->first))};
+      }
+    }
+    return std::nullopt;
+  }
+
+  TerrainSpec read_terrain(const Entry& e) {
+    TerrainSpec t;
+    if (const auto kind = find_kind(e)) t.kind = choice(*kind, parse_terrain_kind, kTerrainKinds);
+    std::vector<Field> fields = {
+        {"kind", [](const Entry&) {}},
+        {"z_safe", [&](const Entry& f) { t.z_safe = number(f, kNonNegative, "m"); }},
+    };
+    const auto resolution = [&](const Entry& f) { t.resolution = number(f, kPositive, "m"); };
+    if (t.kind == TerrainKind::procedural) {
+      fields.push_back({"seed", [&](const Entry& f) { t.seed = unsigned_integer(f); }});
+      fields.push_back({"hills", [&](const Entry& f) {
+                          t.hills = static_cast<int>(integer(f, 0, std::numeric_limits<int>::max(),
+                                                             "a non-negative integer"));
+                        }});
+      fields.push_back(
+          {"max_height", [&](const Entry& f) { t.max_height = number(f, kNonNegative, "m"); }});
+      fields.push_back(
+          {"hill_radius", [&](const Entry& f) { t.hill_radius = number(f, kPositive, "m"); }});
+      fields.push_back({"ridges", [&](const Entry& f) {
+                          t.ridges = static_cast<int>(integer(f, 0, std::numeric_limits<int>::max(),
+                                                              "a non-negative integer"));
+                        }});
+      fields.push_back({"resolution", resolution});
+    } else if (t.kind == TerrainKind::grid_file) {
+      fields.push_back({"file", [&](const Entry& f) { t.file = resolve_relative(text(f, false)); },
+                        "a file name (.asc or GeoTIFF) for terrain kind grid (required)"});
+      fields.push_back(
+          {"height_scale", [&](const Entry& f) { t.height_scale = number(f, kAnyNumber, ""); }});
+      fields.push_back(
+          {"height_offset", [&](const Entry& f) { t.height_offset = number(f, kAnyNumber, "m"); }});
+      // Accepted so one terrain block can switch kinds; a grid keeps its file's cell size.
+      fields.push_back({"resolution", resolution});
+    }
+    read_map(e.value, e.loc, fields, child(e.loc, "kind", 0).path);
+    return t;
+  }
+
+  std::string resolve_relative(const std::string& file) const {
+    const std::filesystem::path p(file);
+    if (p.is_absolute()) return file;
+    const std::filesystem::path folder = std::filesystem::path(file_).parent_path();
+    if (folder.empty()) return file;
+    return (folder / p).lexically_normal().string();
+  }
+
+  CameraSpec read_camera(const Entry& e) const {
+    CameraSpec c;
+    read_map(
+        e.value, e.loc,
+        {{"altitude", [&](const Entry& f) { c.altitude = number(f, kPositive, "m"); }},
+         {"fov_deg", [&](const Entry& f) { c.fov = deg_to_rad(number(f, kFovDeg, "degrees")); }}});
+    return c;
+  }
+
+  UavLimits read_uav_limits(const Entry& e) {
+    UavLimits u;
+    read_map(e.value, e.loc,
+             {{"vmax", [&](const Entry& f) { u.vmax = number(f, kPositive, "m/s"); }},
+              {"umax", [&](const Entry& f) { u.umax = number(f, kPositive, "rad/s"); }},
+              {"d_safe", [&](const Entry& f) { u.d_safe = number(f, kNonNegative, "m"); }},
+              {"avoidance", [&](const Entry& f) {
+                 u.avoidance = choice(f, parse_avoidance, kAvoidanceModes);
+               }}});
+    return u;
+  }
+
+  UncertaintySpec read_uncertainty(const Entry& e) const {
+    UncertaintySpec u;
+    read_map(
+        e.value, e.loc,
+        {{"shape", [&](const Entry& f) { u.shape = choice(f, parse_beta_shape, kBetaShapes); }},
+         {"hold", [&](const Entry& f) { u.hold = number(f, kNonNegative, "s"); }},
+         {"rate", [&](const Entry& f) { u.rate = number(f, kPositive, "1/s"); }}});
+    return u;
+  }
+
+  EstimationSpec read_estimation(const Entry& e) const {
+    EstimationSpec x;
+    read_map(
+        e.value, e.loc,
+        {{"speed_error", [&](const Entry& f) { x.speed_error = number(f, kNonNegative, "m/s"); }},
+         {"position_error",
+          [&](const Entry& f) { x.position_error = number(f, kNonNegative, "m"); }},
+         {"paths_known", [&](const Entry& f) { x.paths_known = boolean(f); }}});
+    return x;
+  }
+
+  CoveragePathSpec read_coverage(const Entry& e) const {
+    CoveragePathSpec c;
+    read_map(
+        e.value, e.loc,
+        {{"lane_spacing",
+          [&](const Entry& f) { c.lane_spacing = number(f, kNonNegative, "m, 0 = automatic"); }},
+         {"margin",
+          [&](const Entry& f) { c.margin = number(f, kNonNegative, "m, 0 = automatic"); }}});
+    return c;
+  }
+
+  OutputSpec read_output(const Entry& e) const {
+    OutputSpec o;
+    read_map(e.value, e.loc, {{"trajectory_period", [&](const Entry& f) {
+                                 o.trajectory_period = number(f, kNonNegative, "s, 0 = every tick");
+                               }}});
+    return o;
+  }
+
+  void require_sequence(const Entry& e, const char* expected) const {
+    if (!e.value.IsSequence() || e.value.size() == 0) fail(e.loc, expected, render(e.value));
+  }
+
+  // Ids must be unique within their list: a second use names the first.
+  void check_unique(std::map<std::int32_t, std::string>& used, std::int32_t id, const Loc& at,
+                    const char* noun) const {
+    const auto [it, fresh] = used.emplace(id, at.path.substr(0, at.path.rfind('.')));
+    if (!fresh) {
+      fail(at,
+           std::string("an id not used by another ") + noun + " (" + it->second + " has id " +
+               std::to_string(id) + ")",
+           std::to_string(id));
+    }
+  }
+
+  std::vector<UavSpec> read_team(const Entry& e) {
+    require_sequence(e, "a non-empty sequence of UAVs, each {id, position, heading_deg}");
+    where_.team = e.loc;
+    std::vector<UavSpec> team;
+    std::map<std::int32_t, std::string> used;
+    for (std::size_t i = 0; i < e.value.size(); ++i) {
+      const YAML::Node n = e.value[i];
+      const Loc at = element(e.loc, i, n);
+      UavSpec u;
+      Loc pos_loc;
+      read_map(n, at,
+               {{"id",
+                 [&](const Entry& f) {
+                   u.id = id(f);
+                   check_unique(used, u.id, f.loc, "UAV");
+                 },
+                 "a positive integer id (required)"},
+                {"position",
+                 [&](const Entry& f) {
+                   u.position = point(f.value, f.loc);
+                   pos_loc = f.loc;
+                 },
+                 "a point [x, y] of two finite numbers (m) (required)"},
+                {"heading_deg", [&](const Entry& f) {
+                   u.heading = deg_to_rad(number(f, kAnyNumber, "degrees"));
+                 }}});
+      team.push_back(u);
+      where_.uav_position.push_back(pos_loc);
+    }
+    return team;
+  }
+
+  std::vector<TargetSpec> read_targets(const Entry& e) {
+    require_sequence(e, "a non-empty sequence of targets, each {id, path, speed, ...}");
+    std::vector<TargetSpec> targets;
+    std::map<std::int32_t, std::string> used;
+    for (std::size_t i = 0; i < e.value.size(); ++i) {
+      const YAML::Node n = e.value[i];
+      const Loc at = element(e.loc, i, n);
+      TargetSpec t;
+      TargetWhere w;
+      w.speed = absent(at, "speed");
+      read_map(n, at,
+               {{"id",
+                 [&](const Entry& f) {
+                   t.id = id(f);
+                   check_unique(used, t.id, f.loc, "target");
+                 },
+                 "a positive integer id (required)"},
+                {"speed",
+                 [&](const Entry& f) {
+                   t.speed = number(f, kNonNegative, "m/s");
+                   w.speed = f.loc;
+                 }},
+                {"phase",
+                 [&](const Entry& f) { t.phase = number(f, kFraction, "fraction of the period"); }},
+                {"speed_variation",
+                 [&](const Entry& f) { t.speed_variation = number(f, kFraction, "fraction"); }},
+                {"path", [&](const Entry& f) { t.path = read_path(f, w); },
+                 "a path map {kind, ...} (required)"}});
+      targets.push_back(t);
+      where_.targets.push_back(w);
+    }
+    return targets;
+  }
+
+  PathSpec read_path(const Entry& e, TargetWhere& w) const {
+    PathSpec p;
+    w.path = e.loc;
+    std::vector<Field> fields = {{"kind", [](const Entry&) {}, nullptr}};
+    if (e.value.IsDefined() && !e.value.IsNull() && !e.value.IsMap()) {
+      fail(e.loc, "a path map {kind, points} or {kind: circle, center, radius, clockwise}",
+           render(e.value));
+    }
+    if (const auto kind = find_kind(e)) {
+      p.kind = choice(*kind, parse_path_kind, kPathKinds);
+    } else if (e.value.IsMap() || e.value.IsNull()) {
+      fail(child(e.loc, "kind", e.loc.line), enum_choices(kPathKinds) + " (required)", "");
+    }
+    if (p.kind == PathKind::circle) {
+      fields.push_back({"center",
+                        [&](const Entry& f) {
+                          p.center = point(f.value, f.loc);
+                          w.center = f.loc;
+                        },
+                        "a point [x, y] of two finite numbers (m) (required)"});
+      fields.push_back({"radius",
+                        [&](const Entry& f) {
+                          p.radius = number(f, kPositive, "m");
+                          w.radius = f.loc;
+                        },
+                        "a positive number (m) (required)"});
+      fields.push_back({"clockwise", [&](const Entry& f) { p.clockwise = boolean(f); }});
+    } else {
+      fields.push_back({"points", [&](const Entry& f) { read_points(f, p, w); },
+                        "a sequence of points [[x, y], ...] (required)"});
+    }
+    read_map(e.value, e.loc, fields, child(e.loc, "kind", 0).path);
+    return p;
+  }
+
+  void read_points(const Entry& e, PathSpec& p, TargetWhere& w) const {
+    const std::size_t need = p.kind == PathKind::loop ? 3 : 2;
+    const std::string expected = "at least " + std::to_string(need) +
+                                 " points [[x, y], ...] for a " + to_string(p.kind) + " path";
+    if (!e.value.IsSequence()) fail(e.loc, expected, render(e.value));
+    for (std::size_t k = 0; k < e.value.size(); ++k) {
+      const YAML::Node n = e.value[k];
+      const Loc at = element(e.loc, k, n);
+      const Vec2 q = point(n, at);
+      if (!p.points.empty() && q == p.points.back()) {
+        fail(at,
+             "a point different from the previous one (identical consecutive points make a "
+             "zero-length segment)",
+             point_text(q));
+      }
+      p.points.push_back(q);
+      w.points.push_back(at);
+    }
+    if (p.points.size() < need) {
+      const std::size_t got = p.points.size();
+      fail(e.loc, expected, std::to_string(got) + (got == 1 ? " point" : " points"));
+    }
+    if (p.kind == PathKind::loop && p.points.front() == p.points.back()) {
+      fail(w.points.back(),
+           "a point different from the first one (a loop closes itself: do not repeat the first "
+           "point)",
+           point_text(p.points.back()));
+    }
+  }
+
+  // ---- checks that involve more than one section ----
+
+  void check_across(const Scenario& s) const {
+    // dt against duration. The sweep tool may change either, so both are related.
+    if (s.dt > s.duration) {
+      fail(where_.dt, "a time step no longer than duration (" + num(s.duration) + " s)",
+           found_number(s.dt, where_.dt), {"duration"});
+    }
+    const double ratio = s.duration / s.dt;
+    if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio || ratio > 1e15) {
+      fail(where_.dt,
+           "a time step that divides duration (" + num(s.duration) +
+               " s) into a whole number of ticks",
+           found_number(s.dt, where_.dt), {"duration"});
+    }
+
+    if (s.algorithm == Algorithm::single_uav && s.uavs.size() != 1) {
+      fail(where_.team, "exactly one UAV for algorithm single",
+           std::to_string(s.uavs.size()) + " UAVs", {"algorithm"});
+    }
+    // team is required to be non-empty, which covers coverage_path's need for one UAV; the
+    // check stays so that the rule is written down where the rules are.
+    if (s.algorithm == Algorithm::coverage_path && s.uavs.empty()) {
+      fail(where_.team, "at least one UAV for algorithm coverage_path", "0 UAVs", {"algorithm"});
+    }
+
+    const std::string region =
+        "the region [0, " + num(s.region.width) + "] x [0, " + num(s.region.height) + "] m";
+    const auto in_region = [&](const Vec2& q) {
+      return q.x() >= 0.0 && q.x() <= s.region.width && q.y() >= 0.0 && q.y() <= s.region.height;
+    };
+    for (std::size_t i = 0; i < s.uavs.size(); ++i) {
+      if (!in_region(s.uavs[i].position)) {
+        fail(where_.uav_position[i], "a point inside " + region, point_text(s.uavs[i].position),
+             {"region"});
+      }
+    }
+    for (std::size_t j = 0; j < s.targets.size(); ++j) {
+      const TargetSpec& t = s.targets[j];
+      const TargetWhere& w = where_.targets[j];
+      if (t.speed >= s.uav.vmax) {
+        fail(w.speed, "a speed below uav.vmax (" + num(s.uav.vmax) + " m/s)",
+             found_number(t.speed, w.speed), {"uav.vmax"});
+      }
+      if (t.path.kind == PathKind::circle) {
+        const Vec2& c = t.path.center;
+        const double r = t.path.radius;
+        if (c.x() - r < 0.0 || c.x() + r > s.region.width || c.y() - r < 0.0 ||
+            c.y() + r > s.region.height) {
+          fail(w.path, "a circle that lies inside " + region,
+               "center " + point_text(c) + ", radius " + num(r),
+               {"region", w.center.path, w.radius.path});
+        }
+      } else {
+        for (std::size_t k = 0; k < t.path.points.size(); ++k) {
+          if (!in_region(t.path.points[k])) {
+            fail(w.points[k], "a point inside " + region, point_text(t.path.points[k]), {"region"});
+          }
+        }
+      }
+    }
+  }
+
+  static std::string found_number(double x, const Loc& at) {
+    return at.defaulted ? num(x) + " (the default)" : num(x);
+  }
+
+  std::string file_;
+  std::vector<AppliedOverride> overrides_;
+  Where where_;
+};
+
+// ---- parsing and overrides -----------------------------------------------------------------
+
+std::string line_text(const std::string& yaml, int zero_based_line) {
+  if (zero_based_line < 0) return {};
+  std::istringstream in(yaml);
+  std::string line;
+  for (int i = 0; i <= zero_based_line; ++i) {
+    if (!std::getline(in, line)) return {};
+  }
+  const auto start = line.find_first_not_of(" \t");
+  line = start == std::string::npos ? std::string() : line.substr(start);
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  if (line.size() > kFoundMax) line = line.substr(0, kFoundMax - 3) + "...";
+  return line;
+}
+
+YAML::Node parse_document(const std::string& yaml, const std::string& file) {
+  std::vector<YAML::Node> docs;
+  try {
+    docs = YAML::LoadAll(yaml);
+  } catch (const YAML::ParserException& ex) {
+    throw ScenarioError(file, ex.mark.is_null() ? 0 : ex.mark.line + 1, "",
+                        "valid YAML (" + ex.msg + ")", line_text(yaml, ex.mark.line));
+  }
+  if (docs.size() > 1) {
+    throw ScenarioError(file, line_of(docs[1]), "", "a single YAML document",
+                        "a second document after '---'");
+  }
+  YAML::Node root = docs.empty() ? YAML::Node() : docs.front();
+  if (root.IsDefined() && !root.IsNull() && !root.IsMap()) {
+    throw ScenarioError(file, line_of(root), "",
+                        "a map of scenario sections (name, team, targets, ...)", render(root));
+  }
+  if (!root.IsMap()) root.reset(YAML::Node(YAML::NodeType::Map));
+  return root;
+}
+
+std::string trim(std::string_view s) {
+  const auto b = s.find_first_not_of(" \t");
+  if (b == std::string_view::npos) return {};
+  const auto e = s.find_last_not_of(" \t");
+  return std::string(s.substr(b, e - b + 1));
+}
+
+// Writes one "a.b.c=value" into the tree and says which paths it wrote.
+AppliedOverride apply_override(YAML::Node& root, const std::string& spec, const std::string& file) {
+  const auto bad = [&](const std::string& key, const std::string& expected,
+                       const std::string& found) {
+    return ScenarioError(file, 0, key, expected, found, spec);
+  };
+  const auto eq = spec.find('=');
+  if (eq == std::string::npos) throw bad("", "an override of the form key=value", spec);
+  const std::string key = trim(std::string_view(spec).substr(0, eq));
+  if (key.empty()) throw bad("", "a key before '=' (like uav.vmax=0.75)", spec);
+
+  std::vector<std::string> parts;
+  for (std::size_t start = 0;;) {
+    const auto dot = key.find('.', start);
+    parts.push_back(key.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  if (std::any_of(parts.begin(), parts.end(), [](const std::string& p) { return p.empty(); })) {
+    throw bad("", "a dotted key with no empty parts (like team.1.position)", key);
+  }
+
+  YAML::Node value;
+  const std::string value_text = spec.substr(eq + 1);
+  try {
+    value = YAML::Load(value_text);
+  } catch (const YAML::ParserException& ex) {
+    throw bad(key, "a YAML value after '=' (" + ex.msg + ")", value_text);
+  }
+
+  AppliedOverride applied{spec, {}};
+  YAML::Node cur;
+  cur.reset(root);
+  std::string path;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const std::string& part = parts[i];
+    const bool last = i + 1 == parts.size();
+    YAML::Node next;
+    if (cur.IsMap()) {
+      const std::string sub = path.empty() ? part : path + "." + part;
+      if (last) {
+        cur[part] = value;
+      } else {
+        // Missing or empty sections are created, so --set can fill in an optional section.
+        const YAML::Node existing = cur[part];
+        if (!existing.IsDefined() || existing.IsNull()) {
+          cur[part] = YAML::Node(YAML::NodeType::Map);
+          if (applied.owned.empty()) applied.owned.push_back(sub);
+        }
+        next.reset(cur[part]);
+      }
+      path = sub;
+    } else if (cur.IsSequence()) {
+      const auto index =
+          std::all_of(part.begin(), part.end(), [](char c) { return c >= '0' && c <= '9'; })
+              ? to_integer<std::size_t>(part)
+              : std::nullopt;
+      if (!index) throw bad(path, "a numeric index into the sequence " + path, part);
+      if (*index >= cur.size()) {
+        throw bad(path,
+                  "an index below " + std::to_string(cur.size()) + " (" + path + " has " +
+                      std::to_string(cur.size()) + (cur.size() == 1 ? " entry" : " entries") +
+                      ", counted from 0)",
+                  part);
+      }
+      // Only in-range integer subscripts: yaml-cpp turns a sequence into a map otherwise.
+      if (last) {
+        cur[*index] = value;
+      } else {
+        next.reset(cur[*index]);
+      }
+      path += "[" + std::to_string(*index) + "]";  // as validation spells it: 01 is [1]
+    } else {
+      throw bad(path, "a map or a sequence to set '" + part + "' in", render(cur));
+    }
+    if (!last) cur.reset(next);
+  }
+  applied.owned.push_back(path);
+  return applied;
+}
+
+}  // namespace
+
+Scenario load_scenario_text(const std::string& yaml, const std::string& source_name,
+                            const std::vector<std::string>& overrides) {
+  YAML::Node root = parse_document(yaml, source_name);
+  std::vector<AppliedOverride> applied;
+  applied.reserve(overrides.size());
+  for (const std::string& spec : overrides) {
+    applied.push_back(apply_override(root, spec, source_name));
+  }
+  Reader reader(source_name, std::move(applied));
+  return reader.read(root);
+}
+
+Scenario load_scenario_file(const std::string& path, const std::vector<std::string>& overrides) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw ScenarioError(path, 0, "", "a scenario file", "a directory");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    const int err = errno;
+    throw ScenarioError(path, 0, "", "a readable scenario file",
+                        "cannot open it: " + std::string(std::strerror(err)));
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) {
+    throw ScenarioError(path, 0, "", "a readable scenario file", "a read error");
+  }
+  return load_scenario_text(text.str(), path, overrides);
+}
+
+}  // namespace uavcov

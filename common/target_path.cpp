@@ -1,0 +1,136 @@
+#include "target_path.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace uavcov {
+
+TargetPath::TargetPath(const PathSpec& spec)
+    : kind_(spec.kind), center_(spec.center), radius_(spec.radius), clockwise_(spec.clockwise) {
+  if (kind_ == PathKind::circle) {
+    if (!(radius_ > 0.0)) throw std::invalid_argument("circle path needs a positive radius");
+    length_ = 2.0 * kPi * radius_;
+    return;
+  }
+  if (spec.points.size() < 2) throw std::invalid_argument("path needs at least two points");
+  vertices_ = spec.points;
+  if (kind_ == PathKind::loop) vertices_.push_back(spec.points.front());
+  cumulative_.assign(vertices_.size(), 0.0);
+  for (std::size_t i = 1; i < vertices_.size(); ++i) {
+    const double segment = (vertices_[i] - vertices_[i - 1]).norm();
+    if (!(segment > 0.0)) throw std::invalid_argument("path has a zero-length segment");
+    cumulative_[i] = cumulative_[i - 1] + segment;
+  }
+  length_ = cumulative_.back();
+}
+
+double TargetPath::period() const {
+  return kind_ == PathKind::back_and_forth ? 2.0 * length_ : length_;
+}
+
+double TargetPath::fold(double s, double* sign) const {
+  *sign = 1.0;
+  switch (kind_) {
+    case PathKind::polyline:
+      return std::clamp(s, 0.0, length_);
+    case PathKind::loop:
+    case PathKind::circle: {
+      double f = std::fmod(s, length_);
+      if (f < 0.0) f += length_;
+      return f;
+    }
+    case PathKind::back_and_forth: {
+      double w = std::fmod(s, 2.0 * length_);
+      if (w < 0.0) w += 2.0 * length_;
+      if (w <= length_) return w;
+      *sign = -1.0;
+      return 2.0 * length_ - w;
+    }
+  }
+  return s;
+}
+
+Vec2 TargetPath::position_folded(double f) const {
+  if (kind_ == PathKind::circle) {
+    const double angle = (clockwise_ ? -1.0 : 1.0) * f / radius_;
+    return center_ + radius_ * Vec2(std::cos(angle), std::sin(angle));
+  }
+  const auto it = std::upper_bound(cumulative_.begin(), cumulative_.end(), f);
+  const std::size_t i =
+      std::min<std::size_t>(static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - cumulative_.begin(), 1)),
+                            cumulative_.size() - 1);
+  const double segment = cumulative_[i] - cumulative_[i - 1];
+  const double t = std::clamp((f - cumulative_[i - 1]) / segment, 0.0, 1.0);
+  return vertices_[i - 1] + t * (vertices_[i] - vertices_[i - 1]);
+}
+
+Vec2 TargetPath::direction_folded(double f) const {
+  if (kind_ == PathKind::circle) {
+    const double angle = (clockwise_ ? -1.0 : 1.0) * f / radius_;
+    const Vec2 radial(std::cos(angle), std::sin(angle));
+    return clockwise_ ? Vec2(radial.y(), -radial.x()) : Vec2(-radial.y(), radial.x());
+  }
+  const auto it = std::upper_bound(cumulative_.begin(), cumulative_.end(), f);
+  const std::size_t i =
+      std::min<std::size_t>(static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - cumulative_.begin(), 1)),
+                            cumulative_.size() - 1);
+  return (vertices_[i] - vertices_[i - 1]).normalized();
+}
+
+Vec2 TargetPath::position(double s) const {
+  double sign = 1.0;
+  return position_folded(fold(s, &sign));
+}
+
+Vec2 TargetPath::direction(double s) const {
+  double sign = 1.0;
+  const double f = fold(s, &sign);
+  return sign * direction_folded(f);
+}
+
+bool TargetPath::moving(double s) const { return kind_ != PathKind::polyline || s < length_; }
+
+double TargetPath::project(const Vec2& p, const Vec2& velocity) const {
+  struct Candidate {
+    double distance;
+    double s;
+  };
+  std::vector<Candidate> candidates;
+  if (kind_ == PathKind::circle) {
+    const Vec2 r = p - center_;
+    double angle = r.squaredNorm() > 0.0 ? std::atan2(r.y(), r.x()) : 0.0;
+    if (clockwise_) angle = -angle;
+    if (angle < 0.0) angle += 2.0 * kPi;
+    candidates.push_back({std::abs(r.norm() - radius_), angle * radius_});
+  } else {
+    for (std::size_t i = 1; i < vertices_.size(); ++i) {
+      const Vec2 a = vertices_[i - 1];
+      const Vec2 ab = vertices_[i] - a;
+      const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+      const double f = cumulative_[i - 1] + t * (cumulative_[i] - cumulative_[i - 1]);
+      const double d = (a + t * ab - p).norm();
+      candidates.push_back({d, f});
+      if (kind_ == PathKind::back_and_forth) candidates.push_back({d, 2.0 * length_ - f});
+    }
+  }
+  double best_distance = std::numeric_limits<double>::infinity();
+  for (const auto& c : candidates) best_distance = std::min(best_distance, c.distance);
+  // Candidates as near as the nearest (within a millimetre) are told apart by the direction of
+  // motion; the first of equals wins, which keeps the choice deterministic.
+  const double tolerance = 1e-3;
+  double best_s = 0.0;
+  double best_alignment = -std::numeric_limits<double>::infinity();
+  for (const auto& c : candidates) {
+    if (c.distance > best_distance + tolerance) continue;
+    const double alignment = velocity.squaredNorm() > 0.0 ? direction(c.s).dot(velocity) : 0.0;
+    if (alignment > best_alignment + 1e-12) {
+      best_alignment = alignment;
+      best_s = c.s;
+    }
+  }
+  return best_s;
+}
+
+}  // namespace uavcov

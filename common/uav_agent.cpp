@@ -1,0 +1,204 @@
+#include "uav_agent.hpp"
+
+#include "collision_avoidance.hpp"
+#include "camera.hpp"
+#include "guidance.hpp"
+#include "kinematics.hpp"
+#include "uncertainty.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace uavcov {
+
+namespace {
+
+const UavSpec& roster_entry(const Scenario& s, UavId id) {
+  for (const UavSpec& u : s.uavs) {
+    if (u.id == id) return u;
+  }
+  throw std::invalid_argument("UAV id " + std::to_string(id) + " is not in the mission roster");
+}
+
+}  // namespace
+
+UavAgent::UavAgent(const Mission& mission, UavId id, const AgentOptions& options)
+    : mission_(mission),
+      id_(id),
+      vmax_(options.vmax.value_or(mission.scenario.uav.vmax)),
+      umax_(options.umax.value_or(mission.scenario.uav.umax)),
+      belief_(mission) {
+  const Scenario& s = mission_.scenario;
+  const UavSpec& spec = roster_entry(s, id);
+  state_.uav = id;
+  state_.tick = 0;
+  state_.time = 0.0;
+  state_.position = spec.position;
+  state_.heading = Vec2(std::cos(spec.heading), std::sin(spec.heading));
+  state_.mode = UavMode::idle;
+  if (s.algorithm == Algorithm::coverage_path) {
+    const int count = static_cast<int>(s.uavs.size());
+    const auto index = static_cast<int>(&spec - s.uavs.data());
+    const double radius = footprint_radius(s.camera);
+    const double spacing = s.coverage_path.lane_spacing > 0.0 ? s.coverage_path.lane_spacing
+                                                              : 2.0 * radius;
+    const double margin = s.coverage_path.margin > 0.0 ? s.coverage_path.margin : radius;
+    coverage_.emplace(boustrophedon(coverage_strip(s.region, index, count), spacing, margin),
+                      // A waypoint counts as reached within one step of flight.
+                      std::max(vmax_ * s.dt, 0.5));
+    state_.mode = UavMode::coverage;
+  }
+}
+
+UavState UavAgent::initial_state() const {
+  UavState s = state_;
+  s.observed.clear();
+  return s;
+}
+
+void UavAgent::reset_pose(const UavState& state) {
+  state_.tick = state.tick;
+  state_.time = state.time;
+  state_.position = state.position;
+  state_.heading = state.heading;
+}
+
+int UavAgent::merge_snapshot(const BeliefSnapshot& snapshot, double up_to_time) {
+  if (snapshot.uav == id_) return 0;
+  return belief_.merge(snapshot, up_to_time);
+}
+
+BeliefSnapshot UavAgent::snapshot() const { return belief_.snapshot(id_, state_.time); }
+
+bool UavAgent::pursuit_surveyed() const {
+  const int index = belief_.index_of(state_.pursuit);
+  return index < 0 || belief_.last_seen_at(static_cast<std::size_t>(index)) > state_.pursuit_since;
+}
+
+bool UavAgent::teammate_committed(const UavState& teammate) const {
+  if (teammate.pursuit == kNoTarget) return false;
+  const int index = belief_.index_of(teammate.pursuit);
+  return index >= 0 &&
+         belief_.last_seen_at(static_cast<std::size_t>(index)) <= teammate.pursuit_since;
+}
+
+bool UavAgent::pursuit_conflicts(const std::vector<UavState>& team) const {
+  // Messages cross in flight, so two UAVs can pick the same target in the same tick; the one
+  // that chose later (or, at the same time, has the larger id) lets it go.
+  for (const UavState& other : team) {
+    if (other.uav == id_ || other.pursuit != state_.pursuit || !teammate_committed(other)) continue;
+    if (other.pursuit_since < state_.pursuit_since ||
+        (other.pursuit_since == state_.pursuit_since && other.uav < id_))
+      return true;
+  }
+  return false;
+}
+
+TargetId UavAgent::select(double time, const std::vector<UavState>& team) const {
+  const Scenario& s = mission_.scenario;
+  SelectionProblem problem;
+  problem.self = id_;
+  problem.uavs.push_back({id_, state_.position, kNoTarget});
+  for (const UavState& other : team) {
+    if (other.uav == id_) continue;
+    problem.uavs.push_back(
+        {other.uav, other.position, teammate_committed(other) ? other.pursuit : kNoTarget});
+  }
+  // A deterministic row order whatever order the team arrived in.
+  std::sort(problem.uavs.begin(), problem.uavs.end(),
+            [](const UavView& a, const UavView& b) { return a.id < b.id; });
+  problem.targets.reserve(belief_.size());
+  for (std::size_t j = 0; j < belief_.size(); ++j) {
+    const double since = time - belief_.last_seen_at(j);
+    // Seen in this tick or the previous one (by anyone): in view, not worth pursuing.
+    const bool in_view = since <= 1.5 * s.dt;
+    problem.targets.push_back(
+        {belief_.id_at(j), belief_.predict_at(j, time), beta(s.uncertainty, since), !in_view});
+  }
+  switch (s.algorithm) {
+    case Algorithm::single_uav:
+      return select_largest_gamma(problem);
+    case Algorithm::gamma_matrix:
+      return select_gamma_matrix(problem);
+    case Algorithm::voronoi:
+      return select_voronoi(problem);
+    case Algorithm::coverage_path:
+      return kNoTarget;
+  }
+  return kNoTarget;
+}
+
+UavState UavAgent::step(const CameraFrame& frame, const std::vector<UavState>& team) {
+  const Scenario& s = mission_.scenario;
+  const double time = frame.time;
+  const bool shares = s.algorithm != Algorithm::single_uav;
+
+  std::vector<const UavState*> teammates;
+  for (const UavState& other : team) {
+    if (other.uav != id_) teammates.push_back(&other);
+  }
+  std::sort(teammates.begin(), teammates.end(),
+            [](const UavState* a, const UavState* b) { return a->uav < b->uav; });
+  if (shares) {
+    for (const UavState* other : teammates) {
+      for (const Observation& o : other->observed) belief_.merge(o, other->uav);
+    }
+  }
+  for (const Observation& o : frame.seen) belief_.merge(o, id_);
+
+  // Keep the pursuit target until it is surveyed (by anyone, when the team shares).
+  if (state_.pursuit != kNoTarget && (pursuit_surveyed() || pursuit_conflicts(team))) {
+    state_.pursuit = kNoTarget;
+  }
+  if (state_.pursuit == kNoTarget && !coverage_) {
+    state_.pursuit = select(time, team);
+    state_.pursuit_since = time;
+  }
+
+  Vec2 aim = state_.position;
+  bool steering = false;
+  UavMode mode = UavMode::idle;
+  if (coverage_) {
+    aim = coverage_->target(state_.position);
+    steering = true;
+    mode = UavMode::coverage;
+  } else if (state_.pursuit != kNoTarget) {
+    aim = belief_.predict_at(static_cast<std::size_t>(belief_.index_of(state_.pursuit)), time);
+    steering = true;
+    mode = UavMode::pursuing;
+  }
+
+  ControlInput control;
+  if (steering) {
+    control = sliding_mode_step(state_.heading, aim - state_.position, vmax_, umax_, s.dt);
+  }
+  if (shares) {
+    std::vector<UavView> views;
+    for (const UavState* other : teammates) views.push_back({other->uav, other->position, 0});
+    const YieldDecision yield = collision_rule(id_, state_.position, views, s.uav.d_safe);
+    if (yield.yield) {
+      mode = UavMode::avoiding;
+      if (s.uav.avoidance == AvoidanceMode::hold) {
+        control = {};
+      } else {
+        control = sliding_mode_step(state_.heading, yield.away, vmax_, umax_, s.dt);
+      }
+    }
+  }
+  control = constrain(control, state_.heading, vmax_, umax_);
+  const UnicycleState next =
+      integrate({state_.position, state_.heading}, control, s.dt);
+
+  state_.turn_rate = signed_turn_rate(state_.heading, control.turn);  // about the old heading
+  state_.tick = frame.tick + 1;
+  state_.time = s.time_of(state_.tick);
+  state_.position = next.position;
+  state_.heading = next.heading;
+  state_.speed = control.speed;
+  state_.mode = mode;
+  state_.observed = frame.seen;
+  return state_;
+}
+
+}  // namespace uavcov

@@ -1,0 +1,58 @@
+#pragma once
+// One UAV's whole decision loop (Algorithms 1-3 and the coverage baseline), independent of how
+// messages travel: the DDS executable and the in-process runner both call step() once a tick.
+#include "belief.hpp"
+#include "coverage_path.hpp"
+#include "messages.hpp"
+#include "mission.hpp"
+
+#include <optional>
+#include <vector>
+
+namespace uavcov {
+
+struct AgentOptions {
+  // Flags may override the UAV's own limits (a slower airframe in a mixed team).
+  std::optional<double> vmax;
+  std::optional<double> umax;
+};
+
+class UavAgent {
+ public:
+  // @throws std::invalid_argument when `id` is not in the mission's roster.
+  UavAgent(const Mission& mission, UavId id, const AgentOptions& options = {});
+
+  UavId id() const { return id_; }
+  // The state at tick 0: the roster pose, no pursuit target yet.
+  UavState initial_state() const;
+
+  // One tick. `frame` is this UAV's camera frame of tick k; `team` the latest states of the live
+  // teammates (in lockstep exactly their tick-k states, which carry their frame-(k-1)
+  // observations). Returns this UAV's state for tick k + 1, carrying frame k's observations.
+  UavState step(const CameraFrame& frame, const std::vector<UavState>& team);
+
+  // Applies a teammate's periodic snapshot; entries measured after up_to_time are left for the
+  // state channel to deliver (see Belief::merge).
+  int merge_snapshot(const BeliefSnapshot& snapshot, double up_to_time);
+  BeliefSnapshot snapshot() const;
+  const Belief& belief() const { return belief_; }
+  const UavState& state() const { return state_; }
+  // Replaces the current pose (a restarted UAV takes the pose it last published).
+  void reset_pose(const UavState& state);
+
+ private:
+  bool pursuit_surveyed() const;
+  bool pursuit_conflicts(const std::vector<UavState>& team) const;
+  TargetId select(double time, const std::vector<UavState>& team) const;
+  bool teammate_committed(const UavState& teammate) const;
+
+  Mission mission_;
+  UavId id_;
+  double vmax_;
+  double umax_;
+  Belief belief_;
+  UavState state_;
+  std::optional<CoveragePathFollower> coverage_;
+};
+
+}  // namespace uavcov

@@ -1,0 +1,86 @@
+#include "world_sim.hpp"
+
+#include "camera.hpp"
+#include "counter_rng.hpp"
+
+#include <algorithm>
+
+namespace uavcov {
+
+namespace {
+constexpr std::uint64_t kPositionNoise = 0x504F53ULL;  // "POS"
+constexpr std::uint64_t kVelocityNoise = 0x56454CULL;  // "VEL"
+}  // namespace
+
+TickCoverage compute_coverage(const CameraSpec& camera, const Terrain& terrain,
+                              const std::vector<TargetTruth>& truth,
+                              const std::vector<UavPosition>& uavs) {
+  TickCoverage coverage;
+  coverage.seen_by.resize(truth.size());
+  coverage.occluded_for.resize(truth.size());
+  for (std::size_t j = 0; j < truth.size(); ++j) {
+    for (const UavPosition& u : uavs) {
+      const Sighting s = camera_sighting(camera, terrain, u.position, truth[j].position);
+      if (s.seen()) coverage.seen_by[j].push_back(u.uav);
+      if (s.occluded) coverage.occluded_for[j].push_back(u.uav);
+    }
+  }
+  return coverage;
+}
+
+WorldSim::WorldSim(const Scenario& scenario, std::shared_ptr<const Terrain> terrain)
+    : scenario_(scenario), terrain_(std::move(terrain)) {
+  targets_.reserve(scenario_.targets.size());
+  for (const TargetSpec& t : scenario_.targets) targets_.emplace_back(t, scenario_.seed);
+  std::sort(targets_.begin(), targets_.end(),
+            [](const TargetMotion& a, const TargetMotion& b) { return a.id() < b.id(); });
+}
+
+std::vector<TargetTruth> WorldSim::truth(Tick k) const {
+  const double t = scenario_.time_of(k);
+  std::vector<TargetTruth> out;
+  out.reserve(targets_.size());
+  for (const TargetMotion& m : targets_) {
+    const Vec2 xy = m.position(t);
+    out.push_back({m.id(), k, t, Vec3(xy.x(), xy.y(), terrain_->height(xy)), m.velocity(t)});
+  }
+  return out;
+}
+
+std::vector<CameraFrame> WorldSim::camera_frames(Tick k, const std::vector<TargetTruth>& truth,
+                                                 const std::vector<UavPosition>& uavs,
+                                                 const TickCoverage& coverage) const {
+  const double t = scenario_.time_of(k);
+  const EstimationSpec& e = scenario_.estimation;
+  std::vector<CameraFrame> frames(uavs.size());
+  for (std::size_t i = 0; i < uavs.size(); ++i) {
+    frames[i].uav = uavs[i].uav;
+    frames[i].tick = k;
+    frames[i].time = t;
+  }
+  for (std::size_t j = 0; j < truth.size(); ++j) {
+    const auto target = static_cast<std::uint64_t>(truth[j].target);
+    for (std::size_t i = 0; i < uavs.size(); ++i) {
+      const UavId uav = uavs[i].uav;
+      const auto& seen = coverage.seen_by[j];
+      const auto& hidden = coverage.occluded_for[j];
+      if (std::find(hidden.begin(), hidden.end(), uav) != hidden.end()) ++frames[i].occluded;
+      if (std::find(seen.begin(), seen.end(), uav) == seen.end()) continue;
+      const auto u = static_cast<std::uint64_t>(uav);
+      const auto tick = static_cast<std::uint64_t>(k);
+      Observation o;
+      o.target = truth[j].target;
+      o.time = t;
+      o.position = truth[j].position.head<2>() +
+                   uniform_in_disc(scenario_.seed, {kPositionNoise, tick, u, target},
+                                   e.position_error);
+      o.velocity = truth[j].velocity +
+                   uniform_in_disc(scenario_.seed, {kVelocityNoise, tick, u, target},
+                                   e.speed_error);
+      frames[i].seen.push_back(o);
+    }
+  }
+  return frames;
+}
+
+}  // namespace uavcov

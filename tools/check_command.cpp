@@ -1,0 +1,90 @@
+// uavcov check: validates a scenario and prints the paper's analysis for it.
+#include "camera.hpp"
+#include "commands.hpp"
+#include "paper_analysis.hpp"
+#include "scenario_loader.hpp"
+#include "scenario_options.hpp"
+#include "terrain_factory.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+namespace po = boost::program_options;
+
+namespace uavcov::tools {
+
+namespace {
+
+const char* verdict(bool holds) { return holds ? "holds" : "FAILS"; }
+
+}  // namespace
+
+int check_command(const std::vector<std::string>& args) {
+  ScenarioOptions scenario_options;
+  po::options_description options("uavcov check SCENARIO [options]");
+  options.add_options()("help,h", "show this help");
+  add_scenario_options(options, scenario_options);
+  bool help = false;
+  if (!parse_command_line(args, options, "scenario", &help)) return kExitUsage;
+  if (help) {
+    std::cout << options;
+    return kExitOk;
+  }
+  if (scenario_options.file.empty()) {
+    std::cerr << "uavcov check: a scenario file is required\n";
+    return kExitUsage;
+  }
+  try {
+    const Scenario s = load_with_options(scenario_options);
+    const auto terrain = make_terrain(s);
+    const double R = footprint_radius(s.camera);
+    const double L = farthest_path_length(s.region);
+    const double eps = s.estimation.speed_error;
+    const int M = static_cast<int>(s.targets.size());
+    const int N = static_cast<int>(s.uavs.size());
+    char line[256];
+    std::cout << s.name << " (" << s.source_path << "): " << N << " UAV(s), " << M
+              << " targets, algorithm " << to_string(s.algorithm) << ", " << s.duration
+              << " s at dt " << s.dt << " s\n";
+    std::snprintf(line, sizeof line, "  R = Z tan(alpha/2) = %.2f m   (Z = %.1f m, alpha = %.1f deg)\n",
+                  R, s.camera.altitude, rad_to_deg(s.camera.fov));
+    std::cout << line;
+    std::snprintf(line, sizeof line, "  L (path joining the farthest points of Q) = %.2f m\n", L);
+    std::cout << line;
+    const double tau_limit = max_revisit_for_condition_8(R, eps);
+    if (std::isinf(tau_limit)) {
+      std::cout << "  (8)  eps tau <= R: holds for any tau (eps = 0)\n";
+    } else {
+      std::snprintf(line, sizeof line, "  (8)  eps tau <= R: holds while tau <= %.1f s\n", tau_limit);
+      std::cout << line;
+    }
+    const double m_max = max_targets_one_uav(R, s.uav.vmax, eps, L);
+    std::snprintf(line, sizeof line, "  (17) one UAV surveys M <= %.2f targets (M = %d: %s)\n", m_max,
+                  M, M <= m_max ? "within the bound" : "beyond the conservative bound");
+    std::cout << line;
+    if (const auto n_min = min_team_size(M, R, s.uav.vmax, eps, L)) {
+      std::snprintf(line, sizeof line, "  (19) N >= %.2f UAVs (N = %d: %s)\n", *n_min, N,
+                    N >= *n_min ? "within the bound" : "below the conservative bound");
+    } else {
+      std::snprintf(line, sizeof line, "  (19) no N satisfies it: R Vmax <= eps L\n");
+    }
+    std::cout << line;
+    const TerrainConditions c = terrain_conditions(s, *terrain);
+    std::snprintf(line, sizeof line, "  (21) Z >= Zmax + Zsafe: %.1f >= %.1f + %.1f m: %s\n",
+                  s.camera.altitude, c.z_max, s.terrain.z_safe, verdict(c.condition_21));
+    std::cout << line;
+    std::snprintf(line, sizeof line, "  (22) alpha0 < (pi - alpha)/2: %.1f deg < %.1f deg: %s\n",
+                  rad_to_deg(c.alpha0), rad_to_deg(c.alpha0_limit), verdict(c.condition_22));
+    std::cout << line;
+    return kExitOk;
+  } catch (const ScenarioError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitUsage;
+  } catch (const std::exception& e) {
+    std::cerr << "uavcov check: " << e.what() << "\n";
+    return kExitUsage;
+  }
+}
+
+}  // namespace uavcov::tools

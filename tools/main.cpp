@@ -1,0 +1,46 @@
+// uavcov: the front door. Dispatches to a subcommand; each parses its own options.
+#include "commands.hpp"
+
+#include <cstring>
+#include <functional>
+#include <iostream>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace {
+
+struct Command {
+  std::function<int(const std::vector<std::string>&)> run;
+  const char* summary;
+};
+
+const std::map<std::string, Command>& commands() {
+  static const std::map<std::string, Command> table = {
+      {"sim", {uavcov::tools::sim_command, "run a scenario in one process and write its report"}},
+      {"check", {uavcov::tools::check_command,
+                 "validate a scenario and print the paper's conditions and bounds for it"}},
+  };
+  return table;
+}
+
+void usage(std::ostream& out) {
+  out << "usage: uavcov COMMAND [options]   (uavcov COMMAND --help for its options)\n\ncommands:\n";
+  for (const auto& [name, c] : commands()) out << "  " << name << std::string(10 - name.size(), ' ') << c.summary << '\n';
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
+    usage(argc < 2 ? std::cerr : std::cout);
+    return argc < 2 ? uavcov::tools::kExitUsage : uavcov::tools::kExitOk;
+  }
+  const auto it = commands().find(argv[1]);
+  if (it == commands().end()) {
+    std::cerr << "uavcov: unknown command '" << argv[1] << "'\n";
+    usage(std::cerr);
+    return uavcov::tools::kExitUsage;
+  }
+  return it->second.run(std::vector<std::string>(argv + 2, argv + argc));
+}

@@ -1,0 +1,44 @@
+#include "scenario_options.hpp"
+
+#include "scenario_loader.hpp"
+
+#include <iostream>
+
+namespace po = boost::program_options;
+
+namespace uavcov::tools {
+
+void add_scenario_options(po::options_description& options, ScenarioOptions& target) {
+  options.add_options()
+      ("scenario", po::value(&target.file), "scenario YAML file (docs/scenario.md)")
+      ("seed", po::value<std::uint64_t>()->notifier([&target](std::uint64_t s) { target.seed = s; }),
+       "seed of the measurement errors and speed fluctuations (overrides the file's)")
+      ("set", po::value(&target.overrides)->composing(),
+       "override a scenario key, e.g. --set uav.vmax=0.5 (repeatable)");
+}
+
+Scenario load_with_options(const ScenarioOptions& options) {
+  std::vector<std::string> overrides = options.overrides;
+  if (options.seed) overrides.push_back("seed=" + std::to_string(*options.seed));
+  return load_scenario_file(options.file, overrides);
+}
+
+bool parse_command_line(const std::vector<std::string>& args,
+                        const po::options_description& options, const char* positional_name,
+                        bool* help) {
+  po::positional_options_description positional;
+  if (positional_name != nullptr) positional.add(positional_name, 1);
+  po::variables_map vm;
+  try {
+    po::store(po::command_line_parser(args).options(options).positional(positional).run(), vm);
+    *help = vm.count("help") > 0;
+    if (*help) return true;
+    po::notify(vm);
+  } catch (const po::error& e) {
+    std::cerr << "uavcov: " << e.what() << "\n";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace uavcov::tools
