@@ -1,5 +1,13 @@
 # The pure core: algorithms, scenario model, statistics and the in-process runner. No DDS here.
+
+# The embedded default mission, generated into the build tree from the shipped scenario.
+set(UAVCOV_DEFAULT_MISSION_FILE ${PROJECT_SOURCE_DIR}/scenarios/fig9.yaml)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${UAVCOV_DEFAULT_MISSION_FILE})
+file(READ ${UAVCOV_DEFAULT_MISSION_FILE} UAVCOV_DEFAULT_MISSION)
+configure_file(default_mission.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_mission.cpp @ONLY)
+
 add_library(uavcov_common STATIC
+  ${CMAKE_CURRENT_BINARY_DIR}/default_mission.cpp
   belief.cpp
   camera.cpp
   collision_avoidance.cpp

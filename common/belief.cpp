@@ -58,7 +58,8 @@ bool Belief::merge(const Observation& measurement, UavId observer) {
   const bool tie_wins = measurement.time == e.last_seen && observer != 0 &&
                         (e.observer == 0 || observer < e.observer);
   if (!newer && !tie_wins) return false;
-  if (newer) {
+  // The first real measurement is a visit even when it ties the briefing at t = 0.
+  if (newer || slot.record.visits == 0) {
     const double gap = measurement.time - e.last_seen;
     if (gap > visit_gap_ || slot.record.visits == 0) {
       ++slot.record.visits;

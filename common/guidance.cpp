@@ -28,8 +28,9 @@ ControlInput sliding_mode_step(const Vec2& heading, const Vec2& to_target, doubl
   if (distance == 0.0 || dt <= 0.0) return law;
   // Angle between the direction of travel (sign * h) and a: what the turn must remove.
   const Vec2 travel = (law.speed >= 0.0 ? 1.0 : -1.0) * heading;
-  const double cos_angle = std::clamp(travel.dot(to_target) / distance, -1.0, 1.0);
-  const double remaining = std::acos(cos_angle);
+  // atan2 of (cross, dot), not acos of the cosine: acos cannot resolve angles below ~1e-8 rad
+  // (cos rounds to 1), which let the heading drift off the line of sight and then overshoot it.
+  const double remaining = std::atan2(std::abs(cross(travel, to_target)), travel.dot(to_target));
   const double rate = std::min(umax, remaining / dt);
   const double norm = law.turn.norm();
   if (norm > 0.0) law.turn *= rate / norm;

@@ -85,6 +85,10 @@ class MissionRecorder {
   // Closes the statistics at `last_tick` (inclusive).
   MissionReport finish(Tick last_tick, const std::string& runner);
 
+  // tau so far at `tick` (the open gaps count), for live progress.
+  double tau_so_far(Tick tick) const { return truth_tracker_.max_revisit_until(scenario_.time_of(tick)); }
+  Tick ticks_recorded() const { return ticks_recorded_; }
+
  private:
   Scenario scenario_;
   std::shared_ptr<const Terrain> terrain_;

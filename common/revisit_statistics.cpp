@@ -111,6 +111,15 @@ double RevisitTracker::max_revisit() const {
   return tau;
 }
 
+double RevisitTracker::max_revisit_until(double time) const {
+  double tau = max_revisit();
+  for (const Open& o : open_) {
+    if (o.active) continue;
+    tau = std::max(tau, time - o.previous_end.value_or(start_time_));
+  }
+  return tau;
+}
+
 double percentile(std::vector<double> values, double p) {
   if (values.empty()) return 0.0;
   std::sort(values.begin(), values.end());

@@ -57,6 +57,8 @@ class RevisitTracker {
   std::vector<TargetRevisitStats> stats() const;
   // tau of (6): the largest gap of any target.
   double max_revisit() const;
+  // tau so far at `time`, counting the gaps still open then (for live progress).
+  double max_revisit_until(double time) const;
 
  private:
   struct Open {

@@ -111,8 +111,9 @@ TargetId UavAgent::select(double time, const std::vector<UavState>& team) const 
   problem.targets.reserve(belief_.size());
   for (std::size_t j = 0; j < belief_.size(); ++j) {
     const double since = time - belief_.last_seen_at(j);
-    // Seen in this tick or the previous one (by anyone): in view, not worth pursuing.
-    const bool in_view = since <= 1.5 * s.dt;
+    // Seen in this tick or the previous one (by anyone): in view, not worth pursuing. The
+    // briefing (observer 0) is not a sighting.
+    const bool in_view = belief_.entry_at(j).observer != 0 && since <= 1.5 * s.dt;
     problem.targets.push_back(
         {belief_.id_at(j), belief_.predict_at(j, time), beta(s.uncertainty, since), !in_view});
   }

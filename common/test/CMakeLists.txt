@@ -1,0 +1,21 @@
+# Unit tests of the pure core (common/). One executable; every source listed, no globbing.
+add_executable(uavcov_common_tests
+  belief_test.cpp
+  collision_avoidance_test.cpp
+  coverage_path_test.cpp
+  guidance_test.cpp
+  kinematics_test.cpp
+  mission_runner_test.cpp
+  paper_analysis_test.cpp
+  pursuit_selection_test.cpp
+  revisit_statistics_test.cpp
+  scenario_loader_test.cpp
+  target_motion_test.cpp
+  target_path_test.cpp
+  target_predictor_test.cpp
+  uav_agent_test.cpp
+  uncertainty_test.cpp
+  world_sim_test.cpp
+)
+target_link_libraries(uavcov_common_tests PRIVATE uavcov_common GTest::gtest_main uavcov_warnings)
+gtest_discover_tests(uavcov_common_tests)

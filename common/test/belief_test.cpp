@@ -1,0 +1,195 @@
+// A UAV's belief: merging measurements and snapshots, and the believed visit record.
+#include "belief.hpp"
+
+#include "mission.hpp"
+#include "test_support.hpp"
+
+#include <gtest/gtest.h>
+
+namespace uavcov {
+namespace {
+
+using test::stationary_target;
+
+// Three targets given out of id order; target 2 moves along a square loop at 0.5 m/s.
+Scenario three_targets() {
+  Scenario s = test::paper_scenario(Algorithm::voronoi);
+  s.uavs = {test::uav_at(1, Vec2(0.0, 0.0)), test::uav_at(2, Vec2(50.0, 50.0))};
+  TargetSpec moving;
+  moving.id = 2;
+  moving.path.kind = PathKind::loop;
+  moving.path.points = {Vec2(0.0, 0.0), Vec2(10.0, 0.0), Vec2(10.0, 10.0), Vec2(0.0, 10.0)};
+  moving.speed = 0.5;
+  moving.phase = 0.0;
+  moving.speed_variation = 0.0;
+  s.targets = {stationary_target(3, Vec2(80.0, 80.0)), moving,
+               stationary_target(1, Vec2(20.0, 30.0))};
+  return s;
+}
+
+Observation obs(TargetId id, double time, const Vec2& where, const Vec2& velocity = Vec2::Zero()) {
+  return {id, time, where, velocity};
+}
+
+TEST(Belief, StartsFromTheBriefingSortedById) {
+  const Belief b(make_mission(three_targets()));
+  ASSERT_EQ(b.size(), 3u);
+  EXPECT_EQ(b.index_of(1), 0);
+  EXPECT_EQ(b.index_of(2), 1);
+  EXPECT_EQ(b.index_of(3), 2);
+  EXPECT_EQ(b.index_of(7), -1);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(b.last_seen_at(i), 0.0);
+    EXPECT_EQ(b.entry_at(i).observer, 0);
+  }
+  // The briefing of target 1 is its true start (20, 30); target 2 is predicted along its known
+  // loop from (0, 0) at 0.5 m/s: at t = 30, s = 15, i.e. (10, 5).
+  EXPECT_EQ(b.entry_at(0).measurement.position, Vec2(20.0, 30.0));
+  const Vec2 p = b.predict_at(1, 30.0);
+  EXPECT_NEAR(p.x(), 10.0, 1e-12);
+  EXPECT_NEAR(p.y(), 5.0, 1e-12);
+}
+
+TEST(Belief, NewerMeasurementWinsOlderIsIgnored) {
+  Belief b(make_mission(three_targets()));
+  EXPECT_TRUE(b.merge(obs(1, 1.0, Vec2(21.0, 30.0)), 2));
+  EXPECT_EQ(b.last_seen_at(0), 1.0);
+  EXPECT_EQ(b.entry_at(0).observer, 2);
+  // Older: ignored whoever sent it.
+  EXPECT_FALSE(b.merge(obs(1, 0.5, Vec2(99.0, 99.0)), 1));
+  EXPECT_EQ(b.last_seen_at(0), 1.0);
+  EXPECT_EQ(b.entry_at(0).measurement.position, Vec2(21.0, 30.0));
+  EXPECT_EQ(b.entry_at(0).observer, 2);
+  // Newer again: taken.
+  EXPECT_TRUE(b.merge(obs(1, 1.1, Vec2(22.0, 30.0)), 2));
+  EXPECT_EQ(b.entry_at(0).measurement.position, Vec2(22.0, 30.0));
+}
+
+TEST(Belief, EqualTimeGoesToTheSmallerObserverWhateverTheArrivalOrder) {
+  const Mission mission = make_mission(three_targets());
+  const Observation from_1 = obs(1, 2.0, Vec2(20.5, 30.0));
+  const Observation from_3 = obs(1, 2.0, Vec2(19.5, 30.0));
+
+  Belief small_first(mission);
+  EXPECT_TRUE(small_first.merge(from_1, 1));
+  EXPECT_FALSE(small_first.merge(from_3, 3));
+
+  Belief large_first(mission);
+  EXPECT_TRUE(large_first.merge(from_3, 3));
+  EXPECT_TRUE(large_first.merge(from_1, 1));
+
+  for (const Belief* b : {&small_first, &large_first}) {
+    EXPECT_EQ(b->entry_at(0).observer, 1);
+    EXPECT_EQ(b->entry_at(0).measurement.position, Vec2(20.5, 30.0));
+    EXPECT_EQ(b->last_seen_at(0), 2.0);
+  }
+  // The same measurement again changes nothing.
+  EXPECT_FALSE(small_first.merge(from_1, 1));
+}
+
+TEST(Belief, ARealMeasurementBeatsTheBriefingAtTimeZero) {
+  Belief b(make_mission(three_targets()));
+  // Briefing of target 3: (80, 80), observer 0. A camera sees it at (80.4, 79.7) at t = 0.
+  EXPECT_TRUE(b.merge(obs(3, 0.0, Vec2(80.4, 79.7)), 5));
+  EXPECT_EQ(b.entry_at(2).observer, 5);
+  EXPECT_EQ(b.entry_at(2).measurement.position, Vec2(80.4, 79.7));
+  EXPECT_EQ(b.last_seen_at(2), 0.0);
+  // A briefing-like message (observer 0) at the same instant does not take it back.
+  EXPECT_FALSE(b.merge(obs(3, 0.0, Vec2(80.0, 80.0)), 0));
+  EXPECT_EQ(b.entry_at(2).observer, 5);
+}
+
+TEST(Belief, UnknownTargetIsIgnored) {
+  Belief b(make_mission(three_targets()));
+  EXPECT_FALSE(b.merge(obs(42, 5.0, Vec2(1.0, 1.0)), 1));
+  EXPECT_EQ(b.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(b.last_seen_at(i), 0.0);
+}
+
+TEST(Belief, MergedMeasurementDrivesThePrediction) {
+  Belief b(make_mission(three_targets()));
+  // Target 2 seen at t = 4 at (10, 2) moving up the second side at 0.4 m/s (s = 12): at t = 9,
+  // s = 12 + 2 = 14, (10, 4), not the briefing's s = 4.5 = (4.5, 0).
+  ASSERT_TRUE(b.merge(obs(2, 4.0, Vec2(10.0, 2.0), Vec2(0.0, 0.4)), 1));
+  const Vec2 p = b.predict_at(1, 9.0);
+  EXPECT_NEAR(p.x(), 10.0, 1e-12);
+  EXPECT_NEAR(p.y(), 4.0, 1e-12);
+}
+
+TEST(Belief, CopyIsDeep) {
+  Belief a(make_mission(three_targets()));
+  Belief b = a;
+  ASSERT_TRUE(a.merge(obs(2, 4.0, Vec2(10.0, 2.0), Vec2(0.0, 0.4)), 1));
+  EXPECT_EQ(b.last_seen_at(1), 0.0);
+  EXPECT_NEAR(b.predict_at(1, 9.0).x(), 4.5, 1e-12);  // still the briefing's prediction
+}
+
+TEST(Belief, SnapshotMergeRespectsUpToTime) {
+  const Mission mission = make_mission(three_targets());
+  // The teammate (UAV 2) has: target 1 seen at 1.0 by 2, target 2 seen at 2.0 by 3, target 3
+  // only briefed.
+  Belief teammate(mission);
+  ASSERT_TRUE(teammate.merge(obs(1, 1.0, Vec2(20.0, 31.0)), 2));
+  ASSERT_TRUE(teammate.merge(obs(2, 2.0, Vec2(1.0, 0.0), Vec2(0.5, 0.0)), 3));
+  const BeliefSnapshot snap = teammate.snapshot(2, 2.0);
+  EXPECT_EQ(snap.uav, 2);
+  EXPECT_EQ(snap.time, 2.0);
+  ASSERT_EQ(snap.targets.size(), 3u);
+
+  Belief mine(mission);
+  // Up to 1.5: only the 1.0 entry.
+  EXPECT_EQ(mine.merge(snap, 1.5), 1);
+  EXPECT_EQ(mine.last_seen_at(0), 1.0);
+  EXPECT_EQ(mine.entry_at(0).observer, 2);
+  EXPECT_EQ(mine.last_seen_at(1), 0.0);
+  // Up to 2.0 (inclusive): the 2.0 entry too, keeping its original observer 3.
+  EXPECT_EQ(mine.merge(snap, 2.0), 1);
+  EXPECT_EQ(mine.last_seen_at(1), 2.0);
+  EXPECT_EQ(mine.entry_at(1).observer, 3);
+  // Nothing new the third time; the briefing entry of target 3 is never "merged".
+  EXPECT_EQ(mine.merge(snap, 10.0), 0);
+  EXPECT_EQ(mine.entry_at(2).observer, 0);
+}
+
+TEST(Belief, SnapshotDoesNotOverrideFresherOwnKnowledge) {
+  const Mission mission = make_mission(three_targets());
+  Belief teammate(mission);
+  ASSERT_TRUE(teammate.merge(obs(1, 1.0, Vec2(20.0, 31.0)), 2));
+  Belief mine(mission);
+  ASSERT_TRUE(mine.merge(obs(1, 3.0, Vec2(20.0, 32.0)), 1));
+  EXPECT_EQ(mine.merge(teammate.snapshot(2, 3.0), 5.0), 0);
+  EXPECT_EQ(mine.last_seen_at(0), 3.0);
+  EXPECT_EQ(mine.entry_at(0).observer, 1);
+}
+
+TEST(Belief, BelievedVisitRecordCountsVisits) {
+  // dt = 0.1, so a new visit starts when a measurement comes more than 0.15 s after the last.
+  Belief b(make_mission(three_targets()));
+  const Vec2 at(20.0, 30.0);
+  // Visit 1: 0.1, 0.2, 0.3 (0.1 after the briefing at 0). Visit 2: 5.0, 5.1 (gap 4.7).
+  // Visit 3: 12.0 (gap 6.9). Largest gap 6.9.
+  for (double t : {0.1, 0.2, 0.3, 5.0, 5.1, 12.0}) ASSERT_TRUE(b.merge(obs(1, t, at), 1));
+  EXPECT_EQ(b.believed_at(0).visits, 3);
+  EXPECT_NEAR(b.believed_at(0).max_gap, 6.9, 1e-12);
+  // Measurements of the same instant from another UAV do not make another visit.
+  ASSERT_FALSE(b.merge(obs(1, 12.0, at), 2));
+  EXPECT_EQ(b.believed_at(0).visits, 3);
+  // A target never measured has no believed visit.
+  EXPECT_EQ(b.believed_at(2).visits, 0);
+}
+
+TEST(Belief, BelievedVisitRecordCountsAVisitAtTimeZero) {
+  // A target under a UAV at t = 0 (the real measurement replaces the briefing), then out of view,
+  // then seen again at 5.0: that is two visits, as the ground truth counts them (a visit starting
+  // at tick 0, another at 5.0).
+  Belief b(make_mission(three_targets()));
+  const Vec2 at(20.0, 30.0);
+  ASSERT_TRUE(b.merge(obs(1, 0.0, at), 1));
+  EXPECT_EQ(b.believed_at(0).visits, 1);
+  ASSERT_TRUE(b.merge(obs(1, 5.0, at), 1));
+  EXPECT_EQ(b.believed_at(0).visits, 2);
+  EXPECT_NEAR(b.believed_at(0).max_gap, 5.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace uavcov

@@ -1,0 +1,98 @@
+// Prediction of a target out of view from its last measurement.
+#include "target_predictor.hpp"
+
+#include <gtest/gtest.h>
+
+#include <memory>
+
+namespace uavcov {
+namespace {
+
+std::shared_ptr<const TargetPath> square_loop() {
+  PathSpec s;
+  s.kind = PathKind::loop;
+  s.points = {Vec2(0.0, 0.0), Vec2(10.0, 0.0), Vec2(10.0, 10.0), Vec2(0.0, 10.0)};
+  return std::make_shared<TargetPath>(s);
+}
+
+void expect_point(const Vec2& actual, double x, double y, double tol = 1e-12) {
+  EXPECT_NEAR(actual.x(), x, tol);
+  EXPECT_NEAR(actual.y(), y, tol);
+}
+
+TEST(PathPredictor, PredictsAlongTheKnownPath) {
+  // GIVEN a square loop (L = 40) and a measurement at t = 2 of (5, 0.1) moving (0.5, 0.05):
+  //       the path point is s = 5, the speed along the path (0.5, 0.05).(1, 0) = 0.5
+  // THEN at t = 22 the target is 10 m further, s = 15: (10, 5), round the corner, not
+  //      dead-reckoned to (15, 1.1); at t = 82, 40 m further: back at (5, 0).
+  PathPredictor p(square_loop());
+  p.update({1, 2.0, Vec2(5.0, 0.1), Vec2(0.5, 0.05)});
+  EXPECT_NEAR(p.measured_arc(), 5.0, 1e-12);
+  EXPECT_NEAR(p.measured_speed(), 0.5, 1e-12);
+  expect_point(p.predict(2.0), 5.0, 0.0);
+  expect_point(p.predict(12.0), 10.0, 0.0);
+  expect_point(p.predict(22.0), 10.0, 5.0);
+  expect_point(p.predict(42.0), 5.0, 10.0);
+  expect_point(p.predict(82.0), 5.0, 0.0);
+}
+
+TEST(PathPredictor, ANewMeasurementReplacesTheOld) {
+  PathPredictor p(square_loop());
+  p.update({1, 0.0, Vec2(0.0, 0.0), Vec2(1.0, 0.0)});
+  // Measured again at t = 10 at (0, 5) on the closing side, moving (0, -0.25): s = 35.
+  p.update({1, 10.0, Vec2(0.0, 5.0), Vec2(0.0, -0.25)});
+  EXPECT_NEAR(p.measured_arc(), 35.0, 1e-12);
+  // 20 s at 0.25 m/s = 5 m: s = 40, the start corner.
+  expect_point(p.predict(30.0), 0.0, 0.0);
+  // 40 s: s = 45, (5, 0).
+  expect_point(p.predict(50.0), 5.0, 0.0);
+}
+
+TEST(PathPredictor, BackwardsMeasuredSpeedIsNotFollowed) {
+  // On (5, 0) the path goes +x; a measured (-0.05, 0) is error, not reversal: speed 0.
+  PathPredictor p(square_loop());
+  p.update({1, 0.0, Vec2(5.0, 0.0), Vec2(-0.05, 0.0)});
+  EXPECT_EQ(p.measured_speed(), 0.0);
+  expect_point(p.predict(100.0), 5.0, 0.0);
+}
+
+TEST(PathPredictor, BackAndForthFromAMeasurementOnTheWayBack) {
+  // (0, 0) -> (10, 0) back and forth (L = 10). At t = 0, (6, 0) moving (-1, 0): the way back,
+  // s = 20 - 6 = 14. At t = 3 it is at (3, 0); it reaches (0, 0) at t = 6 and at t = 8 it is
+  // at (2, 0) going out again.
+  PathSpec s;
+  s.kind = PathKind::back_and_forth;
+  s.points = {Vec2(0.0, 0.0), Vec2(10.0, 0.0)};
+  PathPredictor p(std::make_shared<TargetPath>(s));
+  p.update({1, 0.0, Vec2(6.0, 0.0), Vec2(-1.0, 0.0)});
+  EXPECT_NEAR(p.measured_arc(), 14.0, 1e-12);
+  EXPECT_NEAR(p.measured_speed(), 1.0, 1e-12);
+  expect_point(p.predict(3.0), 3.0, 0.0);
+  expect_point(p.predict(8.0), 2.0, 0.0);
+}
+
+TEST(PathPredictor, CloneIsIndependent) {
+  PathPredictor p(square_loop());
+  p.update({1, 0.0, Vec2(5.0, 0.0), Vec2(1.0, 0.0)});
+  const std::unique_ptr<TargetPredictor> copy = p.clone();
+  p.update({1, 0.0, Vec2(10.0, 5.0), Vec2(0.0, 1.0)});
+  expect_point(copy->predict(1.0), 6.0, 0.0);
+  expect_point(p.predict(1.0), 10.0, 6.0);
+}
+
+TEST(DeadReckoningPredictor, StraightLineKeptInsideTheRegion) {
+  RegionSpec region;
+  region.width = 100.0;
+  region.height = 80.0;
+  DeadReckoningPredictor p(region);
+  // From (95, 50) at t = 1 moving (1, 0.5): t = 4 gives (98, 51.5); t = 21 would be (115, 60),
+  // clamped to x = 100.
+  p.update({1, 1.0, Vec2(95.0, 50.0), Vec2(1.0, 0.5)});
+  expect_point(p.predict(4.0), 98.0, 51.5);
+  expect_point(p.predict(21.0), 100.0, 60.0);
+  // Far enough and y leaves too: t = 101 -> (195, 100) -> (100, 80).
+  expect_point(p.predict(101.0), 100.0, 80.0);
+}
+
+}  // namespace
+}  // namespace uavcov
