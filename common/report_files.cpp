@@ -11,16 +11,16 @@
 
 namespace uavcov {
 
-namespace {
-
-using Json = nlohmann::ordered_json;
-
 // Fixed formatting: byte-identical files for identical runs, readable by people and pandas.
 std::string fixed(double value, int decimals) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
   return buffer;
 }
+
+namespace {
+
+using Json = nlohmann::ordered_json;
 
 Json optional_number(const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); }
 

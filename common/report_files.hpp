@@ -12,6 +12,9 @@ namespace uavcov {
 inline constexpr const char* kReportSchema = "uavcov.report/1";
 
 // The JSON summary as text (stable key order, so identical runs give identical files).
+// value with exactly `decimals` decimals, locale-independent (the report files' number format).
+std::string fixed(double value, int decimals);
+
 std::string report_json(const MissionReport& report);
 
 std::string visits_csv(const MissionReport& report);

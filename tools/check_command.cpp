@@ -22,7 +22,7 @@ const char* verdict(bool holds) { return holds ? "holds" : "FAILS"; }
 
 int check_command(const std::vector<std::string>& args) {
   ScenarioOptions scenario_options;
-  po::options_description options("uavcov check SCENARIO [options]");
+  po::options_description options("uavcov check [SCENARIO] [options]");
   options.add_options()("help,h", "show this help");
   add_scenario_options(options, scenario_options);
   bool help = false;
@@ -30,10 +30,6 @@ int check_command(const std::vector<std::string>& args) {
   if (help) {
     std::cout << options;
     return kExitOk;
-  }
-  if (scenario_options.file.empty()) {
-    std::cerr << "uavcov check: a scenario file is required\n";
-    return kExitUsage;
   }
   try {
     const Scenario s = load_with_options(scenario_options);

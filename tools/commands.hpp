@@ -12,5 +12,6 @@ inline constexpr int kExitUsage = 2;
 
 int sim_command(const std::vector<std::string>& args);
 int check_command(const std::vector<std::string>& args);
+int run_command(const std::vector<std::string>& args);
 
 }  // namespace uavcov::tools

@@ -20,6 +20,8 @@ const std::map<std::string, Command>& commands() {
       {"sim", {uavcov::tools::sim_command, "run a scenario in one process and write its report"}},
       {"check", {uavcov::tools::check_command,
                  "validate a scenario and print the paper's conditions and bounds for it"}},
+      {"run", {uavcov::tools::run_command,
+               "fly a scenario with world, UAVs and monitor as processes over DDS"}},
   };
   return table;
 }

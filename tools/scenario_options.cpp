@@ -1,5 +1,6 @@
 #include "scenario_options.hpp"
 
+#include "default_mission.hpp"
 #include "scenario_loader.hpp"
 
 #include <iostream>
@@ -10,7 +11,9 @@ namespace uavcov::tools {
 
 void add_scenario_options(po::options_description& options, ScenarioOptions& target) {
   options.add_options()
-      ("scenario", po::value(&target.file), "scenario YAML file (docs/scenario.md)")
+      ("scenario", po::value(&target.file),
+       "scenario YAML file (docs/scenario.md); without one, the embedded default mission "
+       "(figure 9's)")
       ("seed", po::value<std::uint64_t>()->notifier([&target](std::uint64_t s) { target.seed = s; }),
        "seed of the measurement errors and speed fluctuations (overrides the file's)")
       ("set", po::value(&target.overrides)->composing(),
@@ -20,6 +23,7 @@ void add_scenario_options(po::options_description& options, ScenarioOptions& tar
 Scenario load_with_options(const ScenarioOptions& options) {
   std::vector<std::string> overrides = options.overrides;
   if (options.seed) overrides.push_back("seed=" + std::to_string(*options.seed));
+  if (options.file.empty()) return load_scenario_text(default_mission_yaml(), kDefaultMissionName, overrides);
   return load_scenario_file(options.file, overrides);
 }
 

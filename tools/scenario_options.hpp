@@ -19,7 +19,8 @@ struct ScenarioOptions {
 void add_scenario_options(boost::program_options::options_description& options,
                           ScenarioOptions& target);
 
-// Loads the scenario with --seed and --set applied (both validated like the file).
+// Loads the scenario (the embedded default mission when no file is given) with --seed and --set
+// applied (both validated like the file).
 // @throws ScenarioError
 Scenario load_with_options(const ScenarioOptions& options);
 

@@ -10,6 +10,8 @@
 #include <chrono>
 #include <iostream>
 
+#include <unistd.h>
+
 namespace po = boost::program_options;
 
 namespace uavcov::tools {
@@ -18,7 +20,7 @@ int sim_command(const std::vector<std::string>& args) {
   ScenarioOptions scenario_options;
   std::string out;
   bool quiet = false;
-  po::options_description options("uavcov sim SCENARIO [options]");
+  po::options_description options("uavcov sim [SCENARIO] [options]");
   options.add_options()("help,h", "show this help");
   add_scenario_options(options, scenario_options);
   options.add_options()
@@ -31,16 +33,14 @@ int sim_command(const std::vector<std::string>& args) {
                             "report.md into the report folder.\n";
     return kExitOk;
   }
-  if (scenario_options.file.empty()) {
-    std::cerr << "uavcov sim: a scenario file is required (see uavcov sim --help)\n";
-    return kExitUsage;
-  }
   try {
     const Scenario scenario = load_with_options(scenario_options);
     const auto terrain = make_terrain(scenario);
     if (out.empty()) out = "runs/" + scenario.name + "-seed" + std::to_string(scenario.seed);
     RunOptions run;
-    if (!quiet) {
+    // In-process runs take milliseconds; a progress line only helps a person watching long ones.
+    const bool tty = isatty(STDERR_FILENO) != 0;
+    if (!quiet && tty) {
       run.progress = [](Tick k, Tick last) {
         std::cerr << "\r  tick " << k << " / " << last << std::flush;
       };
@@ -49,7 +49,7 @@ int sim_command(const std::vector<std::string>& args) {
     MissionReport report = run_in_process(scenario, terrain, run);
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (!quiet) std::cerr << "\r";
+    if (!quiet && tty) std::cerr << "\r\033[K";
     report.counters["wall_time_s"] = wall;
     write_report_folder(out, report);
     print_summary(std::cout, report);

@@ -1,0 +1,6 @@
+# uavcov-uav: one UAV of the team, its own process.
+add_executable(uavcov-uav
+  main.cpp
+  uav_node.cpp
+)
+target_link_libraries(uavcov-uav PRIVATE uavcov_wire uavcov_warnings)

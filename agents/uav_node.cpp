@@ -1,0 +1,342 @@
+#include "uav_node.hpp"
+
+#include "dds_time.hpp"
+#include "mission_runner.hpp"
+#include "qos.hpp"
+#include "terrain_wire.hpp"
+#include "topics.hpp"
+#include "uavcovPubSubTypes.h"
+#include "wire_convert.hpp"
+
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+
+#include <chrono>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <random>
+
+namespace uavcov::agents {
+
+namespace dds = eprosima::fastdds::dds;
+using Clock = std::chrono::steady_clock;
+using wire::TimeMode;
+using wire::seconds_since;
+using wire::to_duration;
+
+namespace {
+
+std::uint64_t random_session() {
+  std::random_device device;
+  return (static_cast<std::uint64_t>(device()) << 32) | device();
+}
+
+}  // namespace
+
+struct UavNode::Impl {
+  UavConfig cfg;
+  wire::StopSignal& stop;
+  wire::Bus bus;
+  std::uint64_t session = random_session();
+
+  dds::DataReader* mission_reader = nullptr;
+  dds::DataReader* terrain_reader = nullptr;
+  dds::DataReader* state_reader = nullptr;
+  dds::DataReader* camera_reader = nullptr;
+  dds::DataReader* clock_reader = nullptr;
+  dds::DataReader* belief_reader = nullptr;
+  dds::DataWriter* state_writer = nullptr;
+  dds::DataWriter* belief_writer = nullptr;
+
+  std::optional<Mission> mission;
+  wire::MissionRuntime runtime;
+  std::optional<UavAgent> agent;
+  std::optional<CameraFrame> pending_frame;
+  std::map<Tick, std::vector<wire::StateRef>> clocks;  // lockstep: who the world used per tick
+  std::map<UavId, std::map<Tick, UavState>> team;       // recent states of the teammates
+  std::vector<BeliefSnapshot> snapshots;                // received, not yet merged
+  bool finished = false;
+  std::int64_t malformed = 0;
+  std::int64_t team_timeouts = 0;
+  Clock::time_point last_frame_at = Clock::now();
+
+  Impl(UavConfig c, wire::StopSignal& s) : cfg(std::move(c)), stop(s), bus(cfg.bus) {
+    using namespace wire::topics;
+    mission_reader = bus.reader(bus.topic<wire::MissionPubSubType>(kMission),
+                                wire::mission_reader_qos(), &stop.doorbell());
+    terrain_reader = bus.reader(bus.topic<wire::TerrainGridPubSubType>(kTerrain),
+                                wire::terrain_reader_qos(), &stop.doorbell());
+  }
+
+  void say(const std::string& line) const {
+    if (!cfg.quiet) std::cerr << "uav " << cfg.id << ": " << line << std::endl;
+  }
+
+  void wait(double seconds) { stop.doorbell().wait(seconds); }
+
+  // The mission and, for uneven ground, its terrain, from the durable topics.
+  bool receive_mission() {
+    std::optional<wire::Mission> latest;
+    for (;;) {
+      wire::Mission sample;
+      dds::SampleInfo info;
+      while (mission_reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
+        if (info.valid_data) latest = sample;
+      }
+      if (latest) break;
+      if (stop.requested()) return false;
+      wait(0.5);
+    }
+    std::string why;
+    auto m = wire::from_wire(*latest, &runtime, &why);
+    if (!m) {
+      std::cerr << "uav " << cfg.id << ": dropped a malformed mission: " << why << "\n";
+      return receive_mission();
+    }
+    mission = std::move(*m);
+    return true;
+  }
+
+  void create_team_entities() {
+    using namespace wire::topics;
+    const wire::QosSizing sizing{static_cast<std::int32_t>(mission->scenario.uavs.size()),
+                                 static_cast<std::int32_t>(mission->scenario.targets.size())};
+    auto* bell = &stop.doorbell();
+    state_reader = bus.reader(bus.topic<wire::UavStatePubSubType>(kUavState),
+                              wire::state_reader_qos(runtime.mode, sizing), bell);
+    camera_reader = bus.reader(bus.topic<wire::CameraFramePubSubType>(kCamera),
+                               wire::camera_reader_qos(runtime.mode, sizing), bell);
+    clock_reader = bus.reader(bus.topic<wire::ClockPubSubType>(kClock),
+                              wire::clock_reader_qos(runtime.mode), bell);
+    belief_reader = bus.reader(bus.topic<wire::BeliefSnapshotPubSubType>(kTeamBelief),
+                               wire::belief_reader_qos(sizing), bell);
+  }
+
+  // Another live process already flying this id? Its durable state reaches us once discovery
+  // has matched its writer; give discovery a bounded moment to settle first. Samples are taken
+  // (a sample only read would be skipped by take_next_sample later) and teammates' kept.
+  bool id_is_taken() {
+    const auto start = Clock::now();
+    std::int32_t matched = -1;
+    auto stable_since = Clock::now();
+    while (seconds_since(start) < cfg.identity_check + 2.0) {
+      dds::SubscriptionMatchedStatus status;
+      state_reader->get_subscription_matched_status(status);
+      if (status.current_count != matched) {
+        matched = status.current_count;
+        stable_since = Clock::now();
+      }
+      if (drain_team()) return true;
+      if (seconds_since(start) >= cfg.identity_check && seconds_since(stable_since) > 0.3) break;
+      if (stop.requested()) break;
+      wait(0.05);
+    }
+    return false;
+  }
+
+  void publish(const UavState& state) {
+    wire::UavState w = wire::to_wire(state, runtime.mission_id, session);
+    state_writer->write(&w);
+  }
+
+  // Takes the teammates' states; returns whether another live process publishes our id.
+  bool drain_team() {
+    wire::UavState sample;
+    dds::SampleInfo info;
+    const wire::Expectations expect{&*mission};
+    bool taken = false;
+    while (state_reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      if (sample.uav_id() == cfg.id) {
+        if (sample.session() != session && info.instance_state == dds::ALIVE_INSTANCE_STATE) {
+          taken = true;
+          if (state_writer != nullptr) {
+            say("another process publishes as UAV " + std::to_string(cfg.id) + " (session " +
+                std::to_string(sample.session()) + "): two UAVs share an id");
+          }
+        }
+        continue;
+      }
+      if (sample.mission_id() != runtime.mission_id) continue;
+      std::string why;
+      auto s = wire::from_wire(sample, expect, &why);
+      if (!s) {
+        if (malformed++ < 5) say("dropped a malformed teammate state: " + why);
+        continue;
+      }
+      auto& history = team[s->uav];
+      history[s->tick] = std::move(*s);
+      while (history.size() > 64) history.erase(history.begin());
+    }
+    return taken;
+  }
+
+  void drain_camera() {
+    wire::CameraFrame sample;
+    dds::SampleInfo info;
+    const wire::Expectations expect{&*mission};
+    while (camera_reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data || sample.uav_id() != cfg.id) continue;
+      if (sample.mission_id() != runtime.mission_id) continue;
+      std::string why;
+      auto f = wire::from_wire(sample, expect, &why);
+      if (!f) {
+        if (malformed++ < 5) say("dropped a malformed camera frame: " + why);
+        continue;
+      }
+      if (pending_frame && runtime.mode == TimeMode::lockstep && f->tick > pending_frame->tick) {
+        // Lockstep never sends the next frame before we answered; keep the order regardless.
+        continue;
+      }
+      pending_frame = std::move(*f);
+      last_frame_at = Clock::now();
+    }
+  }
+
+  void drain_clock() {
+    wire::Clock sample;
+    dds::SampleInfo info;
+    while (clock_reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data || sample.mission_id() != runtime.mission_id) continue;
+      if (sample.finished()) finished = true;
+      if (runtime.mode == TimeMode::lockstep) {
+        clocks[static_cast<Tick>(sample.tick())] = sample.used();
+        while (clocks.size() > 64) clocks.erase(clocks.begin());
+      }
+    }
+  }
+
+  void drain_beliefs() {
+    wire::BeliefSnapshot sample;
+    dds::SampleInfo info;
+    const wire::Expectations expect{&*mission};
+    while (belief_reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data || sample.uav_id() == cfg.id) continue;
+      if (sample.mission_id() != runtime.mission_id) continue;
+      std::string why;
+      auto b = wire::from_wire(sample, expect, &why);
+      if (!b) {
+        if (malformed++ < 5) say("dropped a malformed belief snapshot: " + why);
+        continue;
+      }
+      snapshots.push_back(std::move(*b));
+    }
+  }
+
+  // Lockstep: exactly the teammates' states the world used for this tick, once all are here.
+  std::optional<std::vector<UavState>> lockstep_team(Tick tick) const {
+    const auto clock = clocks.find(tick);
+    if (clock == clocks.end()) return std::nullopt;
+    std::vector<UavState> out;
+    for (const wire::StateRef& ref : clock->second) {
+      if (ref.uav_id() == cfg.id) continue;
+      const auto history = team.find(ref.uav_id());
+      if (history == team.end()) return std::nullopt;
+      const auto state = history->second.find(static_cast<Tick>(ref.state_tick()));
+      if (state == history->second.end()) return std::nullopt;
+      out.push_back(state->second);
+    }
+    return out;
+  }
+
+  // Lockstep after a timeout, and real time: the latest state of each teammate.
+  std::vector<UavState> latest_team() const {
+    std::vector<UavState> out;
+    for (const auto& [id, history] : team) {
+      if (!history.empty()) out.push_back(history.rbegin()->second);
+    }
+    return out;
+  }
+
+  void step(const std::vector<UavState>& teammates) {
+    const CameraFrame frame = std::move(*pending_frame);
+    pending_frame.reset();
+    const Scenario& s = mission->scenario;
+    // Lockstep merges only what the state channel has delivered already, which keeps runs
+    // identical to the in-process runner; real time merges everything.
+    const double up_to = runtime.mode == TimeMode::lockstep ? s.time_of(frame.tick - 1) : frame.time;
+    for (const BeliefSnapshot& b : snapshots) agent->merge_snapshot(b, up_to);
+    snapshots.clear();
+    const UavState next = agent->step(frame, teammates);
+    publish(next);
+    if (next.tick % snapshot_interval(s) == 0) {
+      wire::BeliefSnapshot w = wire::to_wire(agent->snapshot(), runtime.mission_id);
+      belief_writer->write(&w);
+    }
+  }
+
+  int fly() {
+    const auto step_started = [&] { return Clock::now(); };
+    Clock::time_point waiting_since = step_started();
+    bool waiting = false;
+    while (!stop.requested() && !finished) {
+      drain_clock();
+      drain_team();
+      drain_beliefs();
+      drain_camera();
+      if (finished) break;
+      if (pending_frame) {
+        if (runtime.mode == TimeMode::realtime) {
+          step(latest_team());
+          continue;
+        }
+        if (auto teammates = lockstep_team(pending_frame->tick)) {
+          waiting = false;
+          step(*teammates);
+          continue;
+        }
+        if (!waiting) {
+          waiting = true;
+          waiting_since = Clock::now();
+        } else if (seconds_since(waiting_since) > cfg.team_timeout) {
+          ++team_timeouts;
+          waiting = false;
+          step(latest_team());
+          continue;
+        }
+      }
+      wait(0.2);
+    }
+    return 0;
+  }
+
+  int run() {
+    say("waiting for the mission");
+    if (!receive_mission()) return 0;
+    const auto& roster = mission->scenario.uavs;
+    if (std::none_of(roster.begin(), roster.end(), [&](const UavSpec& u) { return u.id == cfg.id; })) {
+      std::string ids;
+      for (const UavSpec& u : roster) ids += (ids.empty() ? "" : ", ") + std::to_string(u.id);
+      std::cerr << "uav " << cfg.id << ": id " << cfg.id << " is not in the roster of mission "
+                << runtime.mission_id << " (" << ids << ")\n";
+      return 2;
+    }
+    create_team_entities();
+    if (id_is_taken()) {
+      std::cerr << "uavcov-uav: UAV id " << cfg.id
+                << " is already flying on this domain (another uavcov-uav --id " << cfg.id
+                << " is running); refusing to start a second one\n";
+      return 2;
+    }
+    state_writer = bus.writer(bus.topic<wire::UavStatePubSubType>(wire::topics::kUavState),
+                              wire::state_writer_qos(runtime.mode));
+    belief_writer = bus.writer(bus.topic<wire::BeliefSnapshotPubSubType>(wire::topics::kTeamBelief),
+                               wire::belief_writer_qos());
+    agent.emplace(*mission, cfg.id, cfg.agent);
+    publish(agent->initial_state());
+    say("briefed on " + mission->scenario.name + " (mission " + runtime.mission_id + "), ready");
+    const int code = fly();
+    state_writer->wait_for_acknowledgments(to_duration(2.0));
+    if (team_timeouts > 0) say(std::to_string(team_timeouts) + " steps went on without a teammate");
+    return code;
+  }
+};
+
+UavNode::UavNode(UavConfig config, wire::StopSignal& stop)
+    : impl_(std::make_unique<Impl>(std::move(config), stop)) {}
+
+UavNode::~UavNode() = default;
+
+int UavNode::run() { return impl_->run(); }
+
+}  // namespace uavcov::agents

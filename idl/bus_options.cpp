@@ -1,0 +1,57 @@
+#include "bus_options.hpp"
+
+#include <stdexcept>
+
+namespace po = boost::program_options;
+
+namespace uavcov::wire {
+
+void add_bus_options(po::options_description& options, BusCommandLine& cli) {
+  options.add_options()
+      ("domain", po::value(&cli.domain)->default_value(0), "DDS domain id (0-232)")
+      ("transport", po::value(&cli.transport),
+       "local: shared memory + UDP on loopback (default, one host); "
+       "udp: UDP on every interface, no shared memory (several hosts or containers)")
+      ("dds-profile", po::value(&cli.profile_file),
+       "Fast DDS XML profile file; its default participant profile is used")
+      ("discovery-server", po::value(&cli.discovery_server),
+       "HOST:PORT of a 'fastdds discovery' server, for networks without multicast")
+      ("security", po::value(&cli.security_dir),
+       "folder made by 'uavcov certs': authenticate, encrypt and check permissions");
+}
+
+BusOptions to_bus_options(const BusCommandLine& cli, const std::string& identity,
+                          const std::string& name) {
+  BusOptions o;
+  if (cli.domain < 0 || cli.domain > 232) {
+    throw std::invalid_argument("--domain must be in 0-232, got " + std::to_string(cli.domain));
+  }
+  o.domain = cli.domain;
+  if (cli.transport == "local") {
+    o.transport = Transport::local;
+  } else if (cli.transport == "udp") {
+    o.transport = Transport::udp;
+  } else if (!cli.transport.empty()) {
+    throw std::invalid_argument("--transport must be local or udp, got '" + cli.transport + "'");
+  }
+  o.profile_file = cli.profile_file;
+  if (!cli.discovery_server.empty()) parse_host_port(cli.discovery_server);  // fail early
+  o.discovery_server = cli.discovery_server;
+  o.security_dir = cli.security_dir;
+  o.identity = identity;
+  o.name = name;
+  return o;
+}
+
+std::vector<std::string> bus_arguments(const BusCommandLine& cli) {
+  std::vector<std::string> args = {"--domain", std::to_string(cli.domain)};
+  if (!cli.transport.empty()) args.insert(args.end(), {"--transport", cli.transport});
+  if (!cli.profile_file.empty()) args.insert(args.end(), {"--dds-profile", cli.profile_file});
+  if (!cli.discovery_server.empty()) {
+    args.insert(args.end(), {"--discovery-server", cli.discovery_server});
+  }
+  if (!cli.security_dir.empty()) args.insert(args.end(), {"--security", cli.security_dir});
+  return args;
+}
+
+}  // namespace uavcov::wire

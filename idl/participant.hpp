@@ -1,0 +1,78 @@
+#pragma once
+// A process's connection to the bus: one DomainParticipant with the project's transport choice,
+// its publisher and subscriber, and the topics of the wire contract. Owns every entity it
+// creates and deletes them in its destructor (the Fast DDS example skeleton).
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace uavcov::wire {
+
+enum class Transport {
+  local,  // one host: shared memory plus UDPv4 on loopback only (the default)
+  udp,    // several hosts or containers: UDPv4 on every interface, no shared memory
+};
+
+struct BusOptions {
+  int domain = 0;
+  // Unset with a profile file: the profile's transports apply. Unset otherwise: local.
+  std::optional<Transport> transport;
+  std::string profile_file;      // Fast DDS XML profiles; the default participant profile applies
+  std::string discovery_server;  // HOST:PORT of a `fastdds discovery` server: be its client
+  std::string security_dir;      // certificates made by `uavcov certs` (DDS Security)
+  std::string identity;          // security identity in security_dir: world, monitor, uav<N>
+  std::string name;              // participant name, shown by discovery tools
+};
+
+// Parses "HOST:PORT" (HOST an IPv4 address or a name). @throws std::invalid_argument
+std::pair<std::string, std::uint16_t> parse_host_port(const std::string& text);
+
+class Bus {
+ public:
+  // @throws std::runtime_error when the participant cannot be created (bad profile file,
+  // unreadable certificates, ...), with what went wrong.
+  explicit Bus(const BusOptions& options);
+  ~Bus();
+  Bus(const Bus&) = delete;
+  Bus& operator=(const Bus&) = delete;
+
+  eprosima::fastdds::dds::DomainParticipant* participant() { return participant_; }
+  eprosima::fastdds::dds::Publisher* publisher() { return publisher_; }
+  eprosima::fastdds::dds::Subscriber* subscriber() { return subscriber_; }
+
+  // The topic of the given name with the type of `PubSubType`, created on first use.
+  template <typename PubSubType>
+  eprosima::fastdds::dds::Topic* topic(const char* name) {
+    return topic_with(name, []() -> eprosima::fastdds::dds::TopicDataType* { return new PubSubType(); });
+  }
+
+  // @throws std::runtime_error naming the topic when Fast DDS refuses the entity (for example a
+  // security permission that does not allow it).
+  eprosima::fastdds::dds::DataWriter* writer(eprosima::fastdds::dds::Topic* topic,
+                                             const eprosima::fastdds::dds::DataWriterQos& qos,
+                                             eprosima::fastdds::dds::DataWriterListener* listener = nullptr);
+  eprosima::fastdds::dds::DataReader* reader(eprosima::fastdds::dds::Topic* topic,
+                                             const eprosima::fastdds::dds::DataReaderQos& qos,
+                                             eprosima::fastdds::dds::DataReaderListener* listener = nullptr);
+
+ private:
+  eprosima::fastdds::dds::Topic* topic_with(const char* name,
+                                            eprosima::fastdds::dds::TopicDataType* (*make)());
+
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+  std::map<std::string, eprosima::fastdds::dds::TypeSupport> types_;
+};
+
+}  // namespace uavcov::wire

@@ -1,0 +1,192 @@
+#include "qos.hpp"
+
+namespace uavcov::wire {
+
+namespace dds = eprosima::fastdds::dds;
+using eprosima::fastrtps::Duration_t;
+
+namespace {
+
+// Depth of the UAV state history: more than the ticks a lockstep reader can fall behind
+// (the truth topic's window bounds that), so no state is overwritten before it is read.
+constexpr std::int32_t kStateDepth = 2 * kLockstepWindow;
+
+// Every topic is reliable and TRANSIENT_LOCAL. Durability is what late joiners need on the
+// mission, terrain, state and belief topics; on the per-tick topics it covers the asymmetry of
+// discovery (a reader whose side of the match completes after the writer's still gets what was
+// written in between) and, measured on Fast DDS 2.9.1, it is what makes KEEP_ALL writers work:
+// a VOLATILE KEEP_ALL writer stalled for a second every few ticks (8 lockstep ticks/s instead
+// of 1400).
+template <typename Qos>
+void base(Qos& q) {
+  q.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;
+  q.durability().kind = dds::TRANSIENT_LOCAL_DURABILITY_QOS;
+  // Loss tests need every byte to cross the transport they break (DESIGN.md).
+  q.data_sharing().off();
+}
+
+template <typename Qos>
+void keep_last(Qos& q, std::int32_t depth, std::int32_t instances) {
+  q.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+  q.history().depth = depth;
+  q.resource_limits().max_instances = instances;
+  q.resource_limits().max_samples_per_instance = depth;
+  q.resource_limits().max_samples = depth * instances;
+}
+
+// Writers only: a full history blocks the writer until its readers acknowledge (back-pressure
+// from a slow reader instead of lost ticks). Readers keep the same capacity as KEEP_LAST.
+template <typename Qos>
+void keep_all(Qos& q, std::int32_t per_instance, std::int32_t instances) {
+  q.history().kind = dds::KEEP_ALL_HISTORY_QOS;
+  q.resource_limits().max_instances = instances;
+  q.resource_limits().max_samples_per_instance = per_instance;
+  q.resource_limits().max_samples = per_instance * instances;
+}
+
+void blocking(dds::DataWriterQos& q) {
+  // A full lockstep history waits for the slow reader rather than failing the write.
+  q.reliability().max_blocking_time = Duration_t(5, 0);
+}
+
+void durable_single(dds::DataWriterQos& q) {
+  base(q);
+  keep_last(q, 1, 1);
+}
+
+void liveliness(dds::DataWriterQos& q) {
+  q.liveliness().kind = dds::AUTOMATIC_LIVELINESS_QOS;
+  q.liveliness().lease_duration = Duration_t(kUavLivelinessLease);
+  q.liveliness().announcement_period = Duration_t(kUavLivelinessLease / 4.0);
+}
+
+void liveliness(dds::DataReaderQos& q) {
+  q.liveliness().kind = dds::AUTOMATIC_LIVELINESS_QOS;
+  q.liveliness().lease_duration = Duration_t(kUavLivelinessLease);
+}
+
+}  // namespace
+
+dds::DataWriterQos mission_writer_qos() {
+  dds::DataWriterQos q = dds::DATAWRITER_QOS_DEFAULT;
+  durable_single(q);
+  return q;
+}
+
+dds::DataReaderQos mission_reader_qos() {
+  dds::DataReaderQos q = dds::DATAREADER_QOS_DEFAULT;
+  base(q);
+  keep_last(q, 1, 1);
+  return q;
+}
+
+dds::DataWriterQos terrain_writer_qos() {
+  dds::DataWriterQos q = dds::DATAWRITER_QOS_DEFAULT;
+  durable_single(q);
+  // A multi-megabyte grid goes out fragmented, paced by the writer thread, not in write().
+  q.publish_mode().kind = dds::ASYNCHRONOUS_PUBLISH_MODE;
+  return q;
+}
+
+dds::DataReaderQos terrain_reader_qos() { return mission_reader_qos(); }
+
+dds::DataWriterQos clock_writer_qos(TimeMode mode) {
+  dds::DataWriterQos q = dds::DATAWRITER_QOS_DEFAULT;
+  base(q);
+  if (mode == TimeMode::lockstep) {
+    keep_all(q, kLockstepWindow, 1);
+    blocking(q);
+  } else {
+    keep_last(q, 4, 1);
+  }
+  return q;
+}
+
+dds::DataReaderQos clock_reader_qos(TimeMode mode) {
+  dds::DataReaderQos q = dds::DATAREADER_QOS_DEFAULT;
+  base(q);
+  if (mode == TimeMode::lockstep) {
+    keep_last(q, 4 * kLockstepWindow, 1);
+  } else {
+    keep_last(q, 4, 1);
+  }
+  return q;
+}
+
+dds::DataWriterQos camera_writer_qos(TimeMode mode, const QosSizing& s) {
+  dds::DataWriterQos q = dds::DATAWRITER_QOS_DEFAULT;
+  base(q);
+  if (mode == TimeMode::lockstep) {
+    keep_all(q, 8, s.uavs);
+    blocking(q);
+  } else {
+    keep_last(q, 2, s.uavs);
+  }
+  return q;
+}
+
+dds::DataReaderQos camera_reader_qos(TimeMode mode, const QosSizing& s) {
+  dds::DataReaderQos q = dds::DATAREADER_QOS_DEFAULT;
+  base(q);
+  if (mode == TimeMode::lockstep) {
+    keep_last(q, 16, s.uavs);
+  } else {
+    keep_last(q, 2, s.uavs);
+  }
+  return q;
+}
+
+dds::DataWriterQos state_writer_qos(TimeMode mode) {
+  dds::DataWriterQos q = dds::DATAWRITER_QOS_DEFAULT;
+  // Durable, so that a world or monitor that starts later gets each UAV's latest pose.
+  base(q);
+  keep_last(q, mode == TimeMode::lockstep ? kStateDepth : 2, 1);
+  liveliness(q);
+  return q;
+}
+
+dds::DataReaderQos state_reader_qos(TimeMode mode, const QosSizing& s) {
+  dds::DataReaderQos q = dds::DATAREADER_QOS_DEFAULT;
+  base(q);
+  keep_last(q, mode == TimeMode::lockstep ? kStateDepth : 2, s.uavs);
+  liveliness(q);
+  return q;
+}
+
+dds::DataWriterQos belief_writer_qos() {
+  dds::DataWriterQos q = dds::DATAWRITER_QOS_DEFAULT;
+  durable_single(q);
+  return q;
+}
+
+dds::DataReaderQos belief_reader_qos(const QosSizing& s) {
+  dds::DataReaderQos q = dds::DATAREADER_QOS_DEFAULT;
+  base(q);
+  keep_last(q, 1, s.uavs);
+  return q;
+}
+
+dds::DataWriterQos truth_writer_qos(TimeMode mode, const QosSizing& s) {
+  dds::DataWriterQos q = dds::DATAWRITER_QOS_DEFAULT;
+  base(q);
+  if (mode == TimeMode::lockstep) {
+    keep_all(q, kLockstepWindow, s.targets);
+    blocking(q);
+  } else {
+    keep_last(q, 4, s.targets);
+  }
+  return q;
+}
+
+dds::DataReaderQos truth_reader_qos(TimeMode mode, const QosSizing& s) {
+  dds::DataReaderQos q = dds::DATAREADER_QOS_DEFAULT;
+  base(q);
+  if (mode == TimeMode::lockstep) {
+    keep_last(q, 4 * kLockstepWindow, s.targets);
+  } else {
+    keep_last(q, 4, s.targets);
+  }
+  return q;
+}
+
+}  // namespace uavcov::wire

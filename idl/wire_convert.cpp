@@ -1,0 +1,450 @@
+#include "wire_convert.hpp"
+
+#include "target_path.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+namespace uavcov::wire {
+
+namespace {
+
+// Bounds on what a sample may carry: far beyond any real mission, small enough that a hostile
+// sample cannot make a receiver allocate without limit.
+constexpr std::size_t kMaxTeam = 4096;
+constexpr std::size_t kMaxTargets = 65536;
+constexpr std::size_t kMaxPathPoints = 16384;
+constexpr std::size_t kMaxText = 4096;
+constexpr double kMaxCoordinate = 1e7;  // m
+constexpr double kMaxSpeed = 1e4;       // m/s
+
+// Collects the first reason a sample is malformed.
+class Check {
+ public:
+  explicit Check(std::string* why) : why_(why) {}
+  bool ok() const { return ok_; }
+  bool fail(const std::string& reason) {
+    if (ok_ && why_ != nullptr) *why_ = reason;
+    ok_ = false;
+    return false;
+  }
+  bool that(bool condition, const char* reason) { return condition || fail(reason); }
+  bool finite(double v, const char* what) { return that(std::isfinite(v), what); }
+  bool coordinate(double v, const char* what) {
+    return that(std::isfinite(v) && std::abs(v) <= kMaxCoordinate, what);
+  }
+  bool positive(double v, const char* what) { return that(std::isfinite(v) && v > 0.0, what); }
+  bool non_negative(double v, const char* what) { return that(std::isfinite(v) && v >= 0.0, what); }
+
+ private:
+  std::string* why_;
+  bool ok_ = true;
+};
+
+wire::Vec2 to_wire(const uavcov::Vec2& v) {
+  wire::Vec2 w;
+  w.x(v.x());
+  w.y(v.y());
+  return w;
+}
+
+uavcov::Vec2 from_wire(const wire::Vec2& w) { return {w.x(), w.y()}; }
+
+bool valid_position(Check& c, const wire::Vec2& v, const char* what) {
+  return c.coordinate(v.x(), what) && c.coordinate(v.y(), what);
+}
+
+bool valid_velocity(Check& c, const wire::Vec2& v, const char* what) {
+  return c.that(std::isfinite(v.x()) && std::isfinite(v.y()) &&
+                    std::hypot(v.x(), v.y()) <= kMaxSpeed,
+                what);
+}
+
+bool known_target(const uavcov::Mission& m, TargetId id) {
+  // Priors are sorted by id (make_mission, from_wire): every observation is checked, so search.
+  const auto it = std::lower_bound(m.priors.begin(), m.priors.end(), id,
+                                   [](const TargetPrior& p, TargetId v) { return p.target < v; });
+  return it != m.priors.end() && it->target == id;
+}
+
+bool known_uav(const uavcov::Mission& m, UavId id) {
+  return std::any_of(m.scenario.uavs.begin(), m.scenario.uavs.end(),
+                     [id](const UavSpec& u) { return u.id == id; });
+}
+
+wire::Observation to_wire(const uavcov::Observation& o) {
+  wire::Observation w;
+  w.target_id(o.target);
+  w.time_s(o.time);
+  w.position_m(to_wire(o.position));
+  w.velocity_mps(to_wire(o.velocity));
+  return w;
+}
+
+std::optional<uavcov::Observation> from_wire(const wire::Observation& w, const Expectations& e,
+                                             Check& c) {
+  if (!c.that(e.mission == nullptr || known_target(*e.mission, w.target_id()),
+              "observation of an unknown target id") ||
+      !c.non_negative(w.time_s(), "observation time is not a finite non-negative number") ||
+      !valid_position(c, w.position_m(), "observation position is not finite or out of range") ||
+      !valid_velocity(c, w.velocity_mps(), "observation velocity is not finite or out of range")) {
+    return std::nullopt;
+  }
+  return uavcov::Observation{w.target_id(), w.time_s(), from_wire(w.position_m()),
+                             from_wire(w.velocity_mps())};
+}
+
+bool observations_from_wire(const std::vector<wire::Observation>& in, const Expectations& e,
+                            Check& c, std::vector<uavcov::Observation>* out) {
+  if (!c.that(in.size() <= kMaxTargets, "too many observations")) return false;
+  out->reserve(in.size());
+  for (const wire::Observation& w : in) {
+    auto o = from_wire(w, e, c);
+    if (!o) return false;
+    out->push_back(*o);
+  }
+  return true;
+}
+
+template <typename Enum>
+bool enum_from_octet(Check& c, std::uint8_t raw, std::uint8_t last, Enum* out, const char* what) {
+  if (!c.that(raw <= last, what)) return false;
+  *out = static_cast<Enum>(raw);
+  return true;
+}
+
+}  // namespace
+
+wire::Mission to_wire(const uavcov::Mission& mission, const MissionRuntime& runtime) {
+  const Scenario& s = mission.scenario;
+  wire::Mission m;
+  m.mission_id(runtime.mission_id);
+  m.scenario_name(s.name);
+  m.description(s.description);
+  m.time_mode(static_cast<std::uint8_t>(runtime.mode));
+  m.rate(runtime.rate);
+  m.duration_s(s.duration);
+  m.dt_s(s.dt);
+  m.seed(s.seed);
+  m.algorithm(static_cast<std::uint8_t>(s.algorithm));
+  m.region_width_m(s.region.width);
+  m.region_height_m(s.region.height);
+  m.camera_altitude_m(s.camera.altitude);
+  m.camera_fov_rad(s.camera.fov);
+  m.vmax_mps(s.uav.vmax);
+  m.umax_radps(s.uav.umax);
+  m.d_safe_m(s.uav.d_safe);
+  m.avoidance(static_cast<std::uint8_t>(s.uav.avoidance));
+  m.beta_shape(static_cast<std::uint8_t>(s.uncertainty.shape));
+  m.beta_hold_s(s.uncertainty.hold);
+  m.beta_rate(s.uncertainty.rate);
+  m.speed_error_mps(s.estimation.speed_error);
+  m.position_error_m(s.estimation.position_error);
+  m.paths_known(s.estimation.paths_known);
+  m.lane_spacing_m(s.coverage_path.lane_spacing);
+  m.lane_margin_m(s.coverage_path.margin);
+  m.trajectory_period_s(s.output.trajectory_period);
+  m.terrain_kind(static_cast<std::uint8_t>(s.terrain.kind));
+  m.z_safe_m(s.terrain.z_safe);
+  for (const UavSpec& u : s.uavs) {
+    wire::UavBrief b;
+    b.id(u.id);
+    b.position_m(to_wire(u.position));
+    b.heading_rad(u.heading);
+    m.team().push_back(b);
+  }
+  for (const TargetSpec& t : s.targets) {
+    wire::TargetBrief b;
+    b.id(t.id);
+    const auto prior = std::find_if(mission.priors.begin(), mission.priors.end(),
+                                    [&](const TargetPrior& p) { return p.target == t.id; });
+    if (prior != mission.priors.end()) {
+      b.prior_position_m(to_wire(prior->position));
+      b.prior_velocity_mps(to_wire(prior->velocity));
+    }
+    b.nominal_speed_mps(t.speed);
+    // The paper's assumption is a choice of the scenario: unknown paths do not travel at all.
+    b.path_known(s.estimation.paths_known);
+    if (s.estimation.paths_known) {
+      wire::PathBrief p;
+      p.kind(static_cast<std::uint8_t>(t.path.kind));
+      for (const uavcov::Vec2& v : t.path.points) p.points_m().push_back(to_wire(v));
+      p.center_m(to_wire(t.path.center));
+      p.radius_m(t.path.radius);
+      p.clockwise(t.path.clockwise);
+      b.path(p);
+      b.phase(t.phase);
+    }
+    b.speed_variation(t.speed_variation);
+    m.targets().push_back(b);
+  }
+  return m;
+}
+
+std::optional<uavcov::Mission> from_wire(const wire::Mission& m, MissionRuntime* runtime,
+                                         std::string* why) {
+  Check c(why);
+  uavcov::Mission mission;
+  Scenario& s = mission.scenario;
+  c.that(!m.mission_id().empty() && m.mission_id().size() <= kMaxText, "mission id empty or too long");
+  c.that(m.scenario_name().size() <= kMaxText && m.description().size() <= kMaxText,
+         "mission text too long");
+  TimeMode mode{};
+  enum_from_octet(c, m.time_mode(), 1, &mode, "time mode out of range");
+  c.positive(m.rate(), "rate is not positive");
+  c.positive(m.duration_s(), "duration is not positive");
+  c.positive(m.dt_s(), "dt is not positive");
+  c.that(c.ok() && m.duration_s() / m.dt_s() <= 1e9, "too many ticks");
+  enum_from_octet(c, m.algorithm(), 3, &s.algorithm, "algorithm out of range");
+  c.positive(m.region_width_m(), "region width is not positive");
+  c.positive(m.region_height_m(), "region height is not positive");
+  c.positive(m.camera_altitude_m(), "camera altitude is not positive");
+  c.that(std::isfinite(m.camera_fov_rad()) && m.camera_fov_rad() > 0.0 && m.camera_fov_rad() < kPi,
+         "camera angle outside (0, pi)");
+  c.positive(m.vmax_mps(), "vmax is not positive");
+  c.positive(m.umax_radps(), "umax is not positive");
+  c.non_negative(m.d_safe_m(), "d_safe is negative");
+  enum_from_octet(c, m.avoidance(), 1, &s.uav.avoidance, "avoidance mode out of range");
+  enum_from_octet(c, m.beta_shape(), 2, &s.uncertainty.shape, "beta shape out of range");
+  c.non_negative(m.beta_hold_s(), "beta hold is negative");
+  c.positive(m.beta_rate(), "beta rate is not positive");
+  c.non_negative(m.speed_error_mps(), "speed error is negative");
+  c.non_negative(m.position_error_m(), "position error is negative");
+  c.non_negative(m.lane_spacing_m(), "lane spacing is negative");
+  c.non_negative(m.lane_margin_m(), "lane margin is negative");
+  c.non_negative(m.trajectory_period_s(), "trajectory period is negative");
+  enum_from_octet(c, m.terrain_kind(), 2, &s.terrain.kind, "terrain kind out of range");
+  c.non_negative(m.z_safe_m(), "z_safe is negative");
+  c.that(!m.team().empty() && m.team().size() <= kMaxTeam, "team empty or too large");
+  c.that(!m.targets().empty() && m.targets().size() <= kMaxTargets, "targets empty or too many");
+  if (!c.ok()) return std::nullopt;
+
+  if (runtime != nullptr) *runtime = {m.mission_id(), mode, m.rate()};
+  s.name = m.scenario_name();
+  s.description = m.description();
+  s.source_path = "mission " + m.mission_id();
+  s.duration = m.duration_s();
+  s.dt = m.dt_s();
+  s.seed = m.seed();
+  s.region = {m.region_width_m(), m.region_height_m()};
+  s.camera = {m.camera_altitude_m(), m.camera_fov_rad()};
+  s.uav.vmax = m.vmax_mps();
+  s.uav.umax = m.umax_radps();
+  s.uav.d_safe = m.d_safe_m();
+  s.uncertainty.hold = m.beta_hold_s();
+  s.uncertainty.rate = m.beta_rate();
+  s.estimation = {m.speed_error_mps(), m.position_error_m(), m.paths_known()};
+  s.coverage_path = {m.lane_spacing_m(), m.lane_margin_m()};
+  s.output.trajectory_period = m.trajectory_period_s();
+  s.terrain.z_safe = m.z_safe_m();
+
+  std::set<UavId> uav_ids;
+  for (const wire::UavBrief& b : m.team()) {
+    if (!c.that(b.id() > 0 && uav_ids.insert(b.id()).second, "UAV id not positive or repeated") ||
+        !valid_position(c, b.position_m(), "UAV position not finite") ||
+        !c.finite(b.heading_rad(), "UAV heading not finite"))
+      return std::nullopt;
+    s.uavs.push_back({b.id(), from_wire(b.position_m()), b.heading_rad()});
+  }
+  std::set<TargetId> target_ids;
+  for (const wire::TargetBrief& b : m.targets()) {
+    if (!c.that(b.id() > 0 && target_ids.insert(b.id()).second,
+                "target id not positive or repeated") ||
+        !valid_position(c, b.prior_position_m(), "target prior position not finite") ||
+        !valid_velocity(c, b.prior_velocity_mps(), "target prior velocity not finite") ||
+        !c.that(std::isfinite(b.nominal_speed_mps()) && b.nominal_speed_mps() >= 0.0 &&
+                    b.nominal_speed_mps() <= kMaxSpeed,
+                "target speed out of range") ||
+        !c.that(std::isfinite(b.phase()) && std::isfinite(b.speed_variation()),
+                "target phase or speed variation not finite"))
+      return std::nullopt;
+    TargetSpec t;
+    t.id = b.id();
+    t.speed = b.nominal_speed_mps();
+    t.phase = b.phase();
+    t.speed_variation = b.speed_variation();
+    if (m.paths_known()) {
+      const wire::PathBrief& p = b.path();
+      if (!c.that(b.path_known(), "paths are known but a target has none") ||
+          !enum_from_octet(c, p.kind(), 3, &t.path.kind, "path kind out of range") ||
+          !c.that(p.points_m().size() <= kMaxPathPoints, "path has too many points") ||
+          !valid_position(c, p.center_m(), "circle centre not finite") ||
+          !c.non_negative(p.radius_m(), "circle radius not finite"))
+        return std::nullopt;
+      for (const wire::Vec2& v : p.points_m()) {
+        if (!valid_position(c, v, "path point not finite")) return std::nullopt;
+        t.path.points.push_back(from_wire(v));
+      }
+      t.path.center = from_wire(p.center_m());
+      t.path.radius = p.radius_m();
+      t.path.clockwise = p.clockwise();
+      try {
+        TargetPath check(t.path);
+      } catch (const std::exception& e) {
+        c.fail(std::string("target path invalid: ") + e.what());
+        return std::nullopt;
+      }
+    }
+    s.targets.push_back(t);
+    mission.priors.push_back(
+        {b.id(), from_wire(b.prior_position_m()), from_wire(b.prior_velocity_mps())});
+  }
+  std::sort(mission.priors.begin(), mission.priors.end(),
+            [](const TargetPrior& a, const TargetPrior& b) { return a.target < b.target; });
+  return mission;
+}
+
+wire::CameraFrame to_wire(const uavcov::CameraFrame& f, const std::string& mission_id) {
+  wire::CameraFrame w;
+  w.uav_id(f.uav);
+  w.mission_id(mission_id);
+  w.tick(static_cast<std::uint64_t>(f.tick));
+  w.time_s(f.time);
+  w.occluded(f.occluded);
+  w.seen().reserve(f.seen.size());
+  for (const uavcov::Observation& o : f.seen) w.seen().push_back(to_wire(o));
+  return w;
+}
+
+std::optional<uavcov::CameraFrame> from_wire(const wire::CameraFrame& w, const Expectations& e,
+                                             std::string* why) {
+  Check c(why);
+  if (!c.that(e.mission == nullptr || known_uav(*e.mission, w.uav_id()), "unknown UAV id") ||
+      !c.that(w.tick() <= (1ULL << 40), "tick out of range") ||
+      !c.non_negative(w.time_s(), "time not finite") ||
+      !c.that(w.occluded() >= 0, "negative occlusion count"))
+    return std::nullopt;
+  uavcov::CameraFrame f;
+  f.uav = w.uav_id();
+  f.tick = static_cast<Tick>(w.tick());
+  f.time = w.time_s();
+  f.occluded = w.occluded();
+  if (!observations_from_wire(w.seen(), e, c, &f.seen)) return std::nullopt;
+  return f;
+}
+
+wire::UavState to_wire(const uavcov::UavState& s, const std::string& mission_id,
+                       std::uint64_t session) {
+  wire::UavState w;
+  w.uav_id(s.uav);
+  w.session(session);
+  w.mission_id(mission_id);
+  w.tick(static_cast<std::uint64_t>(s.tick));
+  w.time_s(s.time);
+  w.position_m(to_wire(s.position));
+  w.heading(to_wire(s.heading));
+  w.speed_mps(s.speed);
+  w.turn_rate_radps(s.turn_rate);
+  w.pursuit_target(s.pursuit);
+  w.pursuit_since_s(s.pursuit_since);
+  w.mode(static_cast<std::uint8_t>(s.mode));
+  w.observed().reserve(s.observed.size());
+  for (const uavcov::Observation& o : s.observed) w.observed().push_back(to_wire(o));
+  return w;
+}
+
+std::optional<uavcov::UavState> from_wire(const wire::UavState& w, const Expectations& e,
+                                          std::string* why) {
+  Check c(why);
+  const double heading_norm = std::hypot(w.heading().x(), w.heading().y());
+  if (!c.that(e.mission == nullptr || known_uav(*e.mission, w.uav_id()), "unknown UAV id") ||
+      !c.that(w.tick() <= (1ULL << 40), "tick out of range") ||
+      !c.non_negative(w.time_s(), "time not finite") ||
+      !valid_position(c, w.position_m(), "position not finite or out of range") ||
+      !c.that(std::isfinite(heading_norm) && std::abs(heading_norm - 1.0) < 1e-6,
+              "heading is not a unit vector") ||
+      !c.that(std::isfinite(w.speed_mps()) && std::abs(w.speed_mps()) <= kMaxSpeed,
+              "speed not finite or out of range") ||
+      !c.finite(w.turn_rate_radps(), "turn rate not finite") ||
+      !c.that(w.pursuit_target() == 0 || e.mission == nullptr ||
+                  known_target(*e.mission, w.pursuit_target()),
+              "pursuit of an unknown target id") ||
+      !c.non_negative(w.pursuit_since_s(), "pursuit time not finite") ||
+      !c.that(w.mode() <= static_cast<std::uint8_t>(UavMode::searching), "mode out of range"))
+    return std::nullopt;
+  uavcov::UavState s;
+  s.uav = w.uav_id();
+  s.tick = static_cast<Tick>(w.tick());
+  s.time = w.time_s();
+  s.position = from_wire(w.position_m());
+  s.heading = from_wire(w.heading());
+  s.speed = w.speed_mps();
+  s.turn_rate = w.turn_rate_radps();
+  s.pursuit = w.pursuit_target();
+  s.pursuit_since = w.pursuit_since_s();
+  s.mode = static_cast<UavMode>(w.mode());
+  if (!observations_from_wire(w.observed(), e, c, &s.observed)) return std::nullopt;
+  return s;
+}
+
+wire::BeliefSnapshot to_wire(const uavcov::BeliefSnapshot& b, const std::string& mission_id) {
+  wire::BeliefSnapshot w;
+  w.uav_id(b.uav);
+  w.mission_id(mission_id);
+  w.time_s(b.time);
+  w.targets().reserve(b.targets.size());
+  for (const TargetBeliefEntry& e : b.targets) {
+    wire::TargetBelief t;
+    t.target_id(e.target);
+    t.last_seen_s(e.last_seen);
+    t.measurement(to_wire(e.measurement));
+    t.observer(e.observer);
+    w.targets().push_back(t);
+  }
+  return w;
+}
+
+std::optional<uavcov::BeliefSnapshot> from_wire(const wire::BeliefSnapshot& w,
+                                                const Expectations& e, std::string* why) {
+  Check c(why);
+  if (!c.that(e.mission == nullptr || known_uav(*e.mission, w.uav_id()), "unknown UAV id") ||
+      !c.non_negative(w.time_s(), "time not finite") ||
+      !c.that(w.targets().size() <= kMaxTargets, "too many targets"))
+    return std::nullopt;
+  uavcov::BeliefSnapshot b;
+  b.uav = w.uav_id();
+  b.time = w.time_s();
+  b.targets.reserve(w.targets().size());
+  for (const wire::TargetBelief& t : w.targets()) {
+    auto m = from_wire(t.measurement(), e, c);
+    if (!m || !c.that(m->target == t.target_id(), "measurement of another target") ||
+        !c.that(t.last_seen_s() == m->time, "last seen differs from the measurement time") ||
+        !c.that(t.observer() >= 0 &&
+                    (t.observer() == 0 || e.mission == nullptr || known_uav(*e.mission, t.observer())),
+                "unknown observer id"))
+      return std::nullopt;
+    b.targets.push_back({t.target_id(), t.last_seen_s(), *m, t.observer()});
+  }
+  return b;
+}
+
+wire::TargetTruth to_wire(const uavcov::TargetTruth& t, const std::string& mission_id) {
+  wire::TargetTruth w;
+  w.target_id(t.target);
+  w.mission_id(mission_id);
+  w.tick(static_cast<std::uint64_t>(t.tick));
+  w.time_s(t.time);
+  w.x_m(t.position.x());
+  w.y_m(t.position.y());
+  w.z_m(t.position.z());
+  w.velocity_mps(to_wire(t.velocity));
+  return w;
+}
+
+std::optional<uavcov::TargetTruth> from_wire(const wire::TargetTruth& w, const Expectations& e,
+                                             std::string* why) {
+  Check c(why);
+  if (!c.that(e.mission == nullptr || known_target(*e.mission, w.target_id()),
+              "unknown target id") ||
+      !c.that(w.tick() <= (1ULL << 40), "tick out of range") ||
+      !c.non_negative(w.time_s(), "time not finite") ||
+      !c.coordinate(w.x_m(), "x not finite") || !c.coordinate(w.y_m(), "y not finite") ||
+      !c.coordinate(w.z_m(), "z not finite") ||
+      !valid_velocity(c, w.velocity_mps(), "velocity not finite"))
+    return std::nullopt;
+  return uavcov::TargetTruth{w.target_id(), static_cast<Tick>(w.tick()), w.time_s(),
+                             uavcov::Vec3(w.x_m(), w.y_m(), w.z_m()), from_wire(w.velocity_mps())};
+}
+
+}  // namespace uavcov::wire

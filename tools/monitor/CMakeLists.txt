@@ -1,0 +1,6 @@
+# uavcov-monitor: listens to the bus, computes the revisit statistics, writes the report.
+add_executable(uavcov-monitor
+  main.cpp
+  monitor_node.cpp
+)
+target_link_libraries(uavcov-monitor PRIVATE uavcov_wire uavcov_warnings)
