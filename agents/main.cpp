@@ -23,8 +23,6 @@ int main(int argc, char** argv) {
       ("id", po::value(&config.id)->required(), "this UAV's id in the mission roster")
       ("vmax", po::value<double>(), "override this UAV's maximum speed, m/s")
       ("umax", po::value<double>(), "override this UAV's maximum turn rate, rad/s")
-      ("team-timeout", po::value(&config.team_timeout)->default_value(1.0),
-       "lockstep: seconds to wait for teammates' states before stepping without them")
       ("quiet,q", po::bool_switch(&config.quiet), "print only errors");
   uavcov::wire::add_bus_options(options, bus);
   try {
@@ -42,7 +40,6 @@ int main(int argc, char** argv) {
         (config.agent.umax && !(*config.agent.umax > 0.0))) {
       throw po::error("--vmax and --umax must be positive");
     }
-    if (!(config.team_timeout > 0.0)) throw po::error("--team-timeout must be positive");
     config.bus = uavcov::wire::to_bus_options(bus, "uav" + std::to_string(config.id),
                                               "uavcov-uav-" + std::to_string(config.id));
   } catch (const std::exception& e) {

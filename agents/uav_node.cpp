@@ -10,7 +10,9 @@
 
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
+#include <algorithm>
 #include <chrono>
+#include <deque>
 #include <iostream>
 #include <map>
 #include <optional>
@@ -42,7 +44,6 @@ struct UavNode::Impl {
   dds::DataReader* mission_reader = nullptr;
   dds::DataReader* terrain_reader = nullptr;
   dds::DataReader* state_reader = nullptr;
-  dds::DataReader* camera_reader = nullptr;
   dds::DataReader* clock_reader = nullptr;
   dds::DataReader* belief_reader = nullptr;
   dds::DataWriter* state_writer = nullptr;
@@ -51,14 +52,16 @@ struct UavNode::Impl {
   std::optional<Mission> mission;
   wire::MissionRuntime runtime;
   std::optional<UavAgent> agent;
-  std::optional<CameraFrame> pending_frame;
-  std::map<Tick, std::vector<wire::StateRef>> clocks;  // lockstep: who the world used per tick
-  std::map<UavId, std::map<Tick, UavState>> team;       // recent states of the teammates
+  // Ticks with a frame for us, not yet answered, and the teammates' states the world used.
+  struct PendingTick {
+    CameraFrame frame;
+    std::vector<UavState> teammates;
+  };
+  std::deque<PendingTick> pending;
+  std::map<UavId, std::map<Tick, UavState>> team;  // real time: recent states of the teammates
   std::vector<BeliefSnapshot> snapshots;                // received, not yet merged
   bool finished = false;
   std::int64_t malformed = 0;
-  std::int64_t team_timeouts = 0;
-  Clock::time_point last_frame_at = Clock::now();
 
   Impl(UavConfig c, wire::StopSignal& s) : cfg(std::move(c)), stop(s), bus(cfg.bus) {
     using namespace wire::topics;
@@ -104,8 +107,6 @@ struct UavNode::Impl {
     auto* bell = &stop.doorbell();
     state_reader = bus.reader(bus.topic<wire::UavStatePubSubType>(kUavState),
                               wire::state_reader_qos(runtime.mode, sizing), bell);
-    camera_reader = bus.reader(bus.topic<wire::CameraFramePubSubType>(kCamera),
-                               wire::camera_reader_qos(runtime.mode, sizing), bell);
     clock_reader = bus.reader(bus.topic<wire::ClockPubSubType>(kClock),
                               wire::clock_reader_qos(runtime.mode), bell);
     belief_reader = bus.reader(bus.topic<wire::BeliefSnapshotPubSubType>(kTeamBelief),
@@ -171,38 +172,30 @@ struct UavNode::Impl {
     return taken;
   }
 
-  void drain_camera() {
-    wire::CameraFrame sample;
-    dds::SampleInfo info;
-    const wire::Expectations expect{&*mission};
-    while (camera_reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
-      if (!info.valid_data || sample.uav_id() != cfg.id) continue;
-      if (sample.mission_id() != runtime.mission_id) continue;
-      std::string why;
-      auto f = wire::from_wire(sample, expect, &why);
-      if (!f) {
-        if (malformed++ < 5) say("dropped a malformed camera frame: " + why);
-        continue;
-      }
-      if (pending_frame && runtime.mode == TimeMode::lockstep && f->tick > pending_frame->tick) {
-        // Lockstep never sends the next frame before we answered; keep the order regardless.
-        continue;
-      }
-      pending_frame = std::move(*f);
-      last_frame_at = Clock::now();
-    }
-  }
-
+  // Each clock sample carries our camera frame and, in lockstep, exactly the teammates' states
+  // the world used for that tick: what the in-process runner hands each agent.
   void drain_clock() {
     wire::Clock sample;
     dds::SampleInfo info;
+    const wire::Expectations expect{&*mission};
     while (clock_reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data || sample.mission_id() != runtime.mission_id) continue;
-      if (sample.finished()) finished = true;
-      if (runtime.mode == TimeMode::lockstep) {
-        clocks[static_cast<Tick>(sample.tick())] = sample.used();
-        while (clocks.size() > 64) clocks.erase(clocks.begin());
+      std::string why;
+      auto tick = wire::from_wire(sample, expect, &why);
+      if (!tick) {
+        if (malformed++ < 5) say("dropped a malformed clock sample: " + why);
+        continue;
       }
+      if (tick->finished) finished = true;
+      const auto own = std::find_if(tick->frames.begin(), tick->frames.end(),
+                                    [&](const CameraFrame& f) { return f.uav == cfg.id; });
+      if (own == tick->frames.end()) continue;  // not (yet) in the world's team
+      if (!pending.empty() && own->tick <= pending.back().frame.tick) continue;
+      PendingTick p{std::move(*own), {}};
+      for (UavState& s : tick->states) {
+        if (s.uav != cfg.id) p.teammates.push_back(std::move(s));
+      }
+      pending.push_back(std::move(p));
     }
   }
 
@@ -210,7 +203,7 @@ struct UavNode::Impl {
     wire::BeliefSnapshot sample;
     dds::SampleInfo info;
     const wire::Expectations expect{&*mission};
-    while (belief_reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
+    while (belief_reader && belief_reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data || sample.uav_id() == cfg.id) continue;
       if (sample.mission_id() != runtime.mission_id) continue;
       std::string why;
@@ -223,23 +216,7 @@ struct UavNode::Impl {
     }
   }
 
-  // Lockstep: exactly the teammates' states the world used for this tick, once all are here.
-  std::optional<std::vector<UavState>> lockstep_team(Tick tick) const {
-    const auto clock = clocks.find(tick);
-    if (clock == clocks.end()) return std::nullopt;
-    std::vector<UavState> out;
-    for (const wire::StateRef& ref : clock->second) {
-      if (ref.uav_id() == cfg.id) continue;
-      const auto history = team.find(ref.uav_id());
-      if (history == team.end()) return std::nullopt;
-      const auto state = history->second.find(static_cast<Tick>(ref.state_tick()));
-      if (state == history->second.end()) return std::nullopt;
-      out.push_back(state->second);
-    }
-    return out;
-  }
-
-  // Lockstep after a timeout, and real time: the latest state of each teammate.
+  // Real time: the latest state of each teammate, as the team's radio delivered it.
   std::vector<UavState> latest_team() const {
     std::vector<UavState> out;
     for (const auto& [id, history] : team) {
@@ -248,9 +225,7 @@ struct UavNode::Impl {
     return out;
   }
 
-  void step(const std::vector<UavState>& teammates) {
-    const CameraFrame frame = std::move(*pending_frame);
-    pending_frame.reset();
+  void step(const CameraFrame& frame, const std::vector<UavState>& teammates) {
     const Scenario& s = mission->scenario;
     // Lockstep merges only what the state channel has delivered already, which keeps runs
     // identical to the in-process runner; real time merges everything.
@@ -266,34 +241,26 @@ struct UavNode::Impl {
   }
 
   int fly() {
-    const auto step_started = [&] { return Clock::now(); };
-    Clock::time_point waiting_since = step_started();
-    bool waiting = false;
     while (!stop.requested() && !finished) {
       drain_clock();
-      drain_team();
+      if (state_reader != nullptr) drain_team();
       drain_beliefs();
-      drain_camera();
       if (finished) break;
-      if (pending_frame) {
-        if (runtime.mode == TimeMode::realtime) {
-          step(latest_team());
-          continue;
+      if (runtime.mode == TimeMode::lockstep) {
+        for (; !pending.empty() && !stop.requested(); pending.pop_front()) {
+          step(pending.front().frame, pending.front().teammates);
         }
-        if (auto teammates = lockstep_team(pending_frame->tick)) {
-          waiting = false;
-          step(*teammates);
-          continue;
+        if (belief_reader != nullptr && agent->state().tick > 0) {
+          // Lockstep: the teammates' states in every clock carry all the team learns (merging
+          // snapshots on top was measured to change nothing), so after the snapshots that brief
+          // a late joiner, the N^2 belief deliveries would be pure cost.
+          bus.subscriber()->delete_datareader(belief_reader);
+          belief_reader = nullptr;
         }
-        if (!waiting) {
-          waiting = true;
-          waiting_since = Clock::now();
-        } else if (seconds_since(waiting_since) > cfg.team_timeout) {
-          ++team_timeouts;
-          waiting = false;
-          step(latest_team());
-          continue;
-        }
+      } else if (!pending.empty()) {
+        // Real time: late frames are stale; act on the newest with the teammates' latest news.
+        step(pending.back().frame, latest_team());
+        pending.clear();
       }
       wait(0.2);
     }
@@ -318,6 +285,12 @@ struct UavNode::Impl {
                 << " is running); refusing to start a second one\n";
       return 2;
     }
+    if (runtime.mode == TimeMode::lockstep) {
+      // Teammates' states come inside the clock; reading them here too would make N^2
+      // deliveries per tick for nothing.
+      bus.subscriber()->delete_datareader(state_reader);
+      state_reader = nullptr;
+    }
     state_writer = bus.writer(bus.topic<wire::UavStatePubSubType>(wire::topics::kUavState),
                               wire::state_writer_qos(runtime.mode));
     belief_writer = bus.writer(bus.topic<wire::BeliefSnapshotPubSubType>(wire::topics::kTeamBelief),
@@ -327,7 +300,6 @@ struct UavNode::Impl {
     say("briefed on " + mission->scenario.name + " (mission " + runtime.mission_id + "), ready");
     const int code = fly();
     state_writer->wait_for_acknowledgments(to_duration(2.0));
-    if (team_timeouts > 0) say(std::to_string(team_timeouts) + " steps went on without a teammate");
     return code;
   }
 };

@@ -12,7 +12,6 @@ namespace uavcov::agents {
 struct UavConfig {
   UavId id = 0;
   AgentOptions agent;
-  double team_timeout = 1.0;    // s a lockstep step waits for teammates' states
   double world_timeout = 2.0;   // s without a camera frame before holding (real time)
   double identity_check = 1.0;  // s spent looking for another process with the same id
   bool quiet = false;

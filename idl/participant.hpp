@@ -31,6 +31,9 @@ struct BusOptions {
   std::string security_dir;      // certificates made by `uavcov certs` (DDS Security)
   std::string identity;          // security identity in security_dir: world, monitor, uav<N>
   std::string name;              // participant name, shown by discovery tools
+  // Shared-memory segment of this participant (transport local). The world's must hold the
+  // terrain grid; others send small samples, and every segment counts against /dev/shm.
+  std::uint32_t shm_segment_bytes = 4u << 20;
 };
 
 // Parses "HOST:PORT" (HOST an IPv4 address or a name). @throws std::invalid_argument

@@ -108,30 +108,7 @@ dds::DataReaderQos clock_reader_qos(TimeMode mode) {
   if (mode == TimeMode::lockstep) {
     keep_last(q, 4 * kLockstepWindow, 1);
   } else {
-    keep_last(q, 4, 1);
-  }
-  return q;
-}
-
-dds::DataWriterQos camera_writer_qos(TimeMode mode, const QosSizing& s) {
-  dds::DataWriterQos q = dds::DATAWRITER_QOS_DEFAULT;
-  base(q);
-  if (mode == TimeMode::lockstep) {
-    keep_all(q, 8, s.uavs);
-    blocking(q);
-  } else {
-    keep_last(q, 2, s.uavs);
-  }
-  return q;
-}
-
-dds::DataReaderQos camera_reader_qos(TimeMode mode, const QosSizing& s) {
-  dds::DataReaderQos q = dds::DATAREADER_QOS_DEFAULT;
-  base(q);
-  if (mode == TimeMode::lockstep) {
-    keep_last(q, 16, s.uavs);
-  } else {
-    keep_last(q, 2, s.uavs);
+    keep_last(q, 16, 1);  // a monitor busy writing a progress line must not miss ticks
   }
   return q;
 }
@@ -166,27 +143,9 @@ dds::DataReaderQos belief_reader_qos(const QosSizing& s) {
   return q;
 }
 
-dds::DataWriterQos truth_writer_qos(TimeMode mode, const QosSizing& s) {
-  dds::DataWriterQos q = dds::DATAWRITER_QOS_DEFAULT;
-  base(q);
-  if (mode == TimeMode::lockstep) {
-    keep_all(q, kLockstepWindow, s.targets);
-    blocking(q);
-  } else {
-    keep_last(q, 4, s.targets);
-  }
-  return q;
-}
+// One sample per tick (every target's truth in it): the same window as the clock.
+dds::DataWriterQos truth_writer_qos(TimeMode mode) { return clock_writer_qos(mode); }
 
-dds::DataReaderQos truth_reader_qos(TimeMode mode, const QosSizing& s) {
-  dds::DataReaderQos q = dds::DATAREADER_QOS_DEFAULT;
-  base(q);
-  if (mode == TimeMode::lockstep) {
-    keep_last(q, 4 * kLockstepWindow, s.targets);
-  } else {
-    keep_last(q, 4, s.targets);
-  }
-  return q;
-}
+dds::DataReaderQos truth_reader_qos(TimeMode mode) { return clock_reader_qos(mode); }
 
 }  // namespace uavcov::wire

@@ -24,14 +24,12 @@ eprosima::fastdds::dds::DataWriterQos terrain_writer_qos();
 eprosima::fastdds::dds::DataReaderQos terrain_reader_qos();
 eprosima::fastdds::dds::DataWriterQos clock_writer_qos(TimeMode mode);
 eprosima::fastdds::dds::DataReaderQos clock_reader_qos(TimeMode mode);
-eprosima::fastdds::dds::DataWriterQos camera_writer_qos(TimeMode mode, const QosSizing& s);
-eprosima::fastdds::dds::DataReaderQos camera_reader_qos(TimeMode mode, const QosSizing& s);
 eprosima::fastdds::dds::DataWriterQos state_writer_qos(TimeMode mode);
 eprosima::fastdds::dds::DataReaderQos state_reader_qos(TimeMode mode, const QosSizing& s);
 eprosima::fastdds::dds::DataWriterQos belief_writer_qos();
 eprosima::fastdds::dds::DataReaderQos belief_reader_qos(const QosSizing& s);
-eprosima::fastdds::dds::DataWriterQos truth_writer_qos(TimeMode mode, const QosSizing& s);
-eprosima::fastdds::dds::DataReaderQos truth_reader_qos(TimeMode mode, const QosSizing& s);
+eprosima::fastdds::dds::DataWriterQos truth_writer_qos(TimeMode mode);
+eprosima::fastdds::dds::DataReaderQos truth_reader_qos(TimeMode mode);
 
 // Ticks the world may run ahead of the slowest lockstep reader before its writes block.
 inline constexpr std::int32_t kLockstepWindow = 32;

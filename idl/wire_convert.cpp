@@ -295,10 +295,9 @@ std::optional<uavcov::Mission> from_wire(const wire::Mission& m, MissionRuntime*
   return mission;
 }
 
-wire::CameraFrame to_wire(const uavcov::CameraFrame& f, const std::string& mission_id) {
+wire::CameraFrame to_wire(const uavcov::CameraFrame& f) {
   wire::CameraFrame w;
   w.uav_id(f.uav);
-  w.mission_id(mission_id);
   w.tick(static_cast<std::uint64_t>(f.tick));
   w.time_s(f.time);
   w.occluded(f.occluded);
@@ -419,32 +418,98 @@ std::optional<uavcov::BeliefSnapshot> from_wire(const wire::BeliefSnapshot& w,
   return b;
 }
 
-wire::TargetTruth to_wire(const uavcov::TargetTruth& t, const std::string& mission_id) {
-  wire::TargetTruth w;
-  w.target_id(t.target);
+wire::Clock to_wire(const ClockTick& c, const std::string& mission_id) {
+  wire::Clock w;
   w.mission_id(mission_id);
-  w.tick(static_cast<std::uint64_t>(t.tick));
-  w.time_s(t.time);
-  w.x_m(t.position.x());
-  w.y_m(t.position.y());
-  w.z_m(t.position.z());
-  w.velocity_mps(to_wire(t.velocity));
+  w.tick(static_cast<std::uint64_t>(c.tick));
+  w.time_s(c.time);
+  w.finished(c.finished);
+  w.barrier_timeouts(c.barrier_timeouts);
+  w.states().reserve(c.states.size());
+  for (const uavcov::UavState& s : c.states) w.states().push_back(to_wire(s, mission_id, 0));
+  w.frames().reserve(c.frames.size());
+  for (const uavcov::CameraFrame& f : c.frames) w.frames().push_back(to_wire(f));
   return w;
 }
 
-std::optional<uavcov::TargetTruth> from_wire(const wire::TargetTruth& w, const Expectations& e,
-                                             std::string* why) {
+std::optional<ClockTick> from_wire(const wire::Clock& w, const Expectations& e, std::string* why) {
   Check c(why);
-  if (!c.that(e.mission == nullptr || known_target(*e.mission, w.target_id()),
-              "unknown target id") ||
-      !c.that(w.tick() <= (1ULL << 40), "tick out of range") ||
+  if (!c.that(w.tick() <= (1ULL << 40), "tick out of range") ||
       !c.non_negative(w.time_s(), "time not finite") ||
-      !c.coordinate(w.x_m(), "x not finite") || !c.coordinate(w.y_m(), "y not finite") ||
-      !c.coordinate(w.z_m(), "z not finite") ||
-      !valid_velocity(c, w.velocity_mps(), "velocity not finite"))
+      !c.that(w.states().size() <= kMaxTeam && w.frames().size() <= kMaxTeam, "too many UAVs"))
     return std::nullopt;
-  return uavcov::TargetTruth{w.target_id(), static_cast<Tick>(w.tick()), w.time_s(),
-                             uavcov::Vec3(w.x_m(), w.y_m(), w.z_m()), from_wire(w.velocity_mps())};
+  ClockTick tick;
+  tick.tick = static_cast<Tick>(w.tick());
+  tick.time = w.time_s();
+  tick.finished = w.finished();
+  tick.barrier_timeouts = w.barrier_timeouts();
+  std::set<UavId> with_state;
+  for (const wire::UavState& ws : w.states()) {
+    auto s = from_wire(ws, e, why);
+    if (!s) return std::nullopt;
+    if (!c.that(s->tick <= tick.tick, "a state from the future") ||
+        !c.that(with_state.insert(s->uav).second, "two states of one UAV"))
+      return std::nullopt;
+    tick.states.push_back(std::move(*s));
+  }
+  std::set<UavId> with_frame;
+  for (const wire::CameraFrame& wf : w.frames()) {
+    auto f = from_wire(wf, e, why);
+    if (!f) return std::nullopt;
+    if (!c.that(f->tick == tick.tick, "a camera frame of another tick") ||
+        !c.that(with_frame.insert(f->uav).second, "two camera frames of one UAV"))
+      return std::nullopt;
+    tick.frames.push_back(std::move(*f));
+  }
+  return tick;
+}
+
+wire::TruthFrame to_wire(Tick tick, double time, const std::vector<uavcov::TargetTruth>& truth,
+                         const std::string& mission_id) {
+  wire::TruthFrame w;
+  w.mission_id(mission_id);
+  w.tick(static_cast<std::uint64_t>(tick));
+  w.time_s(time);
+  w.targets().reserve(truth.size());
+  for (const uavcov::TargetTruth& t : truth) {
+    wire::TargetTruth row;
+    row.target_id(t.target);
+    row.x_m(t.position.x());
+    row.y_m(t.position.y());
+    row.z_m(t.position.z());
+    row.velocity_mps(to_wire(t.velocity));
+    w.targets().push_back(row);
+  }
+  return w;
+}
+
+std::optional<std::vector<uavcov::TargetTruth>> from_wire(const wire::TruthFrame& w,
+                                                          const Expectations& e, std::string* why) {
+  Check c(why);
+  if (!c.that(w.tick() <= (1ULL << 40), "tick out of range") ||
+      !c.non_negative(w.time_s(), "time not finite") ||
+      !c.that(w.targets().size() <= kMaxTargets, "too many targets") ||
+      !c.that(e.mission == nullptr || w.targets().size() == e.mission->priors.size(),
+              "not one row per target of the mission"))
+    return std::nullopt;
+  std::vector<uavcov::TargetTruth> out;
+  out.reserve(w.targets().size());
+  for (const wire::TargetTruth& t : w.targets()) {
+    if (!c.that(e.mission == nullptr || known_target(*e.mission, t.target_id()),
+                "unknown target id") ||
+        !c.coordinate(t.x_m(), "x not finite") || !c.coordinate(t.y_m(), "y not finite") ||
+        !c.coordinate(t.z_m(), "z not finite") ||
+        !valid_velocity(c, t.velocity_mps(), "velocity not finite"))
+      return std::nullopt;
+    out.push_back({t.target_id(), static_cast<Tick>(w.tick()), w.time_s(),
+                   uavcov::Vec3(t.x_m(), t.y_m(), t.z_m()), from_wire(t.velocity_mps())});
+  }
+  std::sort(out.begin(), out.end(),
+            [](const uavcov::TargetTruth& a, const uavcov::TargetTruth& b) { return a.target < b.target; });
+  for (std::size_t i = 1; i < out.size(); ++i) {
+    if (!c.that(out[i].target != out[i - 1].target, "two rows of one target")) return std::nullopt;
+  }
+  return out;
 }
 
 }  // namespace uavcov::wire

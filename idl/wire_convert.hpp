@@ -9,6 +9,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace uavcov::wire {
 
@@ -30,9 +31,23 @@ wire::Mission to_wire(const uavcov::Mission& mission, const MissionRuntime& runt
 std::optional<uavcov::Mission> from_wire(const wire::Mission& m, MissionRuntime* runtime,
                                          std::string* why);
 
-wire::CameraFrame to_wire(const uavcov::CameraFrame& f, const std::string& mission_id);
+wire::CameraFrame to_wire(const uavcov::CameraFrame& f);
 std::optional<uavcov::CameraFrame> from_wire(const wire::CameraFrame& f, const Expectations& e,
                                              std::string* why);
+
+// One tick as the clock topic carries it (uavcov.idl: why the frames and states travel inside).
+struct ClockTick {
+  Tick tick = 0;
+  double time = 0.0;
+  bool finished = false;
+  std::uint64_t barrier_timeouts = 0;
+  std::vector<uavcov::UavState> states;  // the live UAVs' states the world used, by id
+  std::vector<uavcov::CameraFrame> frames;
+};
+
+wire::Clock to_wire(const ClockTick& c, const std::string& mission_id);
+// Also checks the tick is consistent: frames of this tick, at most one state and frame per UAV.
+std::optional<ClockTick> from_wire(const wire::Clock& c, const Expectations& e, std::string* why);
 
 wire::UavState to_wire(const uavcov::UavState& s, const std::string& mission_id,
                        std::uint64_t session);
@@ -43,8 +58,11 @@ wire::BeliefSnapshot to_wire(const uavcov::BeliefSnapshot& b, const std::string&
 std::optional<uavcov::BeliefSnapshot> from_wire(const wire::BeliefSnapshot& b,
                                                 const Expectations& e, std::string* why);
 
-wire::TargetTruth to_wire(const uavcov::TargetTruth& t, const std::string& mission_id);
-std::optional<uavcov::TargetTruth> from_wire(const wire::TargetTruth& t, const Expectations& e,
-                                             std::string* why);
+// Every target's truth at one tick.
+wire::TruthFrame to_wire(Tick tick, double time, const std::vector<uavcov::TargetTruth>& truth,
+                         const std::string& mission_id);
+// Sorted by target id; one row per target of the mission (when e.mission is set), no duplicates.
+std::optional<std::vector<uavcov::TargetTruth>> from_wire(const wire::TruthFrame& f,
+                                                          const Expectations& e, std::string* why);
 
 }  // namespace uavcov::wire

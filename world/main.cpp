@@ -63,6 +63,7 @@ int main(int argc, char** argv) {
       throw po::error("timeouts must be positive");
     }
     config.bus = uavcov::wire::to_bus_options(bus, "world", "uavcov-world");
+    config.bus.shm_segment_bytes = 32u << 20;  // the terrain grid goes out in one message
   } catch (const std::exception& e) {
     std::cerr << "uavcov-world: " << e.what() << "\n";
     return 2;

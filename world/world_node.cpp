@@ -17,6 +17,7 @@
 #include <iostream>
 #include <map>
 #include <random>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -44,6 +45,7 @@ struct WorldNode::Impl {
     bool live = false;
     std::map<Tick, UavState> states;  // the recent ones, by the tick of their pose
     std::int64_t barrier_timeouts = 0;
+    std::optional<Tick> last_relayed;  // tick of the state the last clock carried
     dds::InstanceHandle_t handle;
   };
 
@@ -57,7 +59,6 @@ struct WorldNode::Impl {
   dds::DataWriter* mission_writer = nullptr;
   dds::DataWriter* terrain_writer = nullptr;
   dds::DataWriter* clock_writer = nullptr;
-  dds::DataWriter* camera_writer = nullptr;
   dds::DataWriter* truth_writer = nullptr;
   dds::DataReader* state_reader = nullptr;
   std::map<UavId, UavSlot> uavs;
@@ -80,10 +81,8 @@ struct WorldNode::Impl {
     terrain_writer =
         bus.writer(bus.topic<wire::TerrainGridPubSubType>(kTerrain), wire::terrain_writer_qos());
     clock_writer = bus.writer(bus.topic<wire::ClockPubSubType>(kClock), wire::clock_writer_qos(cfg.mode));
-    camera_writer = bus.writer(bus.topic<wire::CameraFramePubSubType>(kCamera),
-                               wire::camera_writer_qos(cfg.mode, sizing));
-    truth_writer = bus.writer(bus.topic<wire::TargetTruthPubSubType>(kTargetTruth),
-                              wire::truth_writer_qos(cfg.mode, sizing));
+    truth_writer = bus.writer(bus.topic<wire::TruthFramePubSubType>(kTargetTruth),
+                              wire::truth_writer_qos(cfg.mode));
     state_reader = bus.reader(bus.topic<wire::UavStatePubSubType>(kUavState),
                               wire::state_reader_qos(cfg.mode, sizing), &stop.doorbell());
     for (const UavSpec& u : cfg.scenario.uavs) uavs[u.id];
@@ -161,7 +160,7 @@ struct WorldNode::Impl {
     terrain_writer->write(&grid);
   }
 
-  // Before tick 0: the roster's UAVs, their camera readers and (lockstep) a monitor.
+  // Before tick 0: the roster's UAVs, their clock readers and (lockstep) a monitor.
   bool wait_for_team() {
     const auto start = Clock::now();
     std::string roster;
@@ -171,9 +170,9 @@ struct WorldNode::Impl {
     for (;;) {
       drain_states();
       const std::size_t live = live_ids().size();
-      dds::PublicationMatchedStatus camera;
-      camera_writer->get_publication_matched_status(camera);
-      if (live == uavs.size() && static_cast<std::size_t>(camera.current_count) >= live) break;
+      dds::PublicationMatchedStatus clock;
+      clock_writer->get_publication_matched_status(clock);
+      if (live == uavs.size() && static_cast<std::size_t>(clock.current_count) >= live) break;
       if (stop.requested()) return false;
       if (seconds_since(start) > cfg.start_timeout) {
         if (live == 0) {
@@ -204,47 +203,50 @@ struct WorldNode::Impl {
     return true;
   }
 
-  // The latest state of each live UAV with a pose at or before `tick`.
-  std::vector<const UavState*> states_for(Tick tick) const {
-    std::vector<const UavState*> out;
-    for (const auto& [id, slot] : uavs) {
+  // The latest state of each live UAV with a pose at or before `tick`, as the clock relays it.
+  // When a barrier timeout made the world skip one of a UAV's states, the observations of the
+  // skipped ones ride along with the newer state, so the team loses no sighting.
+  std::vector<UavState> states_for(Tick tick) {
+    std::vector<UavState> out;
+    for (auto& [id, slot] : uavs) {
       if (!slot.live || slot.states.empty()) continue;
       auto it = slot.states.upper_bound(tick);
       if (it == slot.states.begin()) continue;
-      out.push_back(&std::prev(it)->second);
+      const UavState& latest = std::prev(it)->second;
+      UavState relayed = latest;
+      if (slot.last_relayed && *slot.last_relayed < latest.tick) {
+        relayed.observed.clear();
+        for (auto s = slot.states.upper_bound(*slot.last_relayed); s != it; ++s) {
+          relayed.observed.insert(relayed.observed.end(), s->second.observed.begin(),
+                                  s->second.observed.end());
+        }
+      } else if (slot.last_relayed && *slot.last_relayed == latest.tick) {
+        relayed.observed.clear();  // relayed already: its sightings are not news
+      }
+      slot.last_relayed = latest.tick;
+      out.push_back(std::move(relayed));
     }
     return out;
   }
 
   void publish_tick(Tick k, bool finished) {
     const std::vector<TargetTruth> truth = sim.truth(k);
-    for (const TargetTruth& t : truth) {
-      wire::TargetTruth w = wire::to_wire(t, mission_id);
-      truth_writer->write(&w);
-    }
-    const std::vector<const UavState*> states = states_for(k);
-    wire::Clock clock;
-    clock.mission_id(mission_id);
-    clock.tick(static_cast<std::uint64_t>(k));
-    clock.time_s(cfg.scenario.time_of(k));
-    clock.finished(finished);
-    clock.barrier_timeouts(static_cast<std::uint64_t>(barrier_timeouts));
-    for (const UavState* s : states) {
-      wire::StateRef ref;
-      ref.uav_id(s->uav);
-      ref.state_tick(static_cast<std::uint64_t>(s->tick));
-      clock.used().push_back(ref);
-    }
-    clock_writer->write(&clock);
-    if (finished) return;
+    wire::TruthFrame truth_frame = wire::to_wire(k, cfg.scenario.time_of(k), truth, mission_id);
+    truth_writer->write(&truth_frame);
+    wire::ClockTick tick;
+    tick.tick = k;
+    tick.time = cfg.scenario.time_of(k);
+    tick.finished = finished;
+    tick.barrier_timeouts = static_cast<std::uint64_t>(barrier_timeouts);
     std::vector<UavPosition> positions;
-    positions.reserve(states.size());
-    for (const UavState* s : states) positions.push_back({s->uav, s->position});
-    const TickCoverage coverage = compute_coverage(cfg.scenario.camera, *terrain, truth, positions);
-    for (const CameraFrame& f : sim.camera_frames(k, truth, positions, coverage)) {
-      wire::CameraFrame w = wire::to_wire(f, mission_id);
-      camera_writer->write(&w);
+    tick.states = states_for(k);
+    for (const UavState& s : tick.states) positions.push_back({s.uav, s.position});
+    if (!finished) {
+      const TickCoverage coverage = compute_coverage(cfg.scenario.camera, *terrain, truth, positions);
+      tick.frames = sim.camera_frames(k, truth, positions, coverage);
     }
+    wire::Clock clock = wire::to_wire(tick, mission_id);
+    clock_writer->write(&clock);
   }
 
   void lockstep_barrier(Tick answered_tick) {

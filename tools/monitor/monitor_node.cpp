@@ -41,7 +41,7 @@ constexpr double kGiveUpSeconds = 1.0;
 
 struct MonitorNode::Impl {
   struct TickClock {
-    std::vector<std::pair<UavId, Tick>> used;
+    std::vector<UavState> used;  // the states the world used at this tick
     bool finished = false;
     std::uint64_t barrier_timeouts = 0;
     Clock::time_point seen = Clock::now();
@@ -63,7 +63,6 @@ struct MonitorNode::Impl {
   std::optional<MissionRecorder> recorder;
   std::map<Tick, TickClock> clocks;
   std::map<Tick, std::vector<TargetTruth>> truth;
-  std::map<UavId, std::map<Tick, UavState>> states;
   std::optional<Tick> next_tick;
   std::optional<Tick> first_recorded;
   Tick last_recorded = -1;
@@ -72,6 +71,7 @@ struct MonitorNode::Impl {
   std::uint64_t barrier_timeouts = 0;
   std::map<std::string, TopicAccount> topics;
   std::map<UavId, double> last_belief_time;
+  std::map<UavId, Tick> last_counted_state;
   double worst_state_age = 0.0;
   Clock::time_point started = Clock::now();
   Clock::time_point last_progress = Clock::now();
@@ -139,12 +139,16 @@ struct MonitorNode::Impl {
     auto* bell = &stop.doorbell();
     clock_reader = bus.reader(bus.topic<wire::ClockPubSubType>(kClock),
                               wire::clock_reader_qos(runtime.mode), bell);
-    truth_reader = bus.reader(bus.topic<wire::TargetTruthPubSubType>(kTargetTruth),
-                              wire::truth_reader_qos(runtime.mode, sizing), bell);
-    state_reader = bus.reader(bus.topic<wire::UavStatePubSubType>(kUavState),
-                              wire::state_reader_qos(runtime.mode, sizing), bell);
     belief_reader = bus.reader(bus.topic<wire::BeliefSnapshotPubSubType>(kTeamBelief),
                                wire::belief_reader_qos(sizing), bell);
+    if (runtime.mode == TimeMode::realtime) {
+      // Only to count what the UAVs publish: the states the world used come inside the clock.
+      state_reader = bus.reader(bus.topic<wire::UavStatePubSubType>(kUavState),
+                                wire::state_reader_qos(runtime.mode, sizing), bell);
+    }
+    // Last: a lockstep world starts flying when it sees this reader.
+    truth_reader = bus.reader(bus.topic<wire::TruthFramePubSubType>(kTargetTruth),
+                              wire::truth_reader_qos(runtime.mode), bell);
   }
 
   template <typename Wire, typename Convert>
@@ -159,40 +163,40 @@ struct MonitorNode::Impl {
 
   void drain_all() {
     const wire::Expectations expect{&*mission};
-    drain<wire::Clock>(clock_reader, "clock", [&](const wire::Clock& c) {
-      TickClock& tc = clocks[static_cast<Tick>(c.tick())];
-      for (const wire::StateRef& r : c.used()) {
-        if (r.uav_id() <= 0) return false;
-        tc.used.emplace_back(r.uav_id(), static_cast<Tick>(r.state_tick()));
-      }
-      tc.finished = c.finished();
-      tc.barrier_timeouts = c.barrier_timeouts();
-      barrier_timeouts = std::max(barrier_timeouts, c.barrier_timeouts());
-      if (c.finished() && !finished_at) {
-        finished_at = static_cast<Tick>(c.tick());
+    drain<wire::Clock>(clock_reader, "clock", [&](const wire::Clock& w) {
+      std::string why;
+      auto c = wire::from_wire(w, expect, &why);
+      if (!c) return false;
+      TickClock& tc = clocks[c->tick];
+      tc.used = std::move(c->states);
+      tc.finished = c->finished;
+      tc.barrier_timeouts = c->barrier_timeouts;
+      barrier_timeouts = std::max(barrier_timeouts, c->barrier_timeouts);
+      if (c->finished && !finished_at) {
+        finished_at = c->tick;
         finished_seen = Clock::now();
       }
       ++topics["clock"].received;
       return true;
     });
-    drain<wire::TargetTruth>(truth_reader, "target_truth", [&](const wire::TargetTruth& w) {
+    drain<wire::TruthFrame>(truth_reader, "target_truth", [&](const wire::TruthFrame& w) {
       std::string why;
-      auto t = wire::from_wire(w, expect, &why);
-      if (!t) return false;
-      truth[t->tick].push_back(*t);
+      auto rows = wire::from_wire(w, expect, &why);
+      if (!rows) return false;
+      truth[static_cast<Tick>(w.tick())] = std::move(*rows);
       ++topics["target_truth"].received;
       return true;
     });
-    drain<wire::UavState>(state_reader, "uav_state", [&](const wire::UavState& w) {
-      std::string why;
-      auto s = wire::from_wire(w, expect, &why);
-      if (!s) return false;
-      ++topics["uav_state"].received;
-      ++topics["uav_state/uav" + std::to_string(s->uav)].received;
-      auto& history = states[s->uav];
-      history[s->tick] = std::move(*s);
-      return true;
-    });
+    if (state_reader != nullptr) {
+      drain<wire::UavState>(state_reader, "uav_state", [&](const wire::UavState& w) {
+        std::string why;
+        auto s = wire::from_wire(w, expect, &why);
+        if (!s) return false;
+        ++topics["uav_state"].received;
+        ++topics["uav_state/uav" + std::to_string(s->uav)].received;
+        return true;
+      });
+    }
     drain<wire::BeliefSnapshot>(belief_reader, "team_belief", [&](const wire::BeliefSnapshot& w) {
       std::string why;
       auto b = wire::from_wire(w, expect, &why);
@@ -203,28 +207,15 @@ struct MonitorNode::Impl {
     });
   }
 
-  // The tick's data, when complete: every target's truth and every state the world used.
+  // The tick's data, when complete: the clock (with the states the world used) and the truth.
   std::optional<std::vector<UavState>> complete(Tick k) const {
     const auto clock = clocks.find(k);
-    const auto t = truth.find(k);
-    if (clock == clocks.end() || t == truth.end() || t->second.size() != mission->priors.size()) {
-      return std::nullopt;
-    }
-    std::vector<UavState> used;
-    for (const auto& [uav, state_tick] : clock->second.used) {
-      const auto h = states.find(uav);
-      if (h == states.end()) return std::nullopt;
-      const auto s = h->second.find(state_tick);
-      if (s == h->second.end()) return std::nullopt;
-      used.push_back(s->second);
-    }
-    return used;
+    if (clock == clocks.end() || truth.find(k) == truth.end()) return std::nullopt;
+    return clock->second.used;
   }
 
   void record(Tick k, const std::vector<UavState>& used) {
-    std::vector<TargetTruth>& rows = truth[k];
-    std::sort(rows.begin(), rows.end(),
-              [](const TargetTruth& a, const TargetTruth& b) { return a.target < b.target; });
+    const std::vector<TargetTruth>& rows = truth[k];
     if (!recorder) {
       recorder.emplace(mission->scenario, terrain, k);
       first_recorded = k;
@@ -235,19 +226,23 @@ struct MonitorNode::Impl {
       worst_state_age = std::max(worst_state_age, mission->scenario.time_of(k) - s.time);
     }
     topics["clock"].expected += 1;
-    topics["target_truth"].expected += static_cast<std::int64_t>(mission->priors.size());
-    topics["uav_state"].expected += static_cast<std::int64_t>(used.size());
-    for (const UavState& s : used) topics["uav_state/uav" + std::to_string(s.uav)].expected += 1;
+    topics["target_truth"].expected += 1;
+    // In real time the world may use a UAV's state for two ticks (the next one was late): a
+    // state is expected once. In lockstep the monitor does not read the state topic.
+    for (const UavState& s : used) {
+      if (state_reader == nullptr) break;
+      const auto [last, fresh] = last_counted_state.try_emplace(s.uav, s.tick);
+      if (!fresh && last->second == s.tick) continue;
+      last->second = s.tick;
+      topics["uav_state"].expected += 1;
+      topics["uav_state/uav" + std::to_string(s.uav)].expected += 1;
+    }
     last_recorded = k;
   }
 
   void forget_before(Tick k) {
     clocks.erase(clocks.begin(), clocks.lower_bound(k));
     truth.erase(truth.begin(), truth.lower_bound(k));
-    for (auto& [uav, history] : states) {
-      // Keep a few older states: a tick may use a UAV's older state after a barrier timeout.
-      while (history.size() > 8 && history.begin()->first < k - 8) history.erase(history.begin());
-    }
   }
 
   void advance() {

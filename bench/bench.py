@@ -1,0 +1,119 @@
+#!/usr/bin/env python3
+"""Whole-run benchmark: lockstep ticks per second of uavcov, distributed and in-process, beside
+the bare lockstep floor of ../shared/probes/barrier measured in the same run.
+
+Run it through bench/run.sh (which puts it in its own network namespace). Prints a Markdown
+table for docs/benchmarks.md; --json FILE also writes the raw numbers.
+"""
+import argparse
+import json
+import pathlib
+import re
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+HERE = pathlib.Path(__file__).resolve().parent
+SOURCE = HERE.parent
+PROBE = SOURCE.parent / "shared" / "probes" / "barrier" / "run.sh"
+
+WORLD_RATE = re.compile(r"world: (\d+) ticks in ([\d.]+) s \(([\d.]+) ticks/s\), (\d+) barrier timeouts")
+
+
+def run_distributed(uavcov, scenario, out, extra=()):
+    """One `uavcov run`: ticks/s as the world measured it, and start-up time (launch to the
+    world's first tick)."""
+    started = time.monotonic()
+    process = subprocess.Popen([str(uavcov), "run", str(scenario), "--seed", "3", "--out", str(out),
+                                *extra], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                               text=True)
+    flying = None
+    rate = None
+    lines = []
+    for line in process.stderr:
+        lines.append(line)
+        if flying is None and "flying" in line:
+            flying = time.monotonic() - started
+        if match := WORLD_RATE.search(line):
+            rate = float(match.group(3))
+            timeouts = int(match.group(4))
+    code = process.wait(timeout=600)
+    if code != 0 or rate is None:
+        sys.exit(f"bench: uavcov run {scenario} failed ({code}):\n{''.join(lines[-20:])}")
+    return {"ticks_per_s": rate, "startup_s": flying, "barrier_timeouts": timeouts,
+            "wall_s": time.monotonic() - started}
+
+
+def run_in_process(uavcov, scenario, out):
+    subprocess.run([str(uavcov), "sim", str(scenario), "--seed", "3", "--out", str(out), "-q"],
+                   check=True, stdout=subprocess.DEVNULL)
+    report = json.loads((out / "report.json").read_text())
+    ticks = report["ticks_recorded"]
+    return {"ticks_per_s": ticks / report["counters"]["wall_time_s"]}
+
+
+def run_probe(agents, ticks):
+    result = subprocess.run(["bash", str(PROBE), str(agents), str(ticks)], capture_output=True,
+                            text=True, timeout=300)
+    match = re.search(r"ticks/s=([\d.]+).*discovery=([\d.]+)s", result.stdout)
+    if not match:
+        sys.exit(f"bench: barrier probe failed:\n{result.stdout}{result.stderr}")
+    return {"ticks_per_s": float(match.group(1)), "discovery_s": float(match.group(2))}
+
+
+def median_of(runs, key):
+    return statistics.median(r[key] for r in runs)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--build", default=str(SOURCE / "build"), help="build folder (bin/ inside)")
+    parser.add_argument("--repeats", type=int, default=3, help="runs per row (median reported)")
+    parser.add_argument("--teams", default="2,8,32", help="team sizes N (M = 10 N targets)")
+    parser.add_argument("--json", help="also write the raw numbers here")
+    parser.add_argument("--extra", action="append", default=[],
+                        help="extra argument for every `uavcov run` (e.g. --extra=--secure)")
+    args = parser.parse_args()
+    uavcov = pathlib.Path(args.build) / "bin" / "uavcov"
+    work = pathlib.Path(tempfile.mkdtemp(prefix="uavcov-bench-"))
+    rows = []
+
+    def measure(label, scenario, agents, probe_ticks):
+        dist = [run_distributed(uavcov, scenario, work / f"{label}-{i}", args.extra)
+                for i in range(args.repeats)]
+        local = [run_in_process(uavcov, scenario, work / f"{label}-sim-{i}") for i in range(args.repeats)]
+        probe = [run_probe(agents, probe_ticks) for _ in range(args.repeats)]
+        row = {"case": label, "uavs": agents,
+               "distributed_ticks_per_s": median_of(dist, "ticks_per_s"),
+               "startup_s": median_of(dist, "startup_s"),
+               "barrier_timeouts": max(r["barrier_timeouts"] for r in dist),
+               "in_process_ticks_per_s": median_of(local, "ticks_per_s"),
+               "probe_ticks_per_s": median_of(probe, "ticks_per_s"),
+               "probe_discovery_s": median_of(probe, "discovery_s")}
+        row["probe_over_uavcov"] = row["probe_ticks_per_s"] / row["distributed_ticks_per_s"]
+        rows.append(row)
+        print(f"bench: {label}: {row['distributed_ticks_per_s']:.0f} ticks/s distributed, "
+              f"probe {row['probe_ticks_per_s']:.0f}", file=sys.stderr)
+
+    measure("fig9", SOURCE / "scenarios" / "fig9.yaml", 2, 5000)
+    for n in (int(x) for x in args.teams.split(",")):
+        scenario = work / f"team-{n}.yaml"
+        duration = {2: 300, 8: 100}.get(n, 30 if n <= 32 else 20)
+        scenario.write_text(subprocess.run(
+            [sys.executable, str(HERE / "team_scenario.py"), str(n), str(10 * n),
+             "--duration", str(duration)], capture_output=True, text=True, check=True).stdout)
+        measure(f"N={n}, M={10 * n}", scenario, n, int(duration * 10))
+
+    print("| case | UAVs | distributed ticks/s | start-up s | in-process ticks/s | bare barrier ticks/s | barrier / uavcov |")
+    print("| --- | ---: | ---: | ---: | ---: | ---: | ---: |")
+    for r in rows:
+        print(f"| {r['case']} | {r['uavs']} | {r['distributed_ticks_per_s']:.0f} | {r['startup_s']:.2f} | "
+              f"{r['in_process_ticks_per_s']:.0f} | {r['probe_ticks_per_s']:.0f} | {r['probe_over_uavcov']:.2f} |")
+    if args.json:
+        pathlib.Path(args.json).write_text(json.dumps(rows, indent=2))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,156 @@
+#!/usr/bin/env bash
+# The distributed runtime end to end: real uavcov-world, uavcov-uav and uavcov-monitor processes
+# over Fast DDS. Run one case per CTest entry, each inside tools/isolated (its own network
+# namespace and /dev/shm), so cases run in parallel without meeting.
+#   distributed_test.sh CASE BIN_DIR PROJECT_SOURCE_DIR
+# Waiting is on the processes' own log lines (grep on a followed file) or on their exit, each
+# bounded by `timeout`; nothing sleeps to synchronise.
+set -uo pipefail
+[[ $# -eq 3 ]] || { echo "usage: $0 CASE BIN_DIR PROJECT_SOURCE_DIR" >&2; exit 2; }
+case=$1
+bin=$(readlink -f "$2")
+src=$(readlink -f "$3")
+fig9=$src/scenarios/fig9.yaml
+dir=$(mktemp -d "${TMPDIR:-/tmp}/uavcov-distributed-$case.XXXXXX")
+set -m  # background jobs get their own process group and keep SIGINT (bash ignores it otherwise)
+pids=()
+failures=0
+
+cleanup() {
+  for pid in "${pids[@]}"; do kill -TERM -- "-$pid" 2>/dev/null; done
+  for pid in "${pids[@]}"; do timeout 10 tail --pid="$pid" -f /dev/null 2>/dev/null || kill -KILL -- "-$pid" 2>/dev/null; done
+  if ((failures > 0)); then
+    for log in "$dir"/*.log; do [[ -f $log ]] && { echo "---- $log" >&2; tail -n 30 "$log" >&2; }; done
+  fi
+  rm -rf "$dir"
+}
+trap cleanup EXIT
+
+fail() { echo "FAIL [$case]: $*" >&2; failures=$((failures + 1)); }
+
+# start NAME CMD...: runs CMD in the background with its output in $dir/NAME.log.
+start() {
+  local name=$1; shift
+  "$@" >"$dir/$name.log" 2>&1 &
+  pids+=($!)
+  eval "pid_$name=$!"
+}
+
+# wait_line NAME PATTERN SECONDS: true once NAME's log has a line matching PATTERN.
+wait_line() {
+  timeout "$3" grep -q -m1 -E "$2" <(tail -n +1 -F "$dir/$1.log" 2>/dev/null)
+}
+
+# wait_exit PID SECONDS: the exit status of a background job, 124 if it outlived SECONDS.
+wait_exit() {
+  if ! timeout "$2" tail --pid="$1" -f /dev/null; then return 124; fi
+  wait "$1"
+}
+
+# json FILE EXPR: evaluates a Python expression over the report (`r`).
+json() { python3 -c "import json,sys; r=json.load(open(sys.argv[1])); print($2)" "$1"; }
+
+# Every topic's samples received equal its expected count, and no tick missed.
+expect_complete_report() {
+  local report=$1/report.json
+  [[ -f $report ]] || { fail "no report at $report"; return; }
+  [[ $(json "$report" "r['ticks_missed']") == 0 ]] || fail "ticks missed: $(json "$report" "r['ticks_missed']")"
+  [[ $(json "$report" "r['observed_from_s']") == 0.0 ]] || fail "report starts late: $(json "$report" "r['observed_from_s']")"
+  local short
+  short=$(json "$report" "[k for k,v in r['topics'].items() if k != 'team_belief' and v['received'] != v['expected']]")
+  [[ $short == "[]" ]] || fail "topics with samples missing: $short ($(json "$report" "r['topics']"))"
+}
+
+same_files() {
+  local a=$1 b=$2; shift 2
+  for f in "$@"; do
+    cmp -s "$a/$f" "$b/$f" || fail "$f differs between $a and $b: $(diff "$a/$f" "$b/$f" | head -3)"
+  done
+}
+
+case $case in
+  determinism)
+    # The distributed lockstep run, the in-process runner, and a second distributed run agree
+    # to the byte.
+    "$bin/uavcov" sim "$fig9" --seed 3 --out "$dir/sim" -q >/dev/null || fail "uavcov sim failed"
+    for run in first second; do
+      timeout 120 "$bin/uavcov" run "$fig9" --seed 3 --out "$dir/$run" -q >"$dir/$run.log" 2>&1 ||
+        fail "uavcov run ($run) exited with $?"
+    done
+    same_files "$dir/sim" "$dir/first" visits.csv gaps.csv trajectories.csv
+    same_files "$dir/first" "$dir/second" visits.csv gaps.csv trajectories.csv
+    expect_complete_report "$dir/first"
+    ;;
+
+  manual-order)
+    # By hand, in separate "terminals": UAVs first, then the world, the monitor last.
+    start uav1 "$bin/uavcov-uav" --id 1
+    start uav2 "$bin/uavcov-uav" --id 2
+    wait_line uav1 "waiting for the mission" 30 && wait_line uav2 "waiting for the mission" 30 ||
+      fail "UAVs did not start"
+    start world "$bin/uavcov-world" "$fig9" --seed 3
+    wait_line world "UAV 1 joined" 30 && wait_line world "UAV 2 joined" 30 ||
+      fail "the world did not see both UAVs"
+    timeout 120 "$bin/uavcov-monitor" --out "$dir/report" >"$dir/monitor.log" 2>&1 ||
+      fail "monitor exited with $?"
+    for name in world uav1 uav2; do
+      eval "pid=\$pid_$name"
+      wait_exit "$pid" 30; rc=$?
+      ((rc == 0)) || fail "$name exited with $rc"
+    done
+    expect_complete_report "$dir/report"
+    "$bin/uavcov" sim "$fig9" --seed 3 --out "$dir/sim" -q >/dev/null
+    same_files "$dir/sim" "$dir/report" visits.csv
+    ;;
+
+  realtime)
+    # 60 simulated seconds at 20x real time: late data is just late, but nothing should be lost
+    # on one host, every UAV stays alive and every target gets seen.
+    timeout 120 "$bin/uavcov" run "$fig9" --mode realtime --rate 20 --set duration=60 \
+      --out "$dir/report" >"$dir/run.log" 2>&1 || fail "uavcov run exited with $?"
+    report=$dir/report/report.json
+    [[ -f $report ]] || { fail "no report"; exit 1; }
+    [[ $(json "$report" "r['runner']") == distributed ]] || fail "not a distributed report"
+    [[ $(json "$report" "r['ticks_missed'] <= 6") == True ]] || fail "ticks missed: $(json "$report" "r['ticks_missed']")"
+    [[ $(json "$report" "all(t['visits'] > 0 for t in r['targets'])") == True ]] || fail "a target was never seen"
+    [[ $(json "$report" "0 < r['max_revisit_s'] < 60") == True ]] || fail "tau out of range: $(json "$report" "r['max_revisit_s']")"
+    for uav in 1 2; do
+      ratio=$(json "$report" "r['topics']['uav_state/uav$uav']['received'] / r['topics']['uav_state/uav$uav']['expected']")
+      [[ $(python3 -c "print($ratio >= 0.95)") == True ]] || fail "UAV $uav states received/expected $ratio"
+    done
+    ratio=$(json "$report" "r['topics']['target_truth']['received'] / r['topics']['target_truth']['expected']")
+    [[ $(python3 -c "print($ratio >= 0.95)") == True ]] || fail "truth received/expected $ratio"
+    ;;
+
+  duplicate-id)
+    # A second UAV with an id that is already flying refuses to start, and says why.
+    start world "$bin/uavcov-world" "$fig9" --mode realtime --start-timeout 60
+    start uav1 "$bin/uavcov-uav" --id 1
+    wait_line uav1 "ready" 30 || fail "the first UAV 1 did not get ready"
+    timeout 60 "$bin/uavcov-uav" --id 1 >"$dir/second.log" 2>&1; rc=$?
+    ((rc == 2)) || fail "the second UAV 1 exited with $rc, expected 2"
+    grep -q "already flying" "$dir/second.log" || fail "no clear error: $(cat "$dir/second.log")"
+    kill -0 "$pid_uav1" 2>/dev/null || fail "the first UAV 1 died"
+    ;;
+
+  sigint)
+    # Ctrl-C on a real-time run: every process stops cleanly and the report of what the
+    # monitor saw is written.
+    # A domain of its own, so that its processes can be told from other tests' (same PID space).
+    start run "$bin/uavcov" run "$fig9" --mode realtime --rate 5 --domain 77 --out "$dir/report"
+    wait_line run "\[monitor\] monitor: t = " 60 || fail "no progress line from the monitor"
+    kill -INT "$pid_run"
+    wait_exit "$pid_run" 30; rc=$?
+    ((rc == 130)) || fail "uavcov run exited with $rc after SIGINT, expected 130"
+    report=$dir/report/report.json
+    [[ -f $report ]] || { fail "no report after SIGINT"; exit 1; }
+    [[ $(json "$report" "0 < r['observed_to_s'] < 500") == True ]] ||
+      fail "report period: $(json "$report" "r['observed_to_s']")"
+    pgrep -f -- "--domain 77" >/dev/null && fail "children still running: $(pgrep -af -- "--domain 77")"
+    ;;
+
+  *) echo "unknown case $case" >&2; exit 2 ;;
+esac
+
+((failures == 0)) && echo "ok   [$case]"
+exit $((failures > 0))
