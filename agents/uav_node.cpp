@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <deque>
 #include <iostream>
 #include <map>
@@ -59,8 +60,12 @@ struct UavNode::Impl {
   };
   std::deque<PendingTick> pending;
   std::map<UavId, std::map<Tick, UavState>> team;  // real time: recent states of the teammates
+  std::map<UavId, dds::InstanceHandle_t> team_handle;  // real time: to drop a teammate on liveliness
   std::vector<BeliefSnapshot> snapshots;                // received, not yet merged
   bool finished = false;
+  // Real time: when the last clock of our mission came, and whether we hold for want of one.
+  std::optional<Clock::time_point> last_clock;
+  bool holding = false;
   std::int64_t malformed = 0;
 
   Impl(UavConfig c, wire::StopSignal& s) : cfg(std::move(c)), stop(s), bus(cfg.bus) {
@@ -147,7 +152,12 @@ struct UavNode::Impl {
     const wire::Expectations expect{&*mission};
     bool taken = false;
     while (state_reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
-      if (!info.valid_data) continue;
+      if (!info.valid_data) {
+        // The teammate's writer lost its liveliness (killed, or cut off by a partition): it
+        // leaves our Voronoi partition until its states come again.
+        if (info.instance_state != dds::ALIVE_INSTANCE_STATE) forget_teammate(info.instance_handle);
+        continue;
+      }
       if (sample.uav_id() == cfg.id) {
         if (sample.session() != session && info.instance_state == dds::ALIVE_INSTANCE_STATE) {
           taken = true;
@@ -165,11 +175,29 @@ struct UavNode::Impl {
         if (malformed++ < 5) say("dropped a malformed teammate state: " + why);
         continue;
       }
-      auto& history = team[s->uav];
+      const UavId id = s->uav;
+      if (state_writer != nullptr && team.find(id) == team.end()) {
+        say("teammate " + std::to_string(id) + " joined: partition over " + std::to_string(team.size() + 2) + " UAVs");
+      }
+      team_handle[id] = info.instance_handle;
+      auto& history = team[id];
       history[s->tick] = std::move(*s);
       while (history.size() > 64) history.erase(history.begin());
     }
     return taken;
+  }
+
+  void forget_teammate(const dds::InstanceHandle_t& handle) {
+    for (auto it = team_handle.begin(); it != team_handle.end(); ++it) {
+      if (it->second != handle) continue;
+      const UavId id = it->first;
+      team_handle.erase(it);
+      if (team.erase(id) > 0) {
+        say("teammate " + std::to_string(id) + " lost (liveliness): partition over " +
+            std::to_string(team.size() + 1) + " UAVs");
+      }
+      return;
+    }
   }
 
   // Each clock sample carries our camera frame and, in lockstep, exactly the teammates' states
@@ -187,6 +215,11 @@ struct UavNode::Impl {
         continue;
       }
       if (tick->finished) finished = true;
+      last_clock = Clock::now();
+      if (holding) {
+        holding = false;
+        say("the world is back (tick " + std::to_string(tick->tick) + "): resuming");
+      }
       const auto own = std::find_if(tick->frames.begin(), tick->frames.end(),
                                     [&](const CameraFrame& f) { return f.uav == cfg.id; });
       if (own == tick->frames.end()) continue;  // not (yet) in the world's team
@@ -240,8 +273,64 @@ struct UavNode::Impl {
     }
   }
 
+  // Real time: no clock for world_timeout means the world is gone. Nothing moves without it (it
+  // owns the clock and our camera), so we hold our last pose and command and say so once. A
+  // restarted world is a new mission; while holding we watch for one and re-brief on it.
+  // Returns false when we cannot join the new mission.
+  bool watch_world() {
+    if (runtime.mode != TimeMode::realtime || !last_clock) return true;
+    if (!holding && seconds_since(*last_clock) > cfg.world_timeout) {
+      holding = true;
+      char line[160];
+      std::snprintf(line, sizeof line, "no clock from the world for %.1f s: holding at tick %lld until it returns",
+                    seconds_since(*last_clock), static_cast<long long>(agent->state().tick));
+      say(line);
+    }
+    if (!holding) return true;
+    wire::Mission sample;
+    dds::SampleInfo info;
+    std::optional<wire::Mission> latest;
+    while (mission_reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data && sample.mission_id() != runtime.mission_id) latest = sample;
+    }
+    if (!latest) return true;
+    return rebrief(*latest);
+  }
+
+  // A new mission from a restarted world: it starts again at tick 0, so the UAV starts again as
+  // a freshly launched one (own pose from the roster, empty belief, briefed by the durable
+  // snapshots); nothing of the old mission's time base carries over.
+  bool rebrief(const wire::Mission& w) {
+    wire::MissionRuntime next;
+    std::string why;
+    auto m = wire::from_wire(w, &next, &why);
+    if (!m) {
+      say("dropped a malformed mission: " + why);
+      return true;
+    }
+    const auto& roster = m->scenario.uavs;
+    if (next.mode != runtime.mode ||
+        std::none_of(roster.begin(), roster.end(), [&](const UavSpec& u) { return u.id == cfg.id; })) {
+      say("new mission " + next.mission_id + " has another mode or leaves us out of its roster: stopping");
+      return false;
+    }
+    say("new mission " + next.mission_id + " (the world restarted): re-briefing from tick 0");
+    mission = std::move(*m);
+    runtime = next;
+    pending.clear();
+    team.clear();
+    team_handle.clear();
+    snapshots.clear();
+    last_clock.reset();
+    holding = false;
+    agent.emplace(*mission, cfg.id, cfg.agent);
+    publish(agent->initial_state());
+    return true;
+  }
+
   int fly() {
     while (!stop.requested() && !finished) {
+      if (!watch_world()) return 1;
       drain_clock();
       if (state_reader != nullptr) drain_team();
       drain_beliefs();

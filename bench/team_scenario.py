@@ -43,6 +43,6 @@ for j in range(args.targets):
     a = [round(rng.uniform(0, side), 1) for _ in range(2)]
     b = [round(rng.uniform(0, side), 1) for _ in range(2)]
     speed = round(rng.uniform(0.1, 0.3), 2)
-    phase = round(rng.random(), 2)
+    phase = min(round(rng.random(), 2), 0.99)
     print(f"  - {{id: {j + 1}, speed: {speed}, phase: {phase}, "
           f"path: {{kind: back_and_forth, points: [{a}, {b}]}}}}")

@@ -12,6 +12,9 @@ add_library(uavcov_common STATIC
   camera.cpp
   collision_avoidance.cpp
   coverage_path.cpp
+  elevation_raster.cpp
+  geotiff_io.cpp
+  grid_terrain.cpp
   guidance.cpp
   kinematics.cpp
   messages.cpp
@@ -19,8 +22,10 @@ add_library(uavcov_common STATIC
   mission_report.cpp
   mission_runner.cpp
   paper_analysis.cpp
+  procedural_terrain.cpp
   pursuit_selection.cpp
   report_files.cpp
+  report_html.cpp
   revisit_statistics.cpp
   scenario.cpp
   scenario_loader.cpp
@@ -37,3 +42,6 @@ target_compile_features(uavcov_common PUBLIC cxx_std_20)
 target_link_libraries(uavcov_common
   PUBLIC Eigen3::Eigen
   PRIVATE uavcov_warnings yaml-cpp nlohmann_json::nlohmann_json)
+# GeoTIFF elevation files are read through GDAL, in geotiff_io.cpp only.
+find_package(GDAL REQUIRED)
+target_link_libraries(uavcov_common PRIVATE GDAL::GDAL)

@@ -120,6 +120,10 @@ MissionReport MissionRecorder::finish(Tick last_tick, const std::string& runner)
   r.duration = scenario_.duration;
   r.dt = scenario_.dt;
   r.runner = runner;
+  r.camera_altitude = scenario_.camera.altitude;
+  r.camera_fov = scenario_.camera.fov;
+  r.region_width = scenario_.region.width;
+  r.region_height = scenario_.region.height;
   r.observed_from = scenario_.time_of(first_tick_);
   r.observed_to = end;
   r.ticks_recorded = ticks_recorded_;
@@ -130,6 +134,7 @@ MissionReport MissionRecorder::finish(Tick last_tick, const std::string& runner)
   const auto claimed = claim_tracker_.stats();
   for (std::size_t j = 0; j < truth.size(); ++j) {
     r.targets.push_back({truth[j], occluded_ticks_[j], claimed[j]});
+    r.occluded_moments += occluded_ticks_[j];
   }
   for (const auto& [id, u] : uavs_) r.uavs.push_back(u);
   r.min_separation = min_separation_;

@@ -57,12 +57,19 @@ struct MissionReport {
   double duration = 0.0;   // planned, s
   double dt = 0.0;
   std::string runner;      // "in-process" or "distributed"
+  double camera_altitude = 0.0;  // Z, m (for the plots' vision circles)
+  double camera_fov = 0.0;       // alpha, rad
+  double region_width = 0.0;     // m
+  double region_height = 0.0;    // m
   double observed_from = 0.0;  // the period the statistics cover, s
   double observed_to = 0.0;
   Tick ticks_recorded = 0;
   std::vector<Tick> ticks_missed;  // ticks with no ground truth (distributed runs)
   double max_revisit = 0.0;        // tau, s
   double max_claimed_revisit = 0.0;
+  // (tick, target) moments when the target was inside some UAV's footprint but the terrain hid
+  // it from every such UAV: zero whenever (22) holds, counted because (22) may fail.
+  std::int64_t occluded_moments = 0;
   std::vector<TargetReport> targets;
   std::vector<UavReport> uavs;
   std::optional<double> min_separation;  // m, absent with one UAV

@@ -1,7 +1,9 @@
 #include "paper_analysis.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <stdexcept>
 
 namespace uavcov {
 
@@ -34,6 +36,19 @@ TerrainConditions terrain_conditions(const Scenario& scenario, const Terrain& te
   c.alpha0_limit = (kPi - scenario.camera.fov) / 2.0;
   c.condition_22 = c.alpha0 < c.alpha0_limit;
   return c;
+}
+
+void require_condition_21(const Scenario& scenario, const Terrain& terrain) {
+  const TerrainConditions c = terrain_conditions(scenario, terrain);
+  if (c.condition_21) return;
+  char text[256];
+  std::snprintf(text, sizeof text,
+                "refusing to fly: camera altitude Z = %.2f m is below Z_max + Z_safe = %.2f + %.2f "
+                "= %.2f m (condition (21)); raise camera.altitude or lower terrain.z_safe",
+                scenario.camera.altitude, c.z_max, scenario.terrain.z_safe,
+                c.z_max + scenario.terrain.z_safe);
+  throw std::runtime_error((scenario.source_path.empty() ? scenario.name : scenario.source_path) +
+                           ": " + text);
 }
 
 }  // namespace uavcov

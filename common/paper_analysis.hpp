@@ -33,4 +33,8 @@ struct TerrainConditions {
 };
 TerrainConditions terrain_conditions(const Scenario& scenario, const Terrain& terrain);
 
+// (21) is a safety rule, not a performance bound: nothing flies below Z_max + Z_safe.
+// @throws std::runtime_error with Z, Z_max and Z_safe when Z < Z_max + Z_safe.
+void require_condition_21(const Scenario& scenario, const Terrain& terrain);
+
 }  // namespace uavcov

@@ -1,5 +1,7 @@
 #include "report_files.hpp"
 
+#include "report_html.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -67,12 +69,16 @@ std::string report_json(const MissionReport& r) {
   j["runner"] = r.runner;
   j["duration_s"] = r.duration;
   j["dt_s"] = r.dt;
+  // What the plots need to draw the footprints and the region (tools/plot/uavcov_plot.py).
+  j["camera"] = Json{{"altitude_m", r.camera_altitude}, {"fov_rad", r.camera_fov}};
+  j["region"] = Json{{"width_m", r.region_width}, {"height_m", r.region_height}};
   j["observed_from_s"] = r.observed_from;
   j["observed_to_s"] = r.observed_to;
   j["ticks_recorded"] = r.ticks_recorded;
   j["ticks_missed"] = r.ticks_missed.size();
   j["max_revisit_s"] = r.max_revisit;
   j["max_claimed_revisit_s"] = r.max_claimed_revisit;
+  j["occluded_moments"] = r.occluded_moments;
   Json targets = Json::array();
   for (const TargetReport& t : r.targets) {
     Json tj = stats_json(t.truth);
@@ -152,6 +158,7 @@ std::string report_markdown(const MissionReport& r) {
       << " |\n";
   out << "| **max revisit time tau** | **" << fixed(r.max_revisit, 1) << " s** |\n";
   out << "| tau the UAVs claim | " << fixed(r.max_claimed_revisit, 1) << " s |\n";
+  out << "| moments hidden by the terrain (tick, target) | " << r.occluded_moments << " |\n";
   out << "| smallest separation | "
       << (r.min_separation ? fixed(*r.min_separation, 2) + " m" : std::string("n/a")) << " |\n\n";
   out << "## Targets (ground truth)\n\n";
@@ -195,6 +202,8 @@ void write_report_folder(const std::filesystem::path& folder, const MissionRepor
   write_file(folder / "report.md", report_markdown(report));
   // Last: a report.json present means the folder is complete.
   write_file(folder / "report.json", report_json(report));
+  // The page reads the files above, so that `uavcov report DIR` can redraw it from a folder.
+  write_run_report_html(folder);
 }
 
 void print_summary(std::ostream& out, const MissionReport& r) {

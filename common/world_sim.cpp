@@ -2,6 +2,7 @@
 
 #include "camera.hpp"
 #include "counter_rng.hpp"
+#include "paper_analysis.hpp"
 
 #include <algorithm>
 
@@ -30,6 +31,8 @@ TickCoverage compute_coverage(const CameraSpec& camera, const Terrain& terrain,
 
 WorldSim::WorldSim(const Scenario& scenario, std::shared_ptr<const Terrain> terrain)
     : scenario_(scenario), terrain_(std::move(terrain)) {
+  // The world is where every mission starts flying (uavcov-world and the in-process runner).
+  require_condition_21(scenario_, *terrain_);
   targets_.reserve(scenario_.targets.size());
   for (const TargetSpec& t : scenario_.targets) targets_.emplace_back(t, scenario_.seed);
   std::sort(targets_.begin(), targets_.end(),

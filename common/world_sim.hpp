@@ -31,6 +31,7 @@ TickCoverage compute_coverage(const CameraSpec& camera, const Terrain& terrain,
 
 class WorldSim {
  public:
+  // @throws std::runtime_error when the camera altitude breaks condition (21).
   WorldSim(const Scenario& scenario, std::shared_ptr<const Terrain> terrain);
 
   const Scenario& scenario() const { return scenario_; }

@@ -26,6 +26,7 @@ add_library(uavcov_wire STATIC
   bus_options.cpp
   participant.cpp
   qos.cpp
+  security.cpp
   stop_signal.cpp
   terrain_wire.cpp
   wire_convert.cpp

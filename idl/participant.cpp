@@ -1,5 +1,7 @@
 #include "participant.hpp"
 
+#include "security.hpp"
+
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
@@ -23,20 +25,19 @@ using eprosima::fastdds::rtps::UDPv4TransportDescriptor;
 
 namespace {
 
-// Large enough for the terrain grid of a 1000 x 1000 DEM (4 MB) in one shared-memory message;
-// the default 512 kB segment refuses it.
-constexpr std::uint32_t kShmSegmentBytes = 32u << 20;
-constexpr std::uint32_t kShmMaxMessageBytes = 8u << 20;
+// A message may take a quarter of its segment: the terrain grid of a 1000 x 1000 DEM (4 MB)
+// needs the world's 32 MB segment (the default 512 kB one refuses it).
+constexpr std::uint32_t kShmMessagesPerSegment = 4;
 constexpr std::uint32_t kSocketBufferBytes = 4u << 20;
 
-void set_transports(dds::DomainParticipantQos& q, Transport transport) {
+void set_transports(dds::DomainParticipantQos& q, Transport transport, std::uint32_t segment_bytes) {
   q.transport().use_builtin_transports = false;
   q.transport().user_transports.clear();
   auto udp = std::make_shared<UDPv4TransportDescriptor>();
   if (transport == Transport::local) {
     auto shm = std::make_shared<SharedMemTransportDescriptor>();
-    shm->segment_size(kShmSegmentBytes);
-    shm->max_message_size(kShmMaxMessageBytes);
+    shm->segment_size(segment_bytes);
+    shm->max_message_size(segment_bytes / kShmMessagesPerSegment);
     q.transport().user_transports.push_back(shm);
     // Loopback only: discovery multicast can never leave the machine.
     udp->interfaceWhiteList.push_back("127.0.0.1");
@@ -49,12 +50,15 @@ void set_transports(dds::DomainParticipantQos& q, Transport transport) {
   q.transport().listen_socket_buffer_size = kSocketBufferBytes;
 }
 
-// A dead process is noticed, and its endpoints removed, within a few seconds instead of the
-// default 20 s lease (DESIGN.md: "the participant lease then cleans it up: shorten it").
+// A dead process's endpoints are removed within seconds instead of the default 20 s lease
+// (DESIGN.md: "the participant lease then cleans it up: shorten it"). Not shorter: a vehicle's
+// death is noticed by its state writer's 1 s liveliness anyway, and a 3 s lease, measured with
+// 66 participants starting on 2 cores, expired under start-up load and tripped an assertion in
+// Fast DDS 2.9.1 (PDP::check_remote_participant_liveliness).
 void set_short_lease(dds::DomainParticipantQos& q) {
   auto& d = q.wire_protocol().builtin.discovery_config;
-  d.leaseDuration = eprosima::fastrtps::Duration_t(3, 0);
-  d.leaseDuration_announcementperiod = eprosima::fastrtps::Duration_t(1, 0);
+  d.leaseDuration = eprosima::fastrtps::Duration_t(8, 0);
+  d.leaseDuration_announcementperiod = eprosima::fastrtps::Duration_t(2, 0);
 }
 
 std::string resolve_ipv4(const std::string& host) {
@@ -126,11 +130,24 @@ Bus::Bus(const BusOptions& options) {
   if (!options.name.empty()) q.name(options.name);
   const bool explicit_transport = options.transport.has_value();
   if (options.profile_file.empty() || explicit_transport) {
-    set_transports(q, options.transport.value_or(Transport::local));
+    set_transports(q, options.transport.value_or(Transport::local), options.shm_segment_bytes);
   }
   if (options.profile_file.empty()) set_short_lease(q);
   if (!options.discovery_server.empty()) set_discovery_client(q, options.discovery_server);
+  if (!options.security_dir.empty()) {
+    for (auto& [name, value] : security_properties(options.security_dir, options.identity)) {
+      q.properties().properties().emplace_back(name, value);
+    }
+  }
   participant_ = factory->create_participant(options.domain, q);
+  if (participant_ == nullptr && !options.security_dir.empty()) {
+    // The files exist (checked above), so Fast DDS refused their content; its log says why.
+    throw std::runtime_error("DDS Security refused the identity '" + options.identity + "' in '" +
+                             options.security_dir +
+                             "': a certificate, key, governance or permissions file is invalid, "
+                             "expired or not signed by its ca.pem (see the SECURITY lines above; "
+                             "remake them with 'uavcov certs DIR --force')");
+  }
   if (participant_ == nullptr) {
     throw std::runtime_error("cannot create the DDS participant on domain " +
                              std::to_string(options.domain));

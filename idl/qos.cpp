@@ -34,8 +34,8 @@ void keep_last(Qos& q, std::int32_t depth, std::int32_t instances) {
   q.resource_limits().max_samples = depth * instances;
 }
 
-// Writers only: a full history blocks the writer until its readers acknowledge (back-pressure
-// from a slow reader instead of lost ticks). Readers keep the same capacity as KEEP_LAST.
+// A full writer history blocks the writer until its readers acknowledge, and a full reader
+// history stops acknowledging: back-pressure from a slow reader instead of lost ticks.
 template <typename Qos>
 void keep_all(Qos& q, std::int32_t per_instance, std::int32_t instances) {
   q.history().kind = dds::KEEP_ALL_HISTORY_QOS;
@@ -97,7 +97,7 @@ dds::DataWriterQos clock_writer_qos(TimeMode mode) {
     keep_all(q, kLockstepWindow, 1);
     blocking(q);
   } else {
-    keep_last(q, 4, 1);
+    keep_last(q, 64, 1);  // what a starved reader may still fetch before it is overwritten
   }
   return q;
 }
@@ -106,9 +106,11 @@ dds::DataReaderQos clock_reader_qos(TimeMode mode) {
   dds::DataReaderQos q = dds::DATAREADER_QOS_DEFAULT;
   base(q);
   if (mode == TimeMode::lockstep) {
-    keep_last(q, 4 * kLockstepWindow, 1);
+    // Keep all: a full reader stops acknowledging, so a starved monitor throttles the world.
+    // With keep-last it silently lost ticks (measured: 320 of 5000 under a load of 15).
+    keep_all(q, 4 * kLockstepWindow, 1);
   } else {
-    keep_last(q, 16, 1);  // a monitor busy writing a progress line must not miss ticks
+    keep_last(q, 256, 1);  // real time: over a second of ticks for a monitor that is starved
   }
   return q;
 }

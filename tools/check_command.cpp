@@ -1,6 +1,7 @@
 // uavcov check: validates a scenario and prints the paper's analysis for it.
 #include "camera.hpp"
 #include "commands.hpp"
+#include "grid_terrain.hpp"
 #include "paper_analysis.hpp"
 #include "scenario_loader.hpp"
 #include "scenario_options.hpp"
@@ -67,11 +68,23 @@ int check_command(const std::vector<std::string>& args) {
     }
     std::cout << line;
     const TerrainConditions c = terrain_conditions(s, *terrain);
-    std::snprintf(line, sizeof line, "  (21) Z >= Zmax + Zsafe: %.1f >= %.1f + %.1f m: %s\n",
-                  s.camera.altitude, c.z_max, s.terrain.z_safe, verdict(c.condition_21));
+    if (const auto* grid = dynamic_cast<const GridTerrain*>(terrain.get())) {
+      std::snprintf(line, sizeof line,
+                    "  terrain: %s, %d x %d nodes of %.3g m from (%.2f, %.2f) m\n",
+                    to_string(s.terrain.kind), grid->columns(), grid->rows(), grid->cell(),
+                    grid->origin().x(), grid->origin().y());
+    } else {
+      std::snprintf(line, sizeof line, "  terrain: %s\n", to_string(s.terrain.kind));
+    }
     std::cout << line;
-    std::snprintf(line, sizeof line, "  (22) alpha0 < (pi - alpha)/2: %.1f deg < %.1f deg: %s\n",
-                  rad_to_deg(c.alpha0), rad_to_deg(c.alpha0_limit), verdict(c.condition_22));
+    std::snprintf(line, sizeof line, "  (21) Z >= Zmax + Zsafe: %.2f >= %.2f + %.2f m: %s%s\n",
+                  s.camera.altitude, c.z_max, s.terrain.z_safe, verdict(c.condition_21),
+                  c.condition_21 ? "" : " (run and sim refuse to fly)");
+    std::cout << line;
+    std::snprintf(line, sizeof line, "  (22) alpha0 < (pi - alpha)/2: %.2f deg < %.2f deg: %s%s\n",
+                  rad_to_deg(c.alpha0), rad_to_deg(c.alpha0_limit), verdict(c.condition_22),
+                  c.condition_22 ? ""
+                                 : " (the mission runs; the report counts occluded moments)");
     std::cout << line;
     return kExitOk;
   } catch (const ScenarioError& e) {

@@ -13,5 +13,9 @@ inline constexpr int kExitUsage = 2;
 int sim_command(const std::vector<std::string>& args);
 int check_command(const std::vector<std::string>& args);
 int run_command(const std::vector<std::string>& args);
+int figure_command(const std::vector<std::string>& args);
+int sweep_command(const std::vector<std::string>& args);
+int report_command(const std::vector<std::string>& args);
+int certs_command(const std::vector<std::string>& args);
 
 }  // namespace uavcov::tools

@@ -22,6 +22,11 @@ const std::map<std::string, Command>& commands() {
                  "validate a scenario and print the paper's conditions and bounds for it"}},
       {"run", {uavcov::tools::run_command,
                "fly a scenario with world, UAVs and monitor as processes over DDS"}},
+      {"figure", {uavcov::tools::figure_command, "regenerate figure 6-12 of the paper (plots and page)"}},
+      {"sweep", {uavcov::tools::sweep_command, "tau over ranges of scenario keys and seeds, in process"}},
+      {"report", {uavcov::tools::report_command, "(re)draw the plots and report.html of a report folder"}},
+      {"certs", {uavcov::tools::certs_command,
+                 "make the certificates and permissions of a secured team (DDS Security)"}},
   };
   return table;
 }

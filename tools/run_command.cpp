@@ -2,6 +2,7 @@
 // member and the world as child processes over Fast DDS, streams their output, stops them all
 // cleanly on a child's failure or on Ctrl-C, and prints the summary from the monitor's report.
 #include "bus_options.hpp"
+#include "certificates.hpp"
 #include "child_output.hpp"
 #include "child_process.hpp"
 #include "commands.hpp"
@@ -9,6 +10,7 @@
 #include "run_summary.hpp"
 #include "scenario_loader.hpp"
 #include "scenario_options.hpp"
+#include "terrain_factory.hpp"
 
 #include <poll.h>
 #include <sys/stat.h>
@@ -454,9 +456,12 @@ struct RunRequest {
   std::string out;
   std::string mode;
   std::string rate;  // kept as typed: the world parses it
+  std::string barrier_timeout;  // likewise
   double timeout_s = 0;
   bool quiet = false;
   wire::BusCommandLine bus;
+  bool secure = false;
+  std::string certs;  // --secure: where the certificates are made or reused
 };
 
 void append(std::vector<std::string>& to, const std::vector<std::string>& more) {
@@ -484,6 +489,9 @@ std::vector<ChildSpec> make_plan(const RunRequest& request, const Scenario& scen
   for (const std::string& o : request.scenario.overrides) append(world_args, {"--set", o});
   if (!request.mode.empty()) append(world_args, {"--mode", request.mode});
   if (!request.rate.empty()) append(world_args, {"--rate", request.rate});
+  if (!request.barrier_timeout.empty()) {
+    append(world_args, {"--barrier-timeout", request.barrier_timeout});
+  }
   append(world_args, bus);
   plan.push_back({Role::world, "world", bin / "uavcov-world", world_args});
   return plan;
@@ -507,9 +515,15 @@ std::optional<int> parse_request(const std::vector<std::string>& args, RunReques
        "lockstep (deterministic, as fast as the machine allows) or realtime (paced by the wall "
        "clock); the world's default if unset")
       ("rate", po::value(&r.rate), "real-time factor for --mode realtime (2: twice real time)")
+      ("barrier-timeout", po::value(&r.barrier_timeout),
+       "lockstep: seconds a tick waits for a silent UAV (the world's default if unset)")
       ("timeout", po::value(&r.timeout_s)->default_value(0),
        "stop everything and fail if the run has not ended after this many seconds (0: no limit)")
-      ("quiet,q", po::bool_switch(&r.quiet), "print only errors and the summary");
+      ("quiet,q", po::bool_switch(&r.quiet), "print only errors and the summary")
+      ("secure", po::bool_switch(&r.secure),
+       "DDS Security: make or reuse the team's certificates (see --certs) and pass --security "
+       "to every process")
+      ("certs", po::value(&r.certs), "--secure: certificate folder (default: <out>/certs)");
   po::options_description bus_options("bus options, passed to every process unchanged");
   wire::add_bus_options(bus_options, r.bus);
   options.add(bus_options);
@@ -541,6 +555,15 @@ Exit status: 0 done, 1 a process failed, 2 bad usage or scenario, 130/143 interr
     std::cerr << "uavcov run: --timeout must be a number of seconds >= 0\n";
     return kExitUsage;
   }
+  if (r.secure && !r.bus.security_dir.empty()) {
+    std::cerr << "uavcov run: give --secure (certificates made or reused) or --security DIR "
+                 "(ready-made ones), not both\n";
+    return kExitUsage;
+  }
+  if (!r.certs.empty() && !r.secure) {
+    std::cerr << "uavcov run: --certs needs --secure\n";
+    return kExitUsage;
+  }
   try {
     wire::to_bus_options(r.bus, "launcher", "uavcov run");  // the children would refuse it later
   } catch (const std::invalid_argument& e) {
@@ -561,6 +584,9 @@ int run_command(const std::vector<std::string>& args) {
   Scenario scenario;
   try {
     scenario = load_scenario(request.scenario);
+    // Also the terrain's: an unreadable elevation file or an altitude below (21) stops the run
+    // here, before any process starts.
+    make_flight_terrain(scenario);
   } catch (const ScenarioError& e) {
     std::cerr << e.what() << "\n";
     return kExitUsage;
@@ -570,6 +596,26 @@ int run_command(const std::vector<std::string>& args) {
   }
   if (request.out.empty()) {
     request.out = "runs/" + scenario.name + "-seed" + std::to_string(scenario.seed);
+  }
+  if (request.secure) {
+    // Every identity must be good before anything starts: a child refused by DDS Security
+    // would otherwise fail the run halfway through discovery. (A ready-made --security DIR is
+    // passed on unchanged like every bus option; each child checks its own files.)
+    std::vector<int> ids;
+    for (const UavSpec& uav : scenario.uavs) ids.push_back(uav.id);
+    const std::vector<std::string> identities = team_identities(ids);
+    try {
+      if (request.certs.empty()) request.certs = request.out + "/certs";
+      const CertificateReport made = ensure_certificates(request.certs, identities, false);
+      if (!request.quiet && !made.created.empty()) {
+        std::cerr << "uavcov run: made certificates for " << made.created.size()
+                  << " identities in " << request.certs << "\n";
+      }
+      request.bus.security_dir = request.certs;
+    } catch (const std::exception& e) {
+      std::cerr << "uavcov run: " << e.what() << "\n";
+      return kExitFailure;
+    }
   }
   const std::vector<ChildSpec> plan = make_plan(request, scenario, sibling_folder());
   for (const ChildSpec& spec : plan) {

@@ -134,6 +134,10 @@ struct WorldNode::Impl {
     for (auto& [id, slot] : uavs) {
       if (slot.live && slot.handle == handle) {
         slot.live = false;
+        // A restarted process starts again from its tick-0 state: its old states must not be
+        // taken for newer ones.
+        slot.states.clear();
+        slot.last_relayed.reset();
         say("UAV " + std::to_string(id) + " lost (liveliness): it leaves the team");
       }
     }

@@ -3,6 +3,8 @@ add_executable(uavcov_common_tests
   belief_test.cpp
   collision_avoidance_test.cpp
   coverage_path_test.cpp
+  elevation_raster_test.cpp
+  grid_terrain_test.cpp
   guidance_test.cpp
   kinematics_test.cpp
   mission_runner_test.cpp
@@ -13,6 +15,7 @@ add_executable(uavcov_common_tests
   target_motion_test.cpp
   target_path_test.cpp
   target_predictor_test.cpp
+  terrain_mission_test.cpp
   uav_agent_test.cpp
   uncertainty_test.cpp
   world_sim_test.cpp

@@ -74,7 +74,8 @@ case $case in
     # to the byte.
     "$bin/uavcov" sim "$fig9" --seed 3 --out "$dir/sim" -q >/dev/null || fail "uavcov sim failed"
     for run in first second; do
-      timeout 120 "$bin/uavcov" run "$fig9" --seed 3 --out "$dir/$run" -q >"$dir/$run.log" 2>&1 ||
+      # A starved CPU (CI runs tests in parallel) must not look like a silent UAV here.
+      timeout 120 "$bin/uavcov" run "$fig9" --seed 3 --barrier-timeout 20 --out "$dir/$run" -q >"$dir/$run.log" 2>&1 ||
         fail "uavcov run ($run) exited with $?"
     done
     same_files "$dir/sim" "$dir/first" visits.csv gaps.csv trajectories.csv
@@ -88,7 +89,7 @@ case $case in
     start uav2 "$bin/uavcov-uav" --id 2
     wait_line uav1 "waiting for the mission" 30 && wait_line uav2 "waiting for the mission" 30 ||
       fail "UAVs did not start"
-    start world "$bin/uavcov-world" "$fig9" --seed 3
+    start world "$bin/uavcov-world" "$fig9" --seed 3 --barrier-timeout 20
     wait_line world "UAV 1 joined" 30 && wait_line world "UAV 2 joined" 30 ||
       fail "the world did not see both UAVs"
     timeout 120 "$bin/uavcov-monitor" --out "$dir/report" >"$dir/monitor.log" 2>&1 ||

@@ -1,0 +1,6 @@
+# Google Benchmarks of the kernels in common/ (built when UAVCOV_BUILD_BENCHMARKS is on).
+add_executable(uavcov_kernels_bench
+  agent_step_bench.cpp
+  terrain_visibility_bench.cpp
+)
+target_link_libraries(uavcov_kernels_bench PRIVATE uavcov_common benchmark::benchmark uavcov_warnings)

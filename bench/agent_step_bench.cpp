@@ -1,0 +1,105 @@
+// Cost of one UAV's step (belief update, Voronoi pursuit selection, guidance, kinematics)
+// against the team size N and the number of targets M. The paper says O(MN) for the Voronoi
+// step; the complexity fit below checks it.
+#include "mission.hpp"
+#include "pursuit_selection.hpp"
+#include "scenario_loader.hpp"
+#include "uav_agent.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <random>
+#include <sstream>
+
+namespace {
+
+// N UAVs on a grid and M targets sweeping a square sized so each UAV's share is figure 9's.
+std::string team_yaml(int uavs, int targets) {
+  std::mt19937 rng(7);
+  const double side = 100.0 * std::sqrt(uavs / 2.0);
+  std::uniform_real_distribution<double> coordinate(0.0, side);
+  std::uniform_real_distribution<double> speed(0.1, 0.3);
+  const int columns = static_cast<int>(std::ceil(std::sqrt(uavs)));
+  const double spacing = side / columns;
+  std::ostringstream y;
+  y << "name: bench\nalgorithm: voronoi\nduration: 100\ndt: 0.1\n"
+    << "region: {width: " << side << ", height: " << side << "}\nteam:\n";
+  for (int i = 0; i < uavs; ++i) {
+    y << "  - {id: " << i + 1 << ", position: [" << spacing * (i % columns + 0.5) << ", "
+      << spacing * (i / columns + 0.5) << "], heading_deg: 0}\n";
+  }
+  y << "targets:\n";
+  for (int j = 0; j < targets; ++j) {
+    y << "  - {id: " << j + 1 << ", speed: " << speed(rng) << ", path: {kind: back_and_forth, points: [["
+      << coordinate(rng) << ", " << coordinate(rng) << "], [" << coordinate(rng) << ", "
+      << coordinate(rng) << "]]}}\n";
+  }
+  return y.str();
+}
+
+void AgentStep(benchmark::State& state) {
+  const int uavs = static_cast<int>(state.range(0));
+  const int targets = static_cast<int>(state.range(1));
+  const uavcov::Mission mission =
+      uavcov::make_mission(uavcov::load_scenario_text(team_yaml(uavs, targets), "bench", {}));
+  uavcov::UavAgent agent(mission, 1);
+  std::vector<uavcov::UavState> team;
+  for (int i = 2; i <= uavs; ++i) team.push_back(uavcov::UavAgent(mission, i).initial_state());
+  uavcov::CameraFrame frame;
+  frame.uav = 1;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(agent.step(frame, team));
+    ++frame.tick;
+    frame.time = mission.scenario.time_of(frame.tick);
+    for (uavcov::UavState& s : team) {
+      s.tick = frame.tick;
+      s.time = frame.time;
+    }
+    if (frame.tick >= mission.scenario.tick_count() - 1) {
+      state.PauseTiming();
+      agent = uavcov::UavAgent(mission, 1);
+      frame.tick = 0;
+      state.ResumeTiming();
+    }
+  }
+  state.SetComplexityN(static_cast<std::int64_t>(uavs) * targets);
+}
+
+// The scale table's teams (M = 10 N), then M alone at N = 8 and N alone at M = 80.
+BENCHMARK(AgentStep)
+    ->Args({2, 20})->Args({8, 80})->Args({32, 320})->Args({64, 640})
+    ->Args({8, 20})->Args({8, 320})->Args({8, 640})
+    ->Args({2, 80})->Args({32, 80})->Args({64, 80})
+    ->Complexity(benchmark::oN);
+
+}  // namespace
+
+namespace {
+
+// Algorithm 3's selection alone (the step above runs it only when the pursuit target was
+// surveyed): Voronoi cells by (20) over every UAV and target, then the largest gamma in the
+// own cell. O(M N).
+void VoronoiSelection(benchmark::State& state) {
+  const int uavs = static_cast<int>(state.range(0));
+  const int targets = static_cast<int>(state.range(1));
+  std::mt19937 rng(11);
+  const double side = 100.0 * std::sqrt(uavs / 2.0);
+  std::uniform_real_distribution<double> coordinate(0.0, side);
+  uavcov::SelectionProblem problem;
+  problem.self = 1;
+  for (int i = 1; i <= uavs; ++i) problem.uavs.push_back({i, {coordinate(rng), coordinate(rng)}, uavcov::kNoTarget});
+  for (int j = 1; j <= targets; ++j) {
+    problem.targets.push_back({j, {coordinate(rng), coordinate(rng)}, coordinate(rng), true});
+  }
+  for (auto _ : state) benchmark::DoNotOptimize(uavcov::select_voronoi(problem));
+  state.SetComplexityN(static_cast<std::int64_t>(uavs) * targets);
+}
+
+BENCHMARK(VoronoiSelection)
+    ->Args({2, 20})->Args({8, 80})->Args({32, 320})->Args({64, 640})
+    ->Args({8, 20})->Args({8, 320})->Args({8, 640})
+    ->Args({2, 80})->Args({32, 80})->Args({64, 80})
+    ->Complexity(benchmark::oN);
+
+}  // namespace

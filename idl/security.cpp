@@ -1,0 +1,46 @@
+#include "security.hpp"
+
+#include <unistd.h>
+
+#include <stdexcept>
+
+namespace uavcov::wire {
+
+SecurityFiles security_files(const std::filesystem::path& dir, const std::string& identity) {
+  return {dir / "ca.pem", dir / "governance.p7s", dir / (identity + ".pem"),
+          dir / (identity + ".key"), dir / (identity + ".permissions.p7s")};
+}
+
+std::vector<std::pair<std::string, std::string>> security_properties(
+    const std::filesystem::path& dir, const std::string& identity) {
+  if (identity.empty()) throw std::runtime_error("--security needs an identity (internal error)");
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec)) {
+    throw std::runtime_error("--security: '" + dir.string() +
+                             "' is not a folder (make one with 'uavcov certs DIR --uavs N')");
+  }
+  // Absolute: Fast DDS opens the files later, and file:// URIs must not depend on the cwd.
+  const SecurityFiles f = security_files(std::filesystem::absolute(dir), identity);
+  for (const auto* p : {&f.ca_certificate, &f.governance, &f.certificate, &f.private_key,
+                        &f.permissions}) {
+    if (!std::filesystem::is_regular_file(*p, ec) || ::access(p->c_str(), R_OK) != 0) {
+      throw std::runtime_error("--security: no readable " + p->filename().string() + " in '" +
+                               dir.string() + "' for identity '" + identity +
+                               "' (make it with 'uavcov certs " + dir.string() + " --uavs N')");
+    }
+  }
+  const auto uri = [](const std::filesystem::path& p) { return "file://" + p.string(); };
+  return {
+      {"dds.sec.auth.plugin", "builtin.PKI-DH"},
+      {"dds.sec.auth.builtin.PKI-DH.identity_ca", uri(f.ca_certificate)},
+      {"dds.sec.auth.builtin.PKI-DH.identity_certificate", uri(f.certificate)},
+      {"dds.sec.auth.builtin.PKI-DH.private_key", uri(f.private_key)},
+      {"dds.sec.access.plugin", "builtin.Access-Permissions"},
+      {"dds.sec.access.builtin.Access-Permissions.permissions_ca", uri(f.ca_certificate)},
+      {"dds.sec.access.builtin.Access-Permissions.governance", uri(f.governance)},
+      {"dds.sec.access.builtin.Access-Permissions.permissions", uri(f.permissions)},
+      {"dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC"},
+  };
+}
+
+}  // namespace uavcov::wire

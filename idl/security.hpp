@@ -1,0 +1,31 @@
+#pragma once
+// DDS Security for a participant: the files of one identity in a folder made by `uavcov certs`,
+// and the Fast DDS properties that turn on authentication (PKI-DH), access control
+// (Permissions) and encryption (AES-GCM-GMAC) with them. No DDS header here: the certificate
+// generator in tools/ shares the file names without depending on Fast DDS.
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace uavcov::wire {
+
+// Where `uavcov certs` puts each file. One CA signs both the identities and the governance and
+// permissions documents (DDS Security allows one CA in both roles).
+struct SecurityFiles {
+  std::filesystem::path ca_certificate;  // ca.pem: identity CA and permissions CA
+  std::filesystem::path governance;      // governance.p7s: signed by the CA
+  std::filesystem::path certificate;     // <identity>.pem: signed by the CA
+  std::filesystem::path private_key;     // <identity>.key: mode 0600
+  std::filesystem::path permissions;     // <identity>.permissions.p7s: signed by the CA
+};
+
+SecurityFiles security_files(const std::filesystem::path& dir, const std::string& identity);
+
+// The participant properties for `identity` (world, monitor, uav<N>) in `dir`.
+// @throws std::runtime_error naming the first file that is missing or unreadable, so that a
+// process fails before it joins the bus rather than with Fast DDS's log lines.
+std::vector<std::pair<std::string, std::string>> security_properties(
+    const std::filesystem::path& dir, const std::string& identity);
+
+}  // namespace uavcov::wire

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# GIVEN report folders from `uavcov sim` (before and after `uavcov report` draws the plots) and
+# from `uavcov figure` WHEN each report.html is loaded in headless Chromium without network THEN
+# there is no console error or failed load, the tau table is in the DOM and shows the run's tau;
+# and a page with a deliberate error is caught (the check is not blind).
+source "$(dirname "$0")/common.sh"
+
+check_page() { "$src/tools/isolated" "$py" "$here/check_html.py" "$@" || fail "page check failed: $*"; }
+
+run=$work/run
+"$uavcov" sim "$src/scenarios/fig8.yaml" --set duration=60 --out "$run" -q >/dev/null
+tau=$("$py" -c "import json,sys; print('%.1f s' % json.load(open(sys.argv[1]))['max_revisit_s'])" "$run/report.json")
+# As the simulator (and the monitor) write it: no plots yet, so no image may be referenced.
+check_page "$run/report.html" --selector '#tau-table' --selector '#targets' --text "#tau=$tau"
+grep -q '<img' "$run/report.html" && fail "report.html links a plot that does not exist"
+
+"$uavcov" report "$run" >/dev/null || fail "uavcov report failed"
+check_images "$run/snapshots.png" "$run/snapshots.svg"
+check_page "$run/report.html" --selector '#tau-table' --selector '#uavs' --selector 'img' --text "#tau=$tau"
+
+"$uavcov" figure 9 --seeds 2 --duration 60 --out "$work/fig9" -q >/dev/null || fail "figure 9 failed"
+check_page "$work/fig9/report.html" --selector '#tau-table' --selector 'img'
+
+cat >"$work/broken.html" <<'HTML'
+<!DOCTYPE html><html><head><link rel="icon" href="data:,"></head><body>
+<img src="no-such-plot.png"><script>console.error("deliberate");</script></body></html>
+HTML
+check_page "$work/broken.html" --expect-errors
+expect_exit 2 "not a report folder" -- "$uavcov" report "$work"
+echo "html test passed"

@@ -1,0 +1,13 @@
+# Faults over a real network of namespaces (net_test.sh; needs root, nftables and iproute2).
+set(net_cases kill-rejoin partition monitor-restart world-restart lockstep-loss)
+foreach(scenario fig9 team4)
+  foreach(loss 0 10 30 50)
+    list(APPEND net_cases loss-${scenario}-${loss})
+  endforeach()
+endforeach()
+foreach(case IN LISTS net_cases)
+  add_test(NAME net_${case}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/net_test.sh ${case} $<TARGET_FILE_DIR:uavcov> ${PROJECT_SOURCE_DIR})
+  # Each case starts 4-6 processes: two at a time on a 2-core machine at most.
+  set_tests_properties(net_${case} PROPERTIES TIMEOUT 300 LABELS net PROCESSORS 2)
+endforeach()

@@ -1,0 +1,285 @@
+#!/usr/bin/env bash
+# Faults over a real network: world + monitor on one "host", each UAV on its own, hosts being
+# network namespaces joined by veth links through a bridge (netns.sh), UDP only. Loss is made
+# with nftables on the receiving host, partitions by taking a link down. One case per CTest
+# entry; each prints its measurements as "RESULT key=value ..." lines (docs/reliability.md).
+#   net_test.sh CASE BIN_DIR PROJECT_SOURCE_DIR
+# Waiting is on log lines (grep on a followed file) or on process exit, always under `timeout`.
+set -uo pipefail
+[[ $# -eq 3 ]] || { echo "usage: $0 CASE BIN_DIR PROJECT_SOURCE_DIR" >&2; exit 2; }
+case=$1
+bin=$(readlink -f "$2")
+src=$(readlink -f "$3")
+here=$(dirname "$(readlink -f "$0")")
+# shellcheck source=netns.sh
+source "$here/netns.sh"
+dir=$(mktemp -d "${TMPDIR:-/tmp}/uavcov-net-$case.XXXXXX")
+set -m  # each background job in its own process group
+pids=()
+failures=0
+rate=${UAVCOV_NET_RATE:-20}  # simulated seconds per wall second in real-time cases
+
+cleanup() {
+  for pid in "${pids[@]}"; do kill -TERM -- "-$pid" 2>/dev/null; done
+  for pid in "${pids[@]}"; do
+    timeout 10 tail --pid="$pid" -f /dev/null 2>/dev/null || kill -KILL -- "-$pid" 2>/dev/null
+  done
+  net_down
+  if ((failures > 0)); then
+    for log in "$dir"/*.log; do [[ -f $log ]] && { echo "---- $log" >&2; tail -n 25 "$log" >&2; }; done
+  fi
+  rm -rf "$dir"
+}
+trap cleanup EXIT
+trap 'exit 1' INT TERM
+
+fail() { echo "FAIL [$case]: $*" >&2; failures=$((failures + 1)); }
+result() { echo "RESULT case=$case $*"; }
+now() { date +%s.%N; }
+elapsed() { python3 -c "import sys; print(f'{float(sys.argv[2]) - float(sys.argv[1]):.2f}')" "$1" "$2"; }
+
+# start NAME HOST CMD...: CMD on HOST in the background, output in $dir/NAME.log.
+start() {
+  local name=$1 host=$2; shift 2
+  on "$host" "$@" >"$dir/$name.log" 2>&1 &
+  pids+=($!)
+  eval "pid_$name=$!"
+}
+
+# wait_line NAME PATTERN SECONDS: true once NAME's log has a line matching PATTERN.
+wait_line() { timeout "$3" grep -q -m1 -E "$2" <(tail -n +1 -F "$dir/$1.log" 2>/dev/null); }
+
+# mark NAME, then wait_new NAME PATTERN SECONDS: as wait_line, for lines written after the mark.
+declare -A marks
+mark() { marks[$1]=$(wc -l <"$dir/$1.log"); }
+wait_new() {
+  timeout "$3" grep -q -m1 -E "$2" <(tail -n +$((${marks[$1]:-0} + 1)) -F "$dir/$1.log" 2>/dev/null)
+}
+
+# wait_sim NAME T SECONDS: true once the monitor NAME's progress reaches simulated time T.
+wait_sim() {
+  timeout "$3" awk -v t="$2" '/monitor: t = / { if ($4 + 0 >= t) exit 0 }' \
+    <(tail -n +1 -F "$dir/$1.log" 2>/dev/null)
+}
+
+# wait_exit PID SECONDS: the exit status of a background job, 124 if it outlived SECONDS.
+wait_exit() {
+  timeout "$2" tail --pid="$1" -f /dev/null || return 124
+  wait "$1"
+}
+
+json() { python3 -c "import json,sys; r=json.load(open(sys.argv[1])); print($2)" "$1"; }
+
+uav_hosts() { local i; for ((i = 1; i <= $1; i++)); do echo "uav$i"; done; }
+
+# fly SCENARIO N [WORLD_ARGS...]: world and monitor on host "world", UAV i on host "uav$i".
+fly() {
+  local scenario=$1 n=$2; shift 2
+  local i
+  for ((i = 1; i <= n; i++)); do start "uav$i" "uav$i" "$bin/uavcov-uav" --id "$i" --transport udp; done
+  start monitor world "$bin/uavcov-monitor" --transport udp --out "$dir/report"
+  start world world "$bin/uavcov-world" "$scenario" --transport udp --start-timeout 60 "$@"
+}
+
+# finish SECONDS: waits for the world and the monitor to end the mission.
+finish() {
+  local rc
+  wait_exit "$pid_world" "$1"; rc=$?
+  ((rc == 0)) || fail "world exited with $rc"
+  wait_exit "$pid_monitor" 30; rc=$?
+  ((rc == 0)) || fail "monitor exited with $rc"
+}
+
+# A report for the whole mission, every target seen, tau in (0, bound).
+expect_sane_report() {
+  local report=$1/report.json bound=$2
+  [[ -f $report ]] || { fail "no report at $report"; return 1; }
+  [[ $(json "$report" "all(t['visits'] > 0 for t in r['targets'])") == True ]] || fail "a target was never seen"
+  [[ $(json "$report" "0 < r['max_revisit_s'] < $bound") == True ]] ||
+    fail "tau out of range (0, $bound): $(json "$report" "r['max_revisit_s']")"
+}
+
+scenario_of() { case $1 in fig9) echo "$src/scenarios/fig9.yaml 2" ;; team4) echo "$src/scenarios/team4.yaml 4" ;; esac; }
+
+case $case in
+  loss-*)
+    # loss-SCENARIO-PERCENT: each UAV drops PERCENT % of what its teammates send it (the radio);
+    # the world's links (camera, physics) are clean. UAVs fly on the last shared data.
+    IFS=- read -r _ name percent <<<"$case"
+    read -r scenario n <<<"$(scenario_of "$name")"
+    mapfile -t uavs < <(uav_hosts "$n")
+    net_up world "${uavs[@]}" || { fail "namespaces"; exit 1; }
+    if ((percent > 0)); then
+      for a in "${uavs[@]}"; do for b in "${uavs[@]}"; do
+        [[ $a == "$b" ]] || loss "$a" "$b" "$percent" || fail "loss rule on $a"
+      done; done
+    fi
+    fly "$scenario" "$n" --mode realtime --rate "$rate"
+    finish 200
+    expect_sane_report "$dir/report" 400
+    drops=0
+    for a in "${uavs[@]}"; do drops=$((drops + $(dropped "$a"))); done
+    if ((percent > 0 && drops == 0)); then fail "the loss rules dropped nothing"; fi
+    r=$dir/report/report.json
+    [[ -f $r ]] && result "scenario=$name loss=$percent tau=$(json "$r" "round(r['max_revisit_s'], 1)")" \
+      "dropped_packets=$drops ticks_missed=$(json "$r" "r['ticks_missed']")"
+    ;;
+
+  kill-rejoin)
+    # SIGKILL UAV 2 mid-mission: UAV 1 must drop it from its partition (liveliness) and cover
+    # all the targets; a restarted UAV 2 is briefed from the durable topics and flies its share.
+    net_up world uav1 uav2 || { fail "namespaces"; exit 1; }
+    fly "$src/scenarios/fig9.yaml" 2 --mode realtime --rate 10 --set duration=400
+    wait_sim monitor 100 60 || fail "the mission did not reach t = 100 s"
+    mark uav1
+    kill -KILL "$pid_uav2"
+    t_kill=$(now)
+    wait_new uav1 "teammate 2 lost \(liveliness\)" 10 || fail "UAV 1 kept UAV 2 in its partition"
+    t_reassign=$(now)
+    wait_line world "UAV 2 lost \(liveliness\)" 5 || fail "the world did not drop UAV 2"
+    wait_sim monitor 250 60 || fail "the mission did not reach t = 250 s"
+    mv "$dir/uav2.log" "$dir/uav2-first.log"
+    t_restart=$(now)
+    start uav2 uav2 "$bin/uavcov-uav" --id 2 --transport udp
+    wait_new uav1 "teammate 2 joined" 20 || fail "UAV 1 did not see UAV 2 rejoin"
+    t_rejoin=$(now)
+    wait_line uav2 "ready" 5 || fail "the restarted UAV 2 was not briefed"
+    finish 120
+    expect_sane_report "$dir/report" 400
+    # After the kill (t ~ 100 s) and before the rejoin (t ~ 250 s), UAV 1 alone saw every target;
+    # after the rejoin UAV 2 sees targets again.
+    v=$dir/report/visits.csv
+    if [[ -f $v ]]; then
+      alone=$(awk -F, 'NR > 1 && $2 > 110 && $2 < 240 && $4 == "1" { print $1 }' "$v" | sort -u | wc -l)
+      ((alone == 5)) || fail "UAV 1 alone saw $alone of 5 targets between the kill and the rejoin"
+      back=$(awk -F, 'NR > 1 && $2 > 260 && $4 ~ /(^|;)2(;|$)/' "$v" | wc -l)
+      ((back > 0)) || fail "the rejoined UAV 2 saw no target"
+    fi
+    result "reassign_s=$(elapsed "$t_kill" "$t_reassign") rejoin_s=$(elapsed "$t_restart" "$t_rejoin")" \
+      "rate=10 tau=$(json "$dir/report/report.json" "round(r['max_revisit_s'], 1)")"
+    ;;
+
+  partition)
+    # A UAV's radio cut both ways for a while (nftables, 100 %): both keep flying on their own
+    # belief (each alone in its partition), and are a team again once it heals.
+    net_up world uav1 uav2 || { fail "namespaces"; exit 1; }
+    fly "$src/scenarios/fig9.yaml" 2 --mode realtime --rate 10 --set duration=300
+    wait_sim monitor 60 60 || fail "the mission did not reach t = 60 s"
+    mark uav1; mark uav2
+    loss uav1 uav2 100 && loss uav2 uav1 100 || fail "partition rules"
+    wait_new uav1 "teammate 2 lost" 10 || fail "UAV 1 kept UAV 2 across the partition"
+    wait_new uav2 "teammate 1 lost" 10 || fail "UAV 2 kept UAV 1 across the partition"
+    mark uav1; mark uav2
+    wait_sim monitor 150 60 || fail "the mission stopped during the partition"
+    ip netns exec "$(net_ns uav1)" nft flush table inet uavcov_loss
+    ip netns exec "$(net_ns uav2)" nft flush table inet uavcov_loss
+    t_heal=$(now)
+    wait_new uav1 "teammate 2 joined" 20 || fail "UAV 1 did not see UAV 2 again"
+    wait_new uav2 "teammate 1 joined" 20 || fail "UAV 2 did not see UAV 1 again"
+    t_team=$(now)
+    finish 120
+    expect_sane_report "$dir/report" 300
+    v=$dir/report/visits.csv
+    for u in 1 2; do
+      n=$(awk -F, -v u="$u" 'NR > 1 && $2 > 70 && $2 < 150 && $4 ~ "(^|;)" u "(;|$)"' "$v" | wc -l)
+      ((n > 0)) || fail "UAV $u saw nothing while partitioned"
+    done
+    result "heal_to_team_s=$(elapsed "$t_heal" "$t_team")"
+    ;;
+
+  monitor-restart)
+    # A monitor from the start (the reference), one that starts late and is stopped mid-mission,
+    # and one started after it: each reports the period it saw, correctly.
+    net_up world uav1 uav2 || { fail "namespaces"; exit 1; }
+    fly "$src/scenarios/fig9.yaml" 2 --mode realtime --rate 10 --set duration=300
+    wait_sim monitor 80 60 || fail "the mission did not reach t = 80 s"
+    start late world "$bin/uavcov-monitor" --transport udp --out "$dir/late"
+    wait_sim late 180 60 || fail "the late monitor made no progress"
+    kill -TERM "$pid_late"
+    wait_exit "$pid_late" 30 || fail "the late monitor failed on SIGTERM"
+    t_stop=$(now)
+    start again world "$bin/uavcov-monitor" --transport udp --out "$dir/again"
+    wait_line again "joined late" 20 || fail "the restarted monitor did not join"
+    t_again=$(now)
+    finish 120
+    wait_exit "$pid_again" 30 || fail "the restarted monitor failed"
+    for m in late again; do
+      r=$dir/$m/report.json
+      [[ -f $r ]] || { fail "no report from the $m monitor"; continue; }
+      [[ $(json "$r" "r['observed_from_s'] > 50") == True ]] || fail "$m: observed_from_s $(json "$r" "r['observed_from_s']")"
+      [[ $(json "$r" "r['ticks_missed']") == 0 ]] || fail "$m: ticks missed $(json "$r" "r['ticks_missed']")"
+      # Every visit wholly inside the observed period is one of the reference's, to the ms.
+      python3 - "$dir/report" "$dir/$m" <<'EOF' || fail "$m: visits differ from the reference monitor's"
+import csv, json, sys
+ref, part = sys.argv[1], sys.argv[2]
+r = json.load(open(f"{part}/report.json"))
+lo, hi = r["observed_from_s"] + 0.2, r["observed_to_s"] - 0.2
+rows = lambda d: {(v["target_id"], v["start_s"], v["end_s"]) for v in csv.DictReader(open(f"{d}/visits.csv"))}
+inside = {v for v in rows(part) if float(v[1]) > lo and float(v[2]) < hi}
+missing = inside - rows(ref)
+print(f"{len(inside)} visits inside [{lo}, {hi}], {len(missing)} not in the reference")
+sys.exit(1 if missing or not inside else 0)
+EOF
+    done
+    result "late_from_s=$(json "$dir/late/report.json" "r['observed_from_s']")" \
+      "late_to_s=$(json "$dir/late/report.json" "r['observed_to_s']")" \
+      "restart_from_s=$(json "$dir/again/report.json" "r['observed_from_s']")" \
+      "restart_join_s=$(elapsed "$t_stop" "$t_again")"
+    ;;
+
+  world-restart)
+    # The world dies: the UAVs hold and say so; a new world with the same scenario is a new
+    # mission, which the running UAVs join from tick 0 (docs/reliability.md).
+    net_up world uav1 uav2 || { fail "namespaces"; exit 1; }
+    fly "$src/scenarios/fig9.yaml" 2 --mode realtime --rate 10 --set duration=200
+    wait_sim monitor 50 60 || fail "the mission did not reach t = 50 s"
+    kill -KILL "$pid_world"
+    t_kill=$(now)
+    wait_line uav1 "holding" 10 && wait_line uav2 "holding" 10 || fail "the UAVs did not hold"
+    t_hold=$(now)
+    kill -TERM "$pid_monitor"; wait_exit "$pid_monitor" 30
+    mv "$dir/world.log" "$dir/world-first.log"
+    t_restart=$(now)
+    start monitor world "$bin/uavcov-monitor" --transport udp --out "$dir/report"
+    start world world "$bin/uavcov-world" "$src/scenarios/fig9.yaml" --transport udp --mode realtime \
+      --rate 10 --set duration=200 --start-timeout 30
+    wait_line uav1 "re-briefing" 20 && wait_line uav2 "re-briefing" 20 || fail "the UAVs did not re-brief"
+    wait_line world "flying" 30 || fail "the new world did not start"
+    t_fly=$(now)
+    grep -q "start timeout" "$dir/world.log" && fail "the new world started without its UAVs"
+    finish 120
+    expect_sane_report "$dir/report" 200
+    [[ $(json "$dir/report/report.json" "r['observed_from_s']") == 0.0 ]] || fail "the new mission's report starts late"
+    result "hold_after_kill_s=$(elapsed "$t_kill" "$t_hold") restart_to_flying_s=$(elapsed "$t_restart" "$t_fly")"
+    ;;
+
+  lockstep-loss)
+    # Lockstep with 30 % loss on UAV 2's world link and a 3 s cut of it: barrier timeouts keep
+    # the run going and the report counts them.
+    net_up world uav1 uav2 || { fail "namespaces"; exit 1; }
+    loss uav2 world 30 || fail "loss rule"
+    fly "$src/scenarios/fig9.yaml" 2 --barrier-timeout 0.2 --set duration=300
+    # Lockstep runs too fast for progress lines: the cut starts when the world starts flying.
+    wait_line world "flying" 60 || fail "the mission did not start"
+    link_down uav2
+    wait_line world "UAV 2 lost" 10 || fail "the world did not drop the cut-off UAV"
+    mark world
+    link_up uav2
+    wait_new world "UAV 2 joined" 30 || fail "UAV 2 did not come back"
+    finish 200
+    r=$dir/report/report.json
+    expect_sane_report "$dir/report" 300
+    [[ -f $r ]] && {
+      [[ $(json "$r" "r['counters']['barrier_timeouts'] > 0") == True ]] || fail "no barrier timeout counted"
+      [[ $(json "$r" "r['observed_to_s'] >= 299") == True ]] || fail "the run stopped early"
+      ((($(dropped uav2)) > 0)) || fail "the loss rule dropped nothing"
+      result "barrier_timeouts=$(json "$r" "int(r['counters']['barrier_timeouts'])") dropped_packets=$(dropped uav2)" \
+        "tau=$(json "$r" "round(r['max_revisit_s'], 1)")"
+    }
+    ;;
+
+  *) echo "unknown case $case" >&2; exit 2 ;;
+esac
+
+((failures == 0)) && echo "ok   [$case]"
+exit $((failures > 0))

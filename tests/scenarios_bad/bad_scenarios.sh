@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Every malformed scenario in this folder is refused by `uavcov check` with a non-zero exit and
+# exactly one error line, which starts with the file's .expect text ("file:line: key: expected").
+#   bad_scenarios.sh UAVCOV_BINARY
+set -uo pipefail
+uavcov=$(readlink -f "$1")
+cd "$(dirname "$0")"
+failures=0 n=0
+for f in *.yaml; do
+  n=$((n + 1))
+  expect=$(<"${f%.yaml}.expect")
+  out=$(timeout 20 "$uavcov" check "$f" 2>&1); rc=$?
+  if ((rc == 0 || rc >= 124)); then
+    echo "FAIL $f: exit $rc"; failures=$((failures + 1)); continue
+  fi
+  first=$(grep -m1 -F "$f:" <<<"$out")
+  if [[ $first != "$expect"* ]]; then
+    echo "FAIL $f: expected '$expect...', got: $out"; failures=$((failures + 1))
+  elif (($(grep -c -F "$f:" <<<"$out") != 1)); then
+    echo "FAIL $f: more than one error: $out"; failures=$((failures + 1))
+  fi
+done
+echo "$((n - failures)) of $n malformed scenarios refused with the expected error"
+exit $((failures > 0))

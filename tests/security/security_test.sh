@@ -1,0 +1,220 @@
+#!/usr/bin/env bash
+# DDS Security end to end (docs/security.md). One case per CTest entry, each inside tools/isolated
+# (its own network namespace and /dev/shm).
+#   security_test.sh CASE BIN_DIR PROJECT_SOURCE_DIR
+# Waiting is on the processes' own output lines or on their exit, each bounded by `timeout`;
+# nothing sleeps to synchronise. Every check has a control that shows it can fail: what the
+# secured bus refuses, the open bus allows.
+set -uo pipefail
+[[ $# -eq 3 ]] || { echo "usage: $0 CASE BIN_DIR PROJECT_SOURCE_DIR" >&2; exit 2; }
+case=$1
+bin=$(readlink -f "$2")
+src=$(readlink -f "$3")
+fig9=$src/scenarios/fig9.yaml
+dir=$(mktemp -d "${TMPDIR:-/tmp}/uavcov-security-$case.XXXXXX")
+set -m  # background jobs get their own process group
+pids=()
+failures=0
+
+cleanup() {
+  for pid in "${pids[@]}"; do kill -TERM -- "-$pid" 2>/dev/null; done
+  for pid in "${pids[@]}"; do timeout 10 tail --pid="$pid" -f /dev/null 2>/dev/null || kill -KILL -- "-$pid" 2>/dev/null; done
+  if ((failures > 0)); then
+    for log in "$dir"/*.log; do [[ -f $log ]] && { echo "---- $log" >&2; tail -n 30 "$log" >&2; }; done
+  fi
+  rm -rf "$dir"
+}
+trap cleanup EXIT
+
+fail() { echo "FAIL [$case]: $*" >&2; failures=$((failures + 1)); }
+
+# start NAME CMD...: runs CMD in the background with its output in $dir/NAME.log.
+start() {
+  local name=$1; shift
+  "$@" >"$dir/$name.log" 2>&1 &
+  pids+=($!)
+  eval "pid_$name=$!"
+}
+
+# wait_line NAME PATTERN SECONDS: true once NAME's log has a line matching PATTERN.
+wait_line() {
+  timeout "$3" grep -q -m1 -E "$2" <(tail -n +1 -F "$dir/$1.log" 2>/dev/null)
+}
+
+# wait_exit PID SECONDS: the exit status of a background job, 124 if it outlived SECONDS.
+wait_exit() {
+  if ! timeout "$2" tail --pid="$1" -f /dev/null; then return 124; fi
+  wait "$1"
+}
+
+# stop NAME: SIGTERM to a background job, and its exit status once it has gone (bounded).
+stop() {
+  local pid
+  eval "pid=\$pid_$1"
+  kill -TERM "$pid" 2>/dev/null
+  wait_exit "$pid" 20
+}
+
+# run NAME ARGS...: a bounded `uavcov run` of fig9 with seed 3, report in $dir/NAME.
+run() {
+  local name=$1; shift
+  timeout 180 "$bin/uavcov" run "$fig9" --seed 3 --out "$dir/$name" -q "$@" >"$dir/$name.log" 2>&1 ||
+    fail "uavcov run $* ($name) exited with $?"
+}
+
+same_files() {
+  local a=$1 b=$2; shift 2
+  for f in "$@"; do
+    cmp -s "$a/$f" "$b/$f" || fail "$f differs between $a and $b: $(diff "$a/$f" "$b/$f" | head -3)"
+  done
+}
+
+# intruder_counts NAME: "MATCHED SAMPLES FAKE_READERS" from an intruder's last line.
+intruder_counts() {
+  sed -n -E 's/^intruder: matched ([0-9]+) samples ([0-9]+) fake_readers ([0-9]+).*/\1 \2 \3/p' "$dir/$1.log"
+}
+
+case $case in
+  certs)
+    # The files are made, with private modes; a second call keeps them; a broken one is remade;
+    # --force remakes all; bad input is one clear error.
+    certs=$dir/certs
+    "$bin/uavcov" certs "$certs" --uavs 2 >"$dir/first.log" 2>&1 || fail "uavcov certs exited with $?"
+    grep -q "new CA, 4 identities made, 0 kept" "$dir/first.log" || fail "first call: $(cat "$dir/first.log")"
+    for f in ca.pem ca.key governance.p7s world.pem world.key world.permissions.p7s \
+             monitor.pem monitor.key monitor.permissions.p7s uav1.pem uav1.key uav2.permissions.p7s; do
+      [[ -f $certs/$f ]] || fail "missing $f"
+    done
+    for key in "$certs"/*.key; do
+      [[ $(stat -c %a "$key") == 600 ]] || fail "$key has mode $(stat -c %a "$key")"
+    done
+    [[ $(stat -c %a "$certs") == 700 ]] || fail "the folder has mode $(stat -c %a "$certs")"
+    openssl verify -CAfile "$certs/ca.pem" "$certs/uav2.pem" >/dev/null || fail "uav2.pem not signed by ca.pem"
+    openssl smime -verify -text -in "$certs/world.permissions.p7s" -CAfile "$certs/ca.pem" -purpose any \
+      2>/dev/null | grep -q "<topic>uavcov/clock</topic>" || fail "world's permissions do not verify or lack the clock"
+    if openssl smime -verify -text -in "$certs/uav1.permissions.p7s" -CAfile "$certs/ca.pem" -purpose any \
+         2>/dev/null | sed -n '/<publish>/,/<\/publish>/p' | grep -q clock; then
+      fail "uav1 may publish the clock (which carries the camera frames)"
+    fi
+    before=$(sha256sum "$certs/world.pem")
+    "$bin/uavcov" certs "$certs" --uavs 3 >"$dir/second.log" 2>&1 || fail "second call exited with $?"
+    grep -q ": 1 identities made, 4 kept" "$dir/second.log" || fail "second call: $(cat "$dir/second.log")"
+    [[ $(sha256sum "$certs/world.pem") == "$before" ]] || fail "a valid world.pem was remade"
+    echo garbage >"$certs/uav1.pem"
+    "$bin/uavcov" certs "$certs" --uavs 3 >"$dir/third.log" 2>&1 || fail "third call exited with $?"
+    grep -q ": 1 identities made, 4 kept" "$dir/third.log" || fail "broken uav1.pem: $(cat "$dir/third.log")"
+    "$bin/uavcov" certs "$certs" --uavs 3 --force >"$dir/force.log" 2>&1 || fail "--force exited with $?"
+    grep -q "new CA, 5 identities made" "$dir/force.log" || fail "--force: $(cat "$dir/force.log")"
+    [[ $(sha256sum "$certs/world.pem") != "$before" ]] || fail "--force kept world.pem"
+    "$bin/uavcov" certs "$certs" >"$dir/bad.log" 2>&1
+    [[ $? == 2 ]] || fail "no --uavs: exit status not 2"
+    # A process with a missing identity fails before it flies, with one clear line.
+    "$bin/uavcov-uav" --id 7 --security "$certs" >"$dir/uav7.log" 2>&1
+    status=$?
+    [[ $status != 0 ]] || fail "uavcov-uav with no uav7 files exited 0"
+    grep -q "no readable uav7.pem" "$dir/uav7.log" || fail "uav7: $(cat "$dir/uav7.log")"
+    # A certificate from another CA is refused by DDS Security itself, not just by file checks.
+    "$bin/uavcov" certs "$dir/other" --uavs 1 >/dev/null 2>&1 || fail "second CA not made"
+    cp "$dir/other/uav1.pem" "$dir/other/uav1.key" "$certs/"
+    timeout 30 "$bin/uavcov-uav" --id 1 --security "$certs" >"$dir/uav1.log" 2>&1
+    status=$?
+    [[ $status != 0 && $status != 124 ]] || fail "uavcov-uav with a foreign certificate: exit $status"
+    grep -q "DDS Security refused the identity 'uav1'" "$dir/uav1.log" || fail "foreign uav1: $(tail -3 "$dir/uav1.log")"
+    ;;
+
+  same-report)
+    # A secured lockstep mission flies exactly as the in-process reference and the open run.
+    "$bin/uavcov" sim "$fig9" --seed 3 --out "$dir/sim" -q >/dev/null || fail "uavcov sim failed"
+    run open
+    run secure --secure
+    [[ -f $dir/secure/certs/ca.pem ]] || fail "--secure made no certificates in <out>/certs"
+    same_files "$dir/sim" "$dir/secure" visits.csv gaps.csv trajectories.csv
+    same_files "$dir/open" "$dir/secure" visits.csv gaps.csv trajectories.csv
+    # Reused, not remade, by a second secured run into another folder.
+    before=$(sha256sum "$dir/secure/certs/ca.pem")
+    run again --secure --certs "$dir/secure/certs"
+    [[ $(sha256sum "$dir/secure/certs/ca.pem") == "$before" ]] || fail "the CA was remade"
+    same_files "$dir/sim" "$dir/again" visits.csv
+    ;;
+
+  intruders)
+    # Control: on an open bus the intruder discovers the team, reads its topics and its fake
+    # clock writer (camera frames travel in the clock) matches the UAVs' readers.
+    start open_intruder "$bin/uavcov-intruder" --inject --wait 170
+    wait_line open_intruder "^intruder: ready" 30 || fail "open intruder not ready"
+    run open
+    stop open_intruder
+    read -r matched samples fake <<<"$(intruder_counts open_intruder)"
+    ((${matched:-0} > 0 && ${samples:-0} > 0 && ${fake:-0} > 0)) ||
+      fail "control: the intruder on an open bus got matched=$matched samples=$samples fake=$fake"
+    # Secured: one intruder with no certificate, one with a world identity from another CA.
+    "$bin/uavcov" certs "$dir/team" --uavs 2 >/dev/null 2>&1 || fail "team certificates not made"
+    "$bin/uavcov" certs "$dir/other" --uavs 2 >/dev/null 2>&1 || fail "foreign certificates not made"
+    start anonymous "$bin/uavcov-intruder" --inject --wait 170
+    start foreign "$bin/uavcov-intruder" --inject --wait 170 --security "$dir/other" --as world
+    wait_line anonymous "^intruder: ready" 30 || fail "anonymous intruder not ready"
+    wait_line foreign "^intruder: ready" 30 || fail "foreign intruder not ready"
+    run secure --secure --certs "$dir/team"
+    stop anonymous
+    stop foreign
+    for who in anonymous foreign; do
+      read -r matched samples fake <<<"$(intruder_counts $who)"
+      [[ -n ${matched:-} ]] || fail "$who printed no counts"
+      [[ ${matched:-x} == 0 && ${samples:-x} == 0 && ${fake:-x} == 0 ]] ||
+        fail "$who on the secured bus: matched=$matched samples=$samples fake_readers=$fake"
+      grep -Eq "published [1-9]" "$dir/$who.log" || fail "$who published no fake frame"
+    done
+    # Its fake camera frames reached no UAV: the report is the reference's.
+    "$bin/uavcov" sim "$fig9" --seed 3 --out "$dir/sim" -q >/dev/null || fail "uavcov sim failed"
+    same_files "$dir/sim" "$dir/secure" visits.csv gaps.csv trajectories.csv
+    ;;
+
+  refused-writer)
+    # Camera frames travel inside the clock sample: a UAV writing camera data is a UAV writing
+    # the clock.
+    certs=$dir/certs
+    "$bin/uavcov" certs "$certs" --uavs 1 >/dev/null 2>&1 || fail "certificates not made"
+    timeout 30 "$bin/uavcov-intruder" --security "$certs" --as uav1 --write clock >"$dir/uav1.log" 2>&1
+    status=$?
+    [[ $status == 4 ]] || fail "a uav1 clock (camera) writer: exit $status, not 4 (refused)"
+    grep -q "refused: cannot create a writer on uavcov/clock" "$dir/uav1.log" || fail "uav1: $(cat "$dir/uav1.log")"
+    timeout 30 "$bin/uavcov-intruder" --security "$certs" --as monitor --write uav_state >"$dir/monitor.log" 2>&1
+    status=$?
+    [[ $status == 4 ]] || fail "a monitor uav_state writer: exit $status, not 4 (refused)"
+    # Controls: what the permissions allow is created.
+    timeout 30 "$bin/uavcov-intruder" --security "$certs" --as world --write clock >"$dir/world.log" 2>&1 ||
+      fail "a world clock writer: exit $? ($(cat "$dir/world.log"))"
+    timeout 30 "$bin/uavcov-intruder" --security "$certs" --as uav1 --write uav_state >"$dir/uav1state.log" 2>&1 ||
+      fail "a uav1 uav_state writer: exit $? ($(cat "$dir/uav1state.log"))"
+    ;;
+
+  capture)
+    # Over UDP on loopback (shared memory would bypass lo), the mission's name travels in the
+    # mission sample: in clear on an open bus, nowhere in the bytes on a secured one.
+    marker=SecretMarker$RANDOM$RANDOM
+    command -v tshark >/dev/null || { fail "tshark is not installed"; exit 1; }
+    for mode in open secure; do
+      extra=()
+      [[ $mode == secure ]] && extra=(--secure)
+      start "tshark_$mode" tshark -n -i lo -w "$dir/$mode.pcap"
+      wait_line "tshark_$mode" "Capturing on" 30 || fail "tshark did not start ($mode)"
+      run "$mode" --transport udp --set "name=$marker" "${extra[@]}"
+      stop "tshark_$mode" >/dev/null
+      size=$(stat -c %s "$dir/$mode.pcap" 2>/dev/null || echo 0)
+      ((size > 100000)) || fail "the $mode capture holds only $size bytes"
+      hits=$(grep -a -c "$marker" "$dir/$mode.pcap")
+      case $mode in
+        open) ((hits > 0)) || fail "control: the marker is not in the open capture" ;;
+        secure) ((hits == 0)) || fail "the marker is in the secured capture ($hits packets)" ;;
+      esac
+      rtps=$(tshark -n -r "$dir/$mode.pcap" -Y rtps 2>/dev/null | wc -l)
+      ((rtps > 100)) || fail "the $mode capture holds only $rtps RTPS packets"
+      echo "[$case] $mode capture: $size bytes, $rtps RTPS packets, marker found on $hits lines of the file"
+    done
+    ;;
+
+  *) echo "unknown case $case" >&2; exit 2 ;;
+esac
+
+((failures == 0)) && echo "PASS [$case]"
+exit $((failures > 0))

@@ -1,0 +1,361 @@
+#!/usr/bin/env python3
+"""Plots of uavcov report folders and sweeps, in the style of the paper's figures 6-12.
+
+`uavcov figure`, `uavcov sweep` and `uavcov report` call this script; it can also be run by
+hand. Every plot is written as PNG and SVG.
+
+  uavcov_plot.py run DIR
+      snapshots.{png,svg} in a report folder: panels (a)-(e) trajectory snapshots, (f) gaps.
+  uavcov_plot.py figure --out STEM --title TEXT RUN_DIR...
+      figures 6, 8-11: snapshots from the first run, (f) revisit gaps pooled over all runs.
+  uavcov_plot.py coverage --out STEM --baseline-label TEXT --baseline RUN_DIR... -- RUN_DIR...
+      figure 7: (a) the coverage path, (b) its revisit gaps beside the baseline's.
+  uavcov_plot.py sweep --out STEM CSV [--title TEXT]
+      tau against the first swept parameter (median, quartiles, range; one line per value of
+      the second parameter when there is one).
+  uavcov_plot.py tau-pair --out STEM --title TEXT CSV_A CSV_B
+      figure 12: tau against Vmax and tau against Umax on the same tau axis.
+
+Input files are those of common/report_files.cpp: report.json, gaps.csv, trajectories.csv,
+and the sweep CSV of tools/sweep_command.cpp.
+"""
+
+import argparse
+import csv
+import json
+import math
+import os
+import sys
+from collections import defaultdict
+
+import matplotlib
+
+matplotlib.use("Agg")  # files only, never a window
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+# Reproducible SVGs: no date, fixed ids.
+plt.rcParams["svg.hashsalt"] = "uavcov"
+plt.rcParams["font.size"] = 9
+
+UAV_COLOURS = ["#d62728", "#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"]
+TARGET_COLOUR = "#17becf"  # the paper's cyan dots
+SNAPSHOTS = 5
+
+
+# ---------------------------------------------------------------- reading report folders
+
+
+class Run:
+    """One report folder, loaded."""
+
+    def __init__(self, folder):
+        self.folder = folder
+        with open(os.path.join(folder, "report.json"), encoding="utf-8") as f:
+            self.report = json.load(f)
+        self.gaps = defaultdict(list)  # target id -> [gap length, s]
+        with open(os.path.join(folder, "gaps.csv"), encoding="utf-8") as f:
+            for row in csv.DictReader(f):
+                self.gaps[int(row["target_id"])].append(float(row["length_s"]))
+        self.uavs = defaultdict(list)     # id -> rows (t, x, y, z)
+        self.targets = defaultdict(list)  # id -> rows (t, x, y, z)
+        traj = os.path.join(folder, "trajectories.csv")
+        if os.path.exists(traj):
+            with open(traj, encoding="utf-8") as f:
+                for row in csv.DictReader(f):
+                    entry = (float(row["time_s"]), float(row["x_m"]), float(row["y_m"]),
+                             float(row["z_m"]))
+                    (self.uavs if row["entity"] == "uav" else self.targets)[int(row["id"])].append(entry)
+        self.uavs = {k: np.array(v) for k, v in sorted(self.uavs.items())}
+        self.targets = {k: np.array(v) for k, v in sorted(self.targets.items())}
+
+    @property
+    def tau(self):
+        return self.report["max_revisit_s"]
+
+    def target_ids(self):
+        return [t["id"] for t in self.report["targets"]]
+
+    def region(self):
+        r = self.report.get("region", {})
+        return r.get("width_m", 100.0) or 100.0, r.get("height_m", 100.0) or 100.0
+
+    def footprint_radius(self, ground_height=0.0):
+        """(Z - z) tan(alpha / 2): the ground circle a UAV sees (section 3)."""
+        cam = self.report.get("camera", {})
+        altitude = cam.get("altitude_m", 20.0) or 20.0
+        fov = cam.get("fov_rad", math.pi / 2) or math.pi / 2
+        return max(altitude - ground_height, 0.0) * math.tan(fov / 2)
+
+
+def save(fig, stem):
+    """Writes stem.png and stem.svg."""
+    os.makedirs(os.path.dirname(os.path.abspath(stem)), exist_ok=True)
+    fig.savefig(stem + ".png", dpi=130, bbox_inches="tight")
+    fig.savefig(stem + ".svg", bbox_inches="tight", metadata={"Date": None})
+    plt.close(fig)
+
+
+# ---------------------------------------------------------------- panels
+
+
+def at_time(rows, t):
+    """The last row at or before time t (rows sorted by time)."""
+    i = np.searchsorted(rows[:, 0], t, side="right") - 1
+    return rows[max(i, 0)]
+
+
+def snapshot_panel(ax, run, t_from, t_to, letter):
+    """The paper's panels (a)-(e): each UAV's track over (t_from, t_to] (solid), its position and
+    vision circle at t_to (dashed), and the targets at t_to (cyan dots) with their recent tracks."""
+    width, height = run.region()
+    ax.set_xlim(0, width)
+    ax.set_ylim(0, height)
+    ax.set_aspect("equal")
+    ax.set_title(f"({letter}) t = {t_to:.0f} s", fontsize=9)
+    ax.tick_params(labelsize=7)
+    for tid, rows in run.targets.items():
+        window = rows[(rows[:, 0] > t_from) & (rows[:, 0] <= t_to)]
+        if len(window):
+            ax.plot(window[:, 1], window[:, 2], color=TARGET_COLOUR, lw=0.8, alpha=0.45)
+        now = at_time(rows, t_to)
+        ax.plot(now[1], now[2], "o", color=TARGET_COLOUR, ms=5, mec="k", mew=0.4)
+        ax.annotate(str(tid), (now[1], now[2]), xytext=(3, 3), textcoords="offset points",
+                    fontsize=7)
+    for i, (uid, rows) in enumerate(run.uavs.items()):
+        colour = UAV_COLOURS[i % len(UAV_COLOURS)]
+        window = rows[(rows[:, 0] > t_from) & (rows[:, 0] <= t_to)]
+        if len(window):
+            ax.plot(window[:, 1], window[:, 2], color=colour, lw=1.0,
+                    label=f"UAV {uid}")
+        now = at_time(rows, t_to)
+        ax.plot(now[1], now[2], "^", color=colour, ms=5)
+        # Footprint on flat ground under the UAV; with terrain the circle for a target at height
+        # z is smaller, which the report's coverage accounts for.
+        ax.add_patch(plt.Circle((now[1], now[2]), run.footprint_radius(), fill=False,
+                                ls="--", lw=0.9, color=colour))
+
+
+def gap_box_panel(ax, runs_by_label, title):
+    """Revisit gaps per target as box plots, pooled over the runs (seeds) of each label. The
+    whiskers reach the smallest and largest gap, so the top of each whisker is that target's
+    worst revisit time over all seeds; the dots are each seed's tau_j."""
+    labels = list(runs_by_label)
+    ids = sorted({tid for runs in runs_by_label.values() for r in runs for tid in r.target_ids()})
+    n = len(labels)
+    width = 0.7 / n
+    for k, label in enumerate(labels):
+        runs = runs_by_label[label]
+        data = [[g for r in runs for g in r.gaps.get(tid, [])] or [0.0] for tid in ids]
+        pos = [i + 1 + (k - (n - 1) / 2) * width for i in range(len(ids))]
+        colour = UAV_COLOURS[k % len(UAV_COLOURS)] if n > 1 else "#1f77b4"
+        bp = ax.boxplot(data, positions=pos, widths=width * 0.85, whis=(0, 100), patch_artist=True,
+                        showfliers=False, manage_ticks=False)
+        for box in bp["boxes"]:
+            box.set(facecolor=colour, alpha=0.35, edgecolor=colour)
+        for part in ("whiskers", "caps", "medians"):
+            for line in bp[part]:
+                line.set(color=colour if part != "medians" else "k")
+        per_seed = [[max(r.gaps.get(tid, [0.0])) for r in runs] for tid in ids]
+        for p, values in zip(pos, per_seed):
+            ax.plot([p] * len(values), values, ".", color=colour, ms=3, alpha=0.8)
+        ax.plot([], [], "s", color=colour, alpha=0.5, label=label)
+    ax.set_xticks(range(1, len(ids) + 1))
+    ax.set_xticklabels([f"T{tid}" for tid in ids])
+    ax.set_xlabel("target")
+    ax.set_ylabel("revisit time (s)")
+    ax.set_title(title, fontsize=9)
+    ax.grid(axis="y", alpha=0.3)
+    if n > 1:
+        ax.legend(fontsize=7, loc="upper left")
+
+
+def snapshots_figure(runs, title, stem):
+    """Panels (a)-(e) from the first run, (f) gaps pooled over all runs."""
+    first = runs[0]
+    duration = first.report.get("observed_to_s", 500.0)
+    start = first.report.get("observed_from_s", 0.0)
+    fig, axes = plt.subplots(2, 3, figsize=(12, 8))
+    if not first.uavs:
+        for ax in axes.flat[:SNAPSHOTS]:
+            ax.text(0.5, 0.5, "no trajectories.csv", ha="center", transform=ax.transAxes)
+    else:
+        instants = [start + (duration - start) * (k + 1) / SNAPSHOTS for k in range(SNAPSHOTS)]
+        previous = start
+        for k, (ax, t) in enumerate(zip(axes.flat, instants)):
+            snapshot_panel(ax, first, previous, t, "abcde"[k])
+            previous = t
+        axes.flat[0].legend(fontsize=7, loc="lower left")
+    taus = [r.tau for r in runs]
+    seeds = f"{len(runs)} seed{'s' if len(runs) > 1 else ''}"
+    gap_box_panel(axes.flat[5], {"": runs},
+                  f"(f) revisit gaps, {seeds}: tau median {np.median(taus):.1f} s, "
+                  f"range {min(taus):.1f}-{max(taus):.1f} s")
+    fig.suptitle(f"{title}  (snapshots: seed {first.report.get('seed')})")
+    fig.tight_layout()
+    save(fig, stem)
+
+
+def coverage_figure(runs, baseline, baseline_label, title, stem):
+    """Figure 7: (a) the UAV's whole path on the coverage path, (b) gaps against the baseline."""
+    first = runs[0]
+    fig, (ax_a, ax_b) = plt.subplots(1, 2, figsize=(12, 5.2),
+                                     gridspec_kw={"width_ratios": [1, 1.4]})
+    width, height = first.region()
+    ax_a.set_xlim(0, width)
+    ax_a.set_ylim(0, height)
+    ax_a.set_aspect("equal")
+    for tid, rows in first.targets.items():
+        ax_a.plot(rows[:, 1], rows[:, 2], color=TARGET_COLOUR, lw=0.7, alpha=0.5)
+        ax_a.annotate(f"T{tid}", (rows[0, 1], rows[0, 2]), fontsize=7)
+    for i, (uid, rows) in enumerate(first.uavs.items()):
+        ax_a.plot(rows[:, 1], rows[:, 2], color=UAV_COLOURS[i % len(UAV_COLOURS)], lw=1.0,
+                  label=f"UAV {uid} path")
+    ax_a.set_title("(a) the UAV on the complete coverage path (cyan: target tracks)", fontsize=9)
+    ax_a.legend(fontsize=7, loc="lower left")
+    label = "coverage path"
+    taus = [r.tau for r in runs]
+    base_taus = [r.tau for r in baseline]
+    gap_box_panel(ax_b, {f"{label} (tau median {np.median(taus):.0f} s)": runs,
+                         f"{baseline_label} (tau median {np.median(base_taus):.0f} s)": baseline},
+                  f"(b) revisit gaps per target, {len(runs)} seeds each")
+    fig.suptitle(title)
+    fig.tight_layout()
+    save(fig, stem)
+
+
+# ---------------------------------------------------------------- sweeps
+
+
+def read_sweep(path):
+    """Rows of a sweep CSV; the swept parameters are the columns before 'seed'."""
+    with open(path, encoding="utf-8") as f:
+        reader = csv.DictReader(f)
+        rows = list(reader)
+        fields = reader.fieldnames or []
+    if "seed" not in fields or "tau_s" not in fields:
+        sys.exit(f"uavcov_plot: {path} is not a sweep CSV (no seed or tau_s column)")
+    params = fields[1:fields.index("seed")]  # column 0 is the run number
+    if not params:
+        sys.exit(f"uavcov_plot: {path} names no swept parameter")
+    return params, rows
+
+
+def as_number(text):
+    try:
+        return float(text)
+    except ValueError:
+        return None
+
+
+def tau_against(ax, params, rows, colour_offset=0):
+    """Median (line), quartiles (dark band), range (light band) and every run (dots) of tau
+    against params[0]; one series per value of params[1] when a second parameter was swept."""
+    x_name = params[0]
+    group_name = params[1] if len(params) > 1 else None
+    groups = defaultdict(list)
+    for row in rows:
+        groups[row[group_name] if group_name else ""].append(row)
+    xs_all = [row[x_name] for row in rows]
+    numeric = all(as_number(x) is not None for x in xs_all)
+    categories = list(dict.fromkeys(xs_all))
+    for k, (group, members) in enumerate(groups.items()):
+        colour = UAV_COLOURS[(k + colour_offset) % len(UAV_COLOURS)]
+        by_x = defaultdict(list)
+        for row in members:
+            by_x[row[x_name]].append(float(row["tau_s"]))
+        keys = sorted(by_x, key=lambda v: as_number(v) if numeric else categories.index(v))
+        x = np.array([as_number(v) if numeric else categories.index(v) for v in keys])
+        values = [np.array(by_x[v]) for v in keys]
+        med = np.array([np.median(v) for v in values])
+        ax.fill_between(x, [v.min() for v in values], [v.max() for v in values], color=colour,
+                        alpha=0.12, lw=0)
+        ax.fill_between(x, [np.percentile(v, 25) for v in values],
+                        [np.percentile(v, 75) for v in values], color=colour, alpha=0.25, lw=0)
+        label = f"{group_name} = {group}" if group_name else "median"
+        ax.plot(x, med, "-o", color=colour, ms=4, label=label)
+        for xi, v in zip(x, values):
+            ax.plot([xi] * len(v), v, ".", color=colour, ms=3, alpha=0.6)
+    if not numeric:
+        ax.set_xticks(range(len(categories)))
+        ax.set_xticklabels(categories)
+    ax.set_xlabel(x_name)
+    ax.set_ylabel("max revisit time tau (s)")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7, title="line: median; bands: quartiles, range", title_fontsize=7)
+
+
+def sweep_figure(csv_path, title, stem):
+    params, rows = read_sweep(csv_path)
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    tau_against(ax, params, rows)
+    seeds = len({row["seed"] for row in rows})
+    ax.set_title(title or f"tau against {params[0]} ({seeds} seeds per point)", fontsize=10)
+    fig.tight_layout()
+    save(fig, stem)
+
+
+def tau_pair_figure(csv_a, csv_b, title, stem):
+    """Figure 12: tau against Vmax and against Umax, sharing the tau axis so the two effects
+    can be compared by eye."""
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.5), sharey=True)
+    for k, (ax, path) in enumerate(zip(axes, (csv_a, csv_b))):
+        params, rows = read_sweep(path)
+        tau_against(ax, params, rows, colour_offset=k)
+        ax.set_title(f"({'ab'[k]}) tau against {params[0]}", fontsize=9)
+    fig.suptitle(title)
+    fig.tight_layout()
+    save(fig, stem)
+
+
+# ---------------------------------------------------------------- command line
+
+
+def main(argv):
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    sub = parser.add_subparsers(dest="command", required=True)
+    p = sub.add_parser("run", help="plots of one report folder")
+    p.add_argument("folder")
+    p = sub.add_parser("figure", help="figures 6, 8-11")
+    p.add_argument("--out", required=True, help="output path without extension")
+    p.add_argument("--title", default="")
+    p.add_argument("runs", nargs="+")
+    p = sub.add_parser("coverage", help="figure 7")
+    p.add_argument("--out", required=True)
+    p.add_argument("--title", default="")
+    p.add_argument("--baseline-label", default="baseline")
+    p.add_argument("--baseline", nargs="+", required=True)
+    p.add_argument("runs", nargs="+")
+    p = sub.add_parser("sweep", help="tau against a swept parameter")
+    p.add_argument("--out", required=True)
+    p.add_argument("--title", default="")
+    p.add_argument("csv")
+    p = sub.add_parser("tau-pair", help="figure 12")
+    p.add_argument("--out", required=True)
+    p.add_argument("--title", default="")
+    p.add_argument("csv_a")
+    p.add_argument("csv_b")
+    args = parser.parse_args(argv)
+
+    try:
+        if args.command == "run":
+            run = Run(args.folder)
+            title = f"{run.report.get('scenario')} ({run.report.get('algorithm')}), tau = {run.tau:.1f} s"
+            snapshots_figure([run], title, os.path.join(args.folder, "snapshots"))
+        elif args.command == "figure":
+            snapshots_figure([Run(d) for d in args.runs], args.title, args.out)
+        elif args.command == "coverage":
+            coverage_figure([Run(d) for d in args.runs], [Run(d) for d in args.baseline],
+                            args.baseline_label, args.title, args.out)
+        elif args.command == "sweep":
+            sweep_figure(args.csv, args.title, args.out)
+        else:
+            tau_pair_figure(args.csv_a, args.csv_b, args.title, args.out)
+    except (OSError, KeyError, ValueError, json.JSONDecodeError) as e:
+        print(f"uavcov_plot: {e}", file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
