@@ -41,7 +41,8 @@ def run_distributed(uavcov, scenario, out, extra=()):
             timeouts = int(match.group(4))
     code = process.wait(timeout=600)
     if code != 0 or rate is None:
-        sys.exit(f"bench: uavcov run {scenario} failed ({code}):\n{''.join(lines[-20:])}")
+        print(f"bench: uavcov run {scenario} failed ({code}):\n{''.join(lines[-8:])}", file=sys.stderr)
+        return None
     return {"ticks_per_s": rate, "startup_s": flying, "barrier_timeouts": timeouts,
             "wall_s": time.monotonic() - started}
 
@@ -80,12 +81,16 @@ def main():
     work = pathlib.Path(tempfile.mkdtemp(prefix="uavcov-bench-"))
     rows = []
 
-    def measure(label, scenario, agents, probe_ticks):
-        dist = [run_distributed(uavcov, scenario, work / f"{label}-{i}", args.extra)
-                for i in range(args.repeats)]
+    def measure(label, scenario, agents, probe_ticks, extra=tuple(args.extra)):
+        attempts = [run_distributed(uavcov, scenario, work / f"{label}-{i}", extra)
+                    for i in range(args.repeats)]
+        dist = [r for r in attempts if r is not None]
+        if not dist:
+            rows.append({"case": label, "uavs": agents, "failed": len(attempts)})
+            return
         local = [run_in_process(uavcov, scenario, work / f"{label}-sim-{i}") for i in range(args.repeats)]
         probe = [run_probe(agents, probe_ticks) for _ in range(args.repeats)]
-        row = {"case": label, "uavs": agents,
+        row = {"case": label, "uavs": agents, "failed": len(attempts) - len(dist),
                "distributed_ticks_per_s": median_of(dist, "ticks_per_s"),
                "startup_s": median_of(dist, "startup_s"),
                "barrier_timeouts": max(r["barrier_timeouts"] for r in dist),
@@ -104,11 +109,16 @@ def main():
         scenario.write_text(subprocess.run(
             [sys.executable, str(HERE / "team_scenario.py"), str(n), str(10 * n),
              "--duration", str(duration)], capture_output=True, text=True, check=True).stdout)
-        measure(f"N={n}, M={10 * n}", scenario, n, int(duration * 10))
+        # Beyond 32 participants, discovery goes through a server (DESIGN.md: large teams).
+        extra = tuple(args.extra) + (("--discovery-server",) if n > 32 else ())
+        measure(f"N={n}, M={10 * n}", scenario, n, int(duration * 10), extra)
 
     print("| case | UAVs | distributed ticks/s | start-up s | in-process ticks/s | bare barrier ticks/s | barrier / uavcov |")
     print("| --- | ---: | ---: | ---: | ---: | ---: | ---: |")
     for r in rows:
+        if "distributed_ticks_per_s" not in r:
+            print(f"| {r['case']} | {r['uavs']} | failed ({r['failed']} runs) | | | | |")
+            continue
         print(f"| {r['case']} | {r['uavs']} | {r['distributed_ticks_per_s']:.0f} | {r['startup_s']:.2f} | "
               f"{r['in_process_ticks_per_s']:.0f} | {r['probe_ticks_per_s']:.0f} | {r['probe_over_uavcov']:.2f} |")
     if args.json:

@@ -6,7 +6,9 @@ namespace po = boost::program_options;
 
 namespace uavcov::wire {
 
-void add_bus_options(po::options_description& options, BusCommandLine& cli) {
+void add_bus_options(po::options_description& options, BusCommandLine& cli, bool launcher) {
+  auto* server = po::value(&cli.discovery_server);
+  if (launcher) server->implicit_value(kStartDiscoveryServer);
   options.add_options()
       ("domain", po::value(&cli.domain)->default_value(0), "DDS domain id (0-232)")
       ("transport", po::value(&cli.transport),
@@ -14,8 +16,10 @@ void add_bus_options(po::options_description& options, BusCommandLine& cli) {
        "udp: UDP on every interface, no shared memory (several hosts or containers)")
       ("dds-profile", po::value(&cli.profile_file),
        "Fast DDS XML profile file; its default participant profile is used")
-      ("discovery-server", po::value(&cli.discovery_server),
-       "HOST:PORT of a 'fastdds discovery' server, for networks without multicast")
+      ("discovery-server", server,
+       launcher ? "HOST:PORT of a 'fastdds discovery' server, for networks without multicast; "
+                  "without a value, start one on 127.0.0.1:11811 for this run"
+                : "HOST:PORT of a 'fastdds discovery' server, for networks without multicast")
       ("security", po::value(&cli.security_dir),
        "folder made by 'uavcov certs': authenticate, encrypt and check permissions");
 }

@@ -18,7 +18,11 @@ struct BusCommandLine {
   std::string security_dir;
 };
 
-void add_bus_options(boost::program_options::options_description& options, BusCommandLine& cli);
+// The launcher's own command line (`launcher`) also accepts --discovery-server without a value:
+// it then starts a server itself, and the option reads kStartDiscoveryServer.
+inline constexpr const char* kStartDiscoveryServer = "start";
+void add_bus_options(boost::program_options::options_description& options, BusCommandLine& cli,
+                     bool launcher = false);
 
 // @throws std::invalid_argument with a message fit for the user.
 BusOptions to_bus_options(const BusCommandLine& cli, const std::string& identity,

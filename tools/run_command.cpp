@@ -48,7 +48,8 @@ constexpr seconds kReapGrace{2};      // after SIGKILL, for the kernel to hand t
 constexpr seconds kShmCleanLimit{10};
 constexpr std::size_t kTailLines = 20;
 
-enum class Role { tool, monitor, uav, world };
+// A server (the discovery server) runs for the whole run and is stopped after the others.
+enum class Role { tool, server, monitor, uav, world };
 
 struct ChildSpec {
   Role role;
@@ -213,7 +214,7 @@ void Launcher::on_output(Child& c, ChildProcess::Stream s, std::string_view byte
 }
 
 void Launcher::show(Child& c, ChildProcess::Stream s, const OutputSplitter::Piece& piece) {
-  if (c.spec.role == Role::tool) {
+  if (c.spec.role == Role::tool || c.spec.role == Role::server) {
     c.tail.push(piece.text);  // shown only if it fails
     return;
   }
@@ -352,7 +353,7 @@ int Launcher::run(const std::vector<ChildSpec>& plan, const std::filesystem::pat
     if (limit) consider(started + *limit);
     bool waiting = false;
     for (auto& c : children_) {
-      if (!c->pending(now)) continue;
+      if (!c->pending(now) || c->spec.role == Role::server) continue;
       waiting = true;
       if (!world_ended_) continue;  // the mission runs: the world decides when it ends
       // The world has ended: the others get a grace period to finish on their own.
@@ -389,6 +390,7 @@ int Launcher::run(const std::vector<ChildSpec>& plan, const std::filesystem::pat
     if (!waiting) break;
     pump(next);
   }
+  stop_all(kStopGrace);  // what is left: the servers
   return finish(out, before);
 }
 
@@ -457,6 +459,7 @@ struct RunRequest {
   std::string mode;
   std::string rate;  // kept as typed: the world parses it
   std::string barrier_timeout;  // likewise
+  std::optional<std::filesystem::path> discovery_server;  // --discovery-server alone: fastdds to start
   double timeout_s = 0;
   bool quiet = false;
   wire::BusCommandLine bus;
@@ -474,6 +477,11 @@ std::vector<ChildSpec> make_plan(const RunRequest& request, const Scenario& scen
                                  const std::filesystem::path& bin) {
   const std::vector<std::string> bus = wire::bus_arguments(request.bus);
   std::vector<ChildSpec> plan;
+  if (request.discovery_server) {
+    const auto [host, port] = wire::parse_host_port(request.bus.discovery_server);
+    plan.push_back({Role::server, "discovery server", *request.discovery_server,
+                    {"discovery", "-i", "0", "-l", host, "-p", std::to_string(port)}});
+  }
   std::vector<std::string> monitor_args = {"--out", request.out};
   append(monitor_args, bus);
   plan.push_back({Role::monitor, "monitor", bin / "uavcov-monitor", monitor_args});
@@ -525,7 +533,7 @@ std::optional<int> parse_request(const std::vector<std::string>& args, RunReques
        "to every process")
       ("certs", po::value(&r.certs), "--secure: certificate folder (default: <out>/certs)");
   po::options_description bus_options("bus options, passed to every process unchanged");
-  wire::add_bus_options(bus_options, r.bus);
+  wire::add_bus_options(bus_options, r.bus, true);
   options.add(bus_options);
   bool help = false;
   if (!parse_command_line(args, options, "scenario", &help)) return kExitUsage;
@@ -563,6 +571,15 @@ Exit status: 0 done, 1 a process failed, 2 bad usage or scenario, 130/143 interr
   if (!r.certs.empty() && !r.secure) {
     std::cerr << "uavcov run: --certs needs --secure\n";
     return kExitUsage;
+  }
+  if (r.bus.discovery_server == wire::kStartDiscoveryServer) {
+    r.discovery_server = find_on_path("fastdds");
+    if (!r.discovery_server) {
+      std::cerr << "uavcov run: --discovery-server without HOST:PORT starts 'fastdds discovery', "
+                   "but fastdds is not on PATH (Debian: apt install fastdds-tools)\n";
+      return kExitUsage;
+    }
+    r.bus.discovery_server = "127.0.0.1:11811";
   }
   try {
     wire::to_bus_options(r.bus, "launcher", "uavcov run");  // the children would refuse it later

@@ -83,6 +83,18 @@ case $case in
     expect_complete_report "$dir/first"
     ;;
 
+  discovery-server)
+    # `uavcov run --discovery-server` starts a server, every process discovers through it
+    # alone, and the launcher stops it at the end.
+    "$bin/uavcov" sim "$fig9" --seed 3 --set duration=100 --out "$dir/sim" -q >/dev/null
+    timeout 120 "$bin/uavcov" run "$fig9" --seed 3 --set duration=100 --barrier-timeout 20 \
+      --out "$dir/report" --domain 78 --discovery-server >"$dir/run.log" 2>&1 ||
+      fail "uavcov run exited with $?"
+    same_files "$dir/sim" "$dir/report" visits.csv
+    pgrep -f -- "--domain 78" >/dev/null && fail "processes left: $(pgrep -af -- "--domain 78")"
+    pgrep -f "fastdds discovery -i 0 -l 127.0.0.1 -p 11811" >/dev/null && fail "the server was left running"
+    ;;
+
   manual-order)
     # By hand, in separate "terminals": UAVs first, then the world, the monitor last.
     start uav1 "$bin/uavcov-uav" --id 1
