@@ -60,7 +60,14 @@ struct UavNode::Impl {
   };
   std::deque<PendingTick> pending;
   std::map<UavId, std::map<Tick, UavState>> team;  // real time: recent states of the teammates
-  std::map<UavId, dds::InstanceHandle_t> team_handle;  // real time: to drop a teammate on liveliness
+  // Real time, per teammate: its instance and writer (to drop it when its liveliness is lost)
+  // and when we last heard it.
+  struct Link {
+    dds::InstanceHandle_t instance;
+    dds::InstanceHandle_t writer;
+    Clock::time_point heard;
+  };
+  std::map<UavId, Link> links;
   std::vector<BeliefSnapshot> snapshots;                // received, not yet merged
   bool finished = false;
   // Real time: when the last clock of our mission came, and whether we hold for want of one.
@@ -155,7 +162,14 @@ struct UavNode::Impl {
       if (!info.valid_data) {
         // The teammate's writer lost its liveliness (killed, or cut off by a partition): it
         // leaves our Voronoi partition until its states come again.
-        if (info.instance_state != dds::ALIVE_INSTANCE_STATE) forget_teammate(info.instance_handle);
+        if (info.instance_state != dds::ALIVE_INSTANCE_STATE) {
+          for (const auto& [id, link] : links) {
+            if (link.instance == info.instance_handle) {
+              forget_teammate(id, "liveliness");
+              break;
+            }
+          }
+        }
         continue;
       }
       if (sample.uav_id() == cfg.id) {
@@ -179,7 +193,7 @@ struct UavNode::Impl {
       if (state_writer != nullptr && team.find(id) == team.end()) {
         say("teammate " + std::to_string(id) + " joined: partition over " + std::to_string(team.size() + 2) + " UAVs");
       }
-      team_handle[id] = info.instance_handle;
+      links[id] = {info.instance_handle, info.publication_handle, Clock::now()};
       auto& history = team[id];
       history[s->tick] = std::move(*s);
       while (history.size() > 64) history.erase(history.begin());
@@ -187,16 +201,38 @@ struct UavNode::Impl {
     return taken;
   }
 
-  void forget_teammate(const dds::InstanceHandle_t& handle) {
-    for (auto it = team_handle.begin(); it != team_handle.end(); ++it) {
-      if (it->second != handle) continue;
-      const UavId id = it->first;
-      team_handle.erase(it);
-      if (team.erase(id) > 0) {
-        say("teammate " + std::to_string(id) + " lost (liveliness): partition over " +
-            std::to_string(team.size() + 1) + " UAVs");
+  void forget_teammate(UavId id, const std::string& why) {
+    links.erase(id);
+    if (team.erase(id) > 0) {
+      say("teammate " + std::to_string(id) + " lost (" + why + "): partition over " +
+          std::to_string(team.size() + 1) + " UAVs");
+    }
+  }
+
+  // Fast DDS 2.9 changes no instance state a reader can take when a writer's liveliness lapses;
+  // it reports it in the liveliness status, naming the writer (the counts, not the *_change
+  // fields, which the reader's listener resets). Two writers lost between two polls would name
+  // only the last, so a teammate silent for 1.5 leases is dropped as well.
+  std::int32_t alive_writers = 0, dead_writers = 0;
+  void check_team_liveliness() {
+    dds::LivelinessChangedStatus status;
+    state_reader->get_liveliness_changed_status(status);
+    const bool lost = status.not_alive_count > dead_writers || status.alive_count < alive_writers;
+    alive_writers = status.alive_count;
+    dead_writers = status.not_alive_count;
+    if (lost) {
+      for (const auto& [id, link] : links) {
+        if (link.writer == status.last_publication_handle) {
+          forget_teammate(id, "liveliness");
+          break;
+        }
       }
-      return;
+    }
+    for (auto it = links.begin(); it != links.end();) {
+      const UavId id = it->first;
+      const double silent = seconds_since(it->second.heard);
+      ++it;
+      if (silent > 1.5 * wire::kUavLivelinessLease) forget_teammate(id, "silent for 1.5 s");
     }
   }
 
@@ -222,7 +258,14 @@ struct UavNode::Impl {
       }
       const auto own = std::find_if(tick->frames.begin(), tick->frames.end(),
                                     [&](const CameraFrame& f) { return f.uav == cfg.id; });
-      if (own == tick->frames.end()) continue;  // not (yet) in the world's team
+      if (own == tick->frames.end()) {  // not (yet, or no longer) in the world's team
+        if (!left_out_since) {
+          left_out_since = Clock::now();
+          if (agent) say("tick " + std::to_string(tick->tick) + " came without our frame: not in the world's team");
+        }
+        continue;
+      }
+      left_out_since.reset();
       if (!pending.empty() && own->tick <= pending.back().frame.tick) continue;
       PendingTick p{std::move(*own), {}};
       for (UavState& s : tick->states) {
@@ -319,7 +362,7 @@ struct UavNode::Impl {
     runtime = next;
     pending.clear();
     team.clear();
-    team_handle.clear();
+    links.clear();
     snapshots.clear();
     last_clock.reset();
     holding = false;
@@ -328,11 +371,27 @@ struct UavNode::Impl {
     return true;
   }
 
+  // A world that dropped us (our link was cut long enough for our liveliness to
+  // lapse) sends clocks without our frame, and we step only on a frame: without this the two
+  // would wait for each other for ever. Our latest state, sent again, lets the world take us
+  // back into the team.
+  std::optional<Clock::time_point> left_out_since;
+  Clock::time_point last_announce = Clock::now();
+  void announce_if_left_out() {
+    if (!left_out_since || seconds_since(*left_out_since) < 1.0 || seconds_since(last_announce) < 1.0) return;
+    last_announce = Clock::now();
+    say("the world's clock goes on without us: announcing our state again");
+    publish(agent->state());
+  }
+
   int fly() {
     while (!stop.requested() && !finished) {
       if (!watch_world()) return 1;
       drain_clock();
-      if (state_reader != nullptr) drain_team();
+      if (state_reader != nullptr) {
+        drain_team();
+        check_team_liveliness();
+      }
       drain_beliefs();
       if (finished) break;
       if (runtime.mode == TimeMode::lockstep) {
@@ -351,6 +410,7 @@ struct UavNode::Impl {
         step(pending.back().frame, latest_team());
         pending.clear();
       }
+      announce_if_left_out();
       wait(0.2);
     }
     return 0;

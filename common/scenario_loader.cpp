@@ -1,5 +1,6 @@
 #include "scenario_loader.hpp"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -823,17 +824,47 @@ std::string line_text(const std::string& yaml, int zero_based_line) {
   return line;
 }
 
+// Where each document of a stream starts; nothing else. Counting documents this way, and
+// stopping at two, replaces YAML::LoadAll, which yaml-cpp 0.7 never returns from on some inputs
+// (a lone ",": found by tests/fuzz).
+class DocumentStarts final : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> starts;
+  void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
 YAML::Node parse_document(const std::string& yaml, const std::string& file) {
   std::vector<YAML::Node> docs;
   try {
-    docs = YAML::LoadAll(yaml);
+    std::istringstream in(yaml);
+    YAML::Parser parser(in);
+    DocumentStarts documents;
+    for (int i = 0; i < 2 && parser.HandleNextDocument(documents); ++i) {
+    }
+    if (documents.starts.size() > 1) {
+      const YAML::Mark& second = documents.starts[1];
+      if (second.pos == documents.starts[0].pos) {
+        // The parser made no progress: what is there is not a document.
+        throw ScenarioError(file, second.line + 1, "", "valid YAML (a map of scenario sections)",
+                            line_text(yaml, second.line));
+      }
+      throw ScenarioError(file, second.line + 1, "", "a single YAML document",
+                          "a second document after '---'");
+    }
+    docs.push_back(YAML::Load(yaml));
   } catch (const YAML::ParserException& ex) {
     throw ScenarioError(file, ex.mark.is_null() ? 0 : ex.mark.line + 1, "",
                         "valid YAML (" + ex.msg + ")", line_text(yaml, ex.mark.line));
-  }
-  if (docs.size() > 1) {
-    throw ScenarioError(file, line_of(docs[1]), "", "a single YAML document",
-                        "a second document after '---'");
   }
   YAML::Node root = docs.empty() ? YAML::Node() : docs.front();
   if (root.IsDefined() && !root.IsNull() && !root.IsMap()) {

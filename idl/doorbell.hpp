@@ -32,9 +32,15 @@ class Doorbell : public eprosima::fastdds::dds::DataReaderListener {
   }
 
   // Returns when the bell rang since the last wait returned, or after `seconds`.
-  void wait(double seconds) {
+  void wait(double seconds) { wait_for_rings(1, seconds); }
+
+  // Returns when it rang `rings` times since the last wait returned, or after `seconds`: for a
+  // reader that takes its samples in batches (the monitor), each wake-up costs more than a
+  // sample.
+  void wait_for_rings(std::uint64_t rings, double seconds) {
     std::unique_lock<std::mutex> lock(mutex_);
-    rung_.wait_for(lock, std::chrono::duration<double>(seconds), [this] { return rings_ != seen_; });
+    rung_.wait_for(lock, std::chrono::duration<double>(seconds),
+                   [this, rings] { return rings_ - seen_ >= rings; });
     seen_ = rings_;
   }
 

@@ -132,6 +132,14 @@ dds::DataReaderQos state_reader_qos(TimeMode mode, const QosSizing& s) {
   return q;
 }
 
+dds::DataReaderQos monitor_state_reader_qos(const QosSizing& s) {
+  dds::DataReaderQos q = state_reader_qos(TimeMode::realtime, s);
+  // The monitor takes its samples in batches (every 20 ms or so) only to count them: room for
+  // a batch at high rates, or it would count overwritten states as lost.
+  keep_last(q, kStateDepth, s.uavs);
+  return q;
+}
+
 dds::DataWriterQos belief_writer_qos() {
   dds::DataWriterQos q = dds::DATAWRITER_QOS_DEFAULT;
   durable_single(q);

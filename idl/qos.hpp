@@ -26,6 +26,8 @@ eprosima::fastdds::dds::DataWriterQos clock_writer_qos(TimeMode mode);
 eprosima::fastdds::dds::DataReaderQos clock_reader_qos(TimeMode mode);
 eprosima::fastdds::dds::DataWriterQos state_writer_qos(TimeMode mode);
 eprosima::fastdds::dds::DataReaderQos state_reader_qos(TimeMode mode, const QosSizing& s);
+// Real time only: the monitor counts every state the UAVs publish.
+eprosima::fastdds::dds::DataReaderQos monitor_state_reader_qos(const QosSizing& s);
 eprosima::fastdds::dds::DataWriterQos belief_writer_qos();
 eprosima::fastdds::dds::DataReaderQos belief_reader_qos(const QosSizing& s);
 eprosima::fastdds::dds::DataWriterQos truth_writer_qos(TimeMode mode);

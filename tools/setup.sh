@@ -9,7 +9,7 @@ build=${UAVCOV_BUILD:-$here/build}
 jobs=${UAVCOV_JOBS:-$(nproc)}
 
 packages=(
-  build-essential cmake pkg-config
+  build-essential cmake pkg-config clang
   libeigen3-dev libyaml-cpp-dev libboost-program-options-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools

@@ -47,6 +47,7 @@ struct WorldNode::Impl {
     std::int64_t barrier_timeouts = 0;
     std::optional<Tick> last_relayed;  // tick of the state the last clock carried
     dds::InstanceHandle_t handle;
+    dds::InstanceHandle_t writer;  // the UAV process's state writer, for its liveliness
   };
 
   WorldConfig cfg;
@@ -121,12 +122,30 @@ struct WorldNode::Impl {
       }
       UavSlot& slot = uavs[state->uav];
       slot.handle = info.instance_handle;
+      slot.writer = info.publication_handle;
       if (!slot.live) {
         slot.live = true;
         say("UAV " + std::to_string(state->uav) + " joined");
       }
       slot.states[state->tick] = std::move(*state);
       while (slot.states.size() > 16) slot.states.erase(slot.states.begin());
+    }
+    check_liveliness();
+  }
+
+  // Fast DDS 2.9 reports a writer whose liveliness lapsed in the reader's liveliness status (not
+  // as an instance state a take() would see): the UAV whose writer it names leaves the team.
+  // The counts are compared, not the *_change fields, which the reader's listener resets.
+  std::int32_t alive_writers = 0, dead_writers = 0;
+  void check_liveliness() {
+    dds::LivelinessChangedStatus status;
+    state_reader->get_liveliness_changed_status(status);
+    const bool lost = status.not_alive_count > dead_writers || status.alive_count < alive_writers;
+    alive_writers = status.alive_count;
+    dead_writers = status.not_alive_count;
+    if (!lost) return;
+    for (auto& [id, slot] : uavs) {
+      if (slot.live && slot.writer == status.last_publication_handle) mark_lost(slot.handle);
     }
   }
 

@@ -651,8 +651,15 @@ TEST(ScenarioLoader, EmptyDocumentLacksTheName) {
 
 TEST(ScenarioLoader, SecondDocumentIsAnError) {
   const ScenarioError e = load_error(kFull + "---\nname: other\n");
-  EXPECT_EQ(e.line(), 62);
+  EXPECT_EQ(e.line(), 61);  // the '---' that starts it
   EXPECT_TRUE(contains(e.expected(), "a single YAML document"));
+}
+
+// yaml-cpp 0.7's LoadAll never returns on this (found by tests/fuzz): an error, not a hang.
+TEST(ScenarioLoader, ALoneCommaIsAnErrorNotAHang) {
+  const ScenarioError e = load_error(",");
+  EXPECT_EQ(e.line(), 1);
+  EXPECT_TRUE(contains(e.expected(), "valid YAML"));
 }
 
 // ---- syntax errors and files ----------------------------------------------------------------

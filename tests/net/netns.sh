@@ -6,7 +6,7 @@
 # collide. Multicast (DDS discovery) is routed over eth0; the bridge does not snoop IGMP, so
 # multicast reaches every port.
 #
-# on HOST CMD...: runs CMD in HOST's namespace with a private /dev/shm (UDP-only transport
+# on HOST CMD...: execs CMD in HOST's namespace with a private /dev/shm (UDP-only transport
 # should never touch it; the private mount makes sure a stray segment cannot link two hosts).
 # net_down: removes every namespace made (the caller's EXIT trap calls it).
 
@@ -46,9 +46,11 @@ net_down() {
   net_hosts=()
 }
 
+# It execs (no fork along the way), so `on HOST CMD &` leaves $! the pid of CMD itself: signals
+# sent to it reach the process under test.
 on() {
   local host=$1; shift
-  ip netns exec "$net_prefix-$host" unshare --mount --propagation private -- sh -c \
+  exec ip netns exec "$net_prefix-$host" unshare --mount --propagation private -- sh -c \
     'mount -t tmpfs -o size=64m,mode=1777 tmpfs /dev/shm && exec "$@"' on-host "$@"
 }
 
@@ -59,8 +61,12 @@ loss() {
   ip netns exec "$ns" nft add table inet uavcov_loss || return 1
   ip netns exec "$ns" nft add chain inet uavcov_loss input \
     '{ type filter hook input priority 0; policy accept; }' || return 1
-  ip netns exec "$ns" nft add rule inet uavcov_loss input ip saddr "${net_addr[$2]}" \
-    numgen random mod 100 \< "$3" counter drop
+  if (($3 >= 100)); then  # numgen's range stops at 99: a full cut is a plain drop
+    ip netns exec "$ns" nft add rule inet uavcov_loss input ip saddr "${net_addr[$2]}" counter drop
+  else
+    ip netns exec "$ns" nft add rule inet uavcov_loss input ip saddr "${net_addr[$2]}" \
+      numgen random mod 100 \< "$3" counter drop
+  fi
 }
 
 # dropped HOST: packets HOST's loss rules dropped so far.

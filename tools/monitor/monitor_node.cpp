@@ -144,7 +144,7 @@ struct MonitorNode::Impl {
     if (runtime.mode == TimeMode::realtime) {
       // Only to count what the UAVs publish: the states the world used come inside the clock.
       state_reader = bus.reader(bus.topic<wire::UavStatePubSubType>(kUavState),
-                                wire::state_reader_qos(runtime.mode, sizing), bell);
+                                wire::monitor_state_reader_qos(sizing), bell);
     }
     // Last: a lockstep world starts flying when it sees this reader.
     truth_reader = bus.reader(bus.topic<wire::TruthFramePubSubType>(kTargetTruth),
@@ -326,7 +326,10 @@ struct MonitorNode::Impl {
                           seconds_since(finished_seen) > cfg.finish_grace)) {
         break;
       }
-      wait(0.2);
+      // Batches of about 8 ticks (a clock and a truth sample each), well inside the world's
+      // 32-tick window: with one wake-up per sample, the monitor took more CPU than a UAV and
+      // halved the lockstep rate on 2 cores (measured 1400 against 2670 ticks/s without it).
+      stop.doorbell().wait_for_rings(16, 0.02);
     }
     drain_all();
     advance();
