@@ -12,40 +12,7 @@ bin=$(readlink -f "$2")
 src=$(readlink -f "$3")
 fig9=$src/scenarios/fig9.yaml
 dir=$(mktemp -d "${TMPDIR:-/tmp}/uavcov-security-$case.XXXXXX")
-set -m  # background jobs get their own process group
-pids=()
-failures=0
-
-cleanup() {
-  for pid in "${pids[@]}"; do kill -TERM -- "-$pid" 2>/dev/null; done
-  for pid in "${pids[@]}"; do timeout 10 tail --pid="$pid" -f /dev/null 2>/dev/null || kill -KILL -- "-$pid" 2>/dev/null; done
-  if ((failures > 0)); then
-    for log in "$dir"/*.log; do [[ -f $log ]] && { echo "---- $log" >&2; tail -n 30 "$log" >&2; }; done
-  fi
-  rm -rf "$dir"
-}
-trap cleanup EXIT
-
-fail() { echo "FAIL [$case]: $*" >&2; failures=$((failures + 1)); }
-
-# start NAME CMD...: runs CMD in the background with its output in $dir/NAME.log.
-start() {
-  local name=$1; shift
-  "$@" >"$dir/$name.log" 2>&1 &
-  pids+=($!)
-  eval "pid_$name=$!"
-}
-
-# wait_line NAME PATTERN SECONDS: true once NAME's log has a line matching PATTERN.
-wait_line() {
-  timeout "$3" grep -q -m1 -E "$2" <(tail -n +1 -F "$dir/$1.log" 2>/dev/null)
-}
-
-# wait_exit PID SECONDS: the exit status of a background job, 124 if it outlived SECONDS.
-wait_exit() {
-  if ! timeout "$2" tail --pid="$1" -f /dev/null; then return 124; fi
-  wait "$1"
-}
+source "$(dirname "${BASH_SOURCE[0]}")/../process_helpers.sh"
 
 # stop NAME: SIGTERM to a background job, and its exit status once it has gone (bounded).
 stop() {
@@ -62,12 +29,6 @@ run() {
     fail "uavcov run $* ($name) exited with $?"
 }
 
-same_files() {
-  local a=$1 b=$2; shift 2
-  for f in "$@"; do
-    cmp -s "$a/$f" "$b/$f" || fail "$f differs between $a and $b: $(diff "$a/$f" "$b/$f" | head -3)"
-  done
-}
 
 # intruder_counts NAME: "MATCHED SAMPLES FAKE_READERS" from an intruder's last line.
 intruder_counts() {
