@@ -1,6 +1,7 @@
 #include "uav_node.hpp"
 
 #include "dds_time.hpp"
+#include "lost_writer_watch.hpp"
 #include "mission_runner.hpp"
 #include "qos.hpp"
 #include "terrain_wire.hpp"
@@ -209,20 +210,13 @@ struct UavNode::Impl {
     }
   }
 
-  // Fast DDS 2.9 changes no instance state a reader can take when a writer's liveliness lapses;
-  // it reports it in the liveliness status, naming the writer (the counts, not the *_change
-  // fields, which the reader's listener resets). Two writers lost between two polls would name
-  // only the last, so a teammate silent for 1.5 leases is dropped as well.
-  std::int32_t alive_writers = 0, dead_writers = 0;
+  // A teammate whose state writer lost its liveliness leaves the partition; so does one silent
+  // for 1.5 leases (the watch names only the last of two writers lost between polls).
+  wire::LostWriterWatch team_liveliness;
   void check_team_liveliness() {
-    dds::LivelinessChangedStatus status;
-    state_reader->get_liveliness_changed_status(status);
-    const bool lost = status.not_alive_count > dead_writers || status.alive_count < alive_writers;
-    alive_writers = status.alive_count;
-    dead_writers = status.not_alive_count;
-    if (lost) {
+    if (const auto lost = team_liveliness.poll(*state_reader)) {
       for (const auto& [id, link] : links) {
-        if (link.writer == status.last_publication_handle) {
+        if (link.writer == *lost) {
           forget_teammate(id, "liveliness");
           break;
         }

@@ -1,6 +1,7 @@
 #include "world_node.hpp"
 
 #include "dds_time.hpp"
+#include "lost_writer_watch.hpp"
 #include "mission.hpp"
 #include "qos.hpp"
 #include "terrain_factory.hpp"
@@ -133,19 +134,13 @@ struct WorldNode::Impl {
     check_liveliness();
   }
 
-  // Fast DDS 2.9 reports a writer whose liveliness lapsed in the reader's liveliness status (not
-  // as an instance state a take() would see): the UAV whose writer it names leaves the team.
-  // The counts are compared, not the *_change fields, which the reader's listener resets.
-  std::int32_t alive_writers = 0, dead_writers = 0;
+  // The UAV whose state writer lost its liveliness leaves the team.
+  wire::LostWriterWatch liveliness;
   void check_liveliness() {
-    dds::LivelinessChangedStatus status;
-    state_reader->get_liveliness_changed_status(status);
-    const bool lost = status.not_alive_count > dead_writers || status.alive_count < alive_writers;
-    alive_writers = status.alive_count;
-    dead_writers = status.not_alive_count;
+    const auto lost = liveliness.poll(*state_reader);
     if (!lost) return;
     for (auto& [id, slot] : uavs) {
-      if (slot.live && slot.writer == status.last_publication_handle) mark_lost(slot.handle);
+      if (slot.live && slot.writer == *lost) mark_lost(slot.handle);
     }
   }
 
