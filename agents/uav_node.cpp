@@ -17,8 +17,10 @@
 #include <deque>
 #include <iostream>
 #include <map>
+#include <mutex>
 #include <optional>
 #include <random>
+#include <string>
 
 namespace uavcov::agents {
 
@@ -40,6 +42,22 @@ std::uint64_t random_session() {
 struct UavNode::Impl {
   UavConfig cfg;
   wire::StopSignal& stop;
+
+  // Lockstep: the clock reader's listener answers each tick itself, on the middleware's receive
+  // thread, as the bare barrier does; handing every tick to the main thread through the doorbell
+  // cost two more context switches per UAV and tick, which is what bounds the rate of a large
+  // team on two cores. `lock` guards everything the listener touches; the main thread then only
+  // keeps the writer alive and retires the belief reader. Declared before `bus`, so that they
+  // outlive the readers that call them.
+  std::mutex lock;
+  bool answering = false;  // lockstep and briefed: the listener steps the agent
+  struct ClockListener final : dds::DataReaderListener {
+    explicit ClockListener(Impl& n) : node(n) {}
+    void on_data_available(dds::DataReader*) override { node.on_clock(); }
+    Impl& node;
+  };
+  ClockListener clock_listener{*this};
+
   wire::Bus bus;
   std::uint64_t session = random_session();
 
@@ -75,6 +93,12 @@ struct UavNode::Impl {
   std::optional<Clock::time_point> last_clock;
   bool holding = false;
   std::int64_t malformed = 0;
+  // The first few drops of each kind are told; one kind flooding must not hide another.
+  std::map<std::string, int> malformed_told;
+  void drop(const std::string& what, const std::string& why) {
+    ++malformed;
+    if (malformed_told[what]++ < 5) say("dropped a malformed " + what + ": " + why);
+  }
 
   Impl(UavConfig c, wire::StopSignal& s) : cfg(std::move(c)), stop(s), bus(cfg.bus) {
     using namespace wire::topics;
@@ -120,8 +144,10 @@ struct UavNode::Impl {
     auto* bell = &stop.doorbell();
     state_reader = bus.reader(bus.topic<wire::UavStatePubSubType>(kUavState),
                               wire::state_reader_qos(runtime.mode, sizing), bell);
+    dds::DataReaderListener* clock_listener_or_bell = bell;
+    if (runtime.mode == TimeMode::lockstep) clock_listener_or_bell = &clock_listener;
     clock_reader = bus.reader(bus.topic<wire::ClockPubSubType>(kClock),
-                              wire::clock_reader_qos(runtime.mode), bell);
+                              wire::clock_reader_qos(runtime.mode), clock_listener_or_bell);
     belief_reader = bus.reader(bus.topic<wire::BeliefSnapshotPubSubType>(kTeamBelief),
                                wire::belief_reader_qos(sizing), bell);
   }
@@ -151,6 +177,38 @@ struct UavNode::Impl {
   void publish(const UavState& state) {
     wire::UavState w = wire::to_wire(state, runtime.mission_id, session);
     state_writer->write(&w);
+    last_write = Clock::now();
+  }
+
+  // The state writer's liveliness is manual (idl/qos.cpp): each state written asserts it, and
+  // while we have nothing to write (waiting for a clock, holding without a world) we assert it
+  // here, so that only a dead, paused or cut-off process is taken for lost.
+  // Until the first clock comes the state itself is sent again, once a lease: a world that took
+  // us for lost while the team was still starting (a loaded machine can starve a process for
+  // a lease) takes us back on the next state it receives.
+  Clock::time_point last_write = Clock::now();
+  void keep_alive() {
+    if (!last_clock && seconds_since(last_write) >= wire::kUavLivelinessLease) {
+      publish(agent->state());
+      return;
+    }
+    if (seconds_since(last_write) < wire::kUavLivelinessLease / 4.0) return;
+    state_writer->assert_liveliness();
+    last_write = Clock::now();
+  }
+
+  // Lockstep, on the clock reader's listener thread: take the clocks and answer each tick.
+  // Only this thread takes from the clock reader once we answer, so the reader's lock (held by
+  // the middleware around this call) is never wanted by a thread that holds `lock`.
+  void on_clock() {
+    std::lock_guard<std::mutex> guard(lock);
+    if (!answering) return;  // not briefed yet: nothing of ours is in these clocks
+    drain_clock();
+    drain_beliefs();
+    for (; !pending.empty() && !stop.requested(); pending.pop_front()) {
+      step(pending.front().frame, pending.front().teammates);
+    }
+    if (finished || left_out_since) stop.doorbell().ring();
   }
 
   // Takes the teammates' states; returns whether another live process publishes our id.
@@ -187,7 +245,7 @@ struct UavNode::Impl {
       std::string why;
       auto s = wire::from_wire(sample, expect, &why);
       if (!s) {
-        if (malformed++ < 5) say("dropped a malformed teammate state: " + why);
+        drop("teammate state", why);
         continue;
       }
       const UavId id = s->uav;
@@ -241,7 +299,7 @@ struct UavNode::Impl {
       std::string why;
       auto tick = wire::from_wire(sample, expect, &why);
       if (!tick) {
-        if (malformed++ < 5) say("dropped a malformed clock sample: " + why);
+        drop("clock sample", why);
         continue;
       }
       if (tick->finished) finished = true;
@@ -279,7 +337,7 @@ struct UavNode::Impl {
       std::string why;
       auto b = wire::from_wire(sample, expect, &why);
       if (!b) {
-        if (malformed++ < 5) say("dropped a malformed belief snapshot: " + why);
+        drop("belief snapshot", why);
         continue;
       }
       snapshots.push_back(std::move(*b));
@@ -379,32 +437,49 @@ struct UavNode::Impl {
   }
 
   int fly() {
+    if (runtime.mode == TimeMode::lockstep) return fly_lockstep();
     while (!stop.requested() && !finished) {
       if (!watch_world()) return 1;
       drain_clock();
-      if (state_reader != nullptr) {
-        drain_team();
-        check_team_liveliness();
-      }
+      drain_team();
+      check_team_liveliness();
       drain_beliefs();
       if (finished) break;
-      if (runtime.mode == TimeMode::lockstep) {
-        for (; !pending.empty() && !stop.requested(); pending.pop_front()) {
-          step(pending.front().frame, pending.front().teammates);
-        }
-        if (belief_reader != nullptr && agent->state().tick > 0) {
-          // Lockstep: the teammates' states in every clock carry all the team learns (merging
-          // snapshots on top was measured to change nothing), so after the snapshots that brief
-          // a late joiner, the N^2 belief deliveries would be pure cost.
-          bus.subscriber()->delete_datareader(belief_reader);
-          belief_reader = nullptr;
-        }
-      } else if (!pending.empty()) {
+      if (!pending.empty()) {
         // Real time: late frames are stale; act on the newest with the teammates' latest news.
         step(pending.back().frame, latest_team());
         pending.clear();
       }
       announce_if_left_out();
+      keep_alive();
+      wait(0.2);
+    }
+    return 0;
+  }
+
+  // Lockstep: the listener answers the ticks (on_clock); this thread watches the rest.
+  int fly_lockstep() {
+    for (;;) {
+      dds::DataReader* retired = nullptr;
+      {
+        std::lock_guard<std::mutex> guard(lock);
+        if (stop.requested() || finished) {
+          answering = false;
+          break;
+        }
+        if (belief_reader != nullptr && agent->state().tick > 0) {
+          // The teammates' states in every clock carry all the team learns (merging snapshots
+          // on top was measured to change nothing), so after the snapshots that brief a late
+          // joiner, the N^2 belief deliveries would be pure cost.
+          retired = belief_reader;
+          belief_reader = nullptr;
+        }
+        announce_if_left_out();
+        keep_alive();
+      }
+      // Outside `lock`: deleting a reader waits for the receive thread, which may be waiting
+      // for `lock` in on_clock.
+      if (retired != nullptr) bus.subscriber()->delete_datareader(retired);
       wait(0.2);
     }
     return 0;
@@ -438,8 +513,13 @@ struct UavNode::Impl {
                               wire::state_writer_qos(runtime.mode));
     belief_writer = bus.writer(bus.topic<wire::BeliefSnapshotPubSubType>(wire::topics::kTeamBelief),
                                wire::belief_writer_qos());
-    agent.emplace(*mission, cfg.id, cfg.agent);
-    publish(agent->initial_state());
+    {
+      std::lock_guard<std::mutex> guard(lock);
+      agent.emplace(*mission, cfg.id, cfg.agent);
+      // Before our first state: the world puts our frame in no clock before it has that.
+      answering = runtime.mode == TimeMode::lockstep;
+      publish(agent->initial_state());
+    }
     say("briefed on " + mission->scenario.name + " (mission " + runtime.mission_id + "), ready");
     const int code = fly();
     state_writer->wait_for_acknowledgments(to_duration(2.0));

@@ -44,6 +44,16 @@ void keep_all(Qos& q, std::int32_t per_instance, std::int32_t instances) {
   q.resource_limits().max_samples = per_instance * instances;
 }
 
+// Lockstep: a lost sample stalls the whole team until it is repaired, and the repair starts
+// with the writer's next heartbeat. The next tick's write would carry one, but it waits for this
+// tick's barrier, so without a periodic one (default 3 s) every loss ran into the barrier
+// timeout (measured with 30 % loss on a UAV's link: 909 timeouts of 0.2 s in a 300 s fig9).
+constexpr double kLockstepHeartbeat = 0.05;
+
+void repair_quickly(dds::DataWriterQos& q) {
+  q.reliable_writer_qos().times.heartbeatPeriod = Duration_t(kLockstepHeartbeat);
+}
+
 void blocking(dds::DataWriterQos& q) {
   // A full lockstep history waits for the slow reader rather than failing the write.
   q.reliability().max_blocking_time = Duration_t(5, 0);
@@ -54,14 +64,18 @@ void durable_single(dds::DataWriterQos& q) {
   keep_last(q, 1, 1);
 }
 
+// Manual by topic: every state written asserts the writer's liveliness, and the UAV asserts it
+// itself only while it has nothing to write (UavNode). AUTOMATIC liveliness sends its own
+// announcements through the participant's liveliness writer to every participant of the domain:
+// at a quarter of a 1 s lease that is 4 N (N + 2) messages per second, measured at N = 32 as
+// 46 lockstep ticks/s against 67 without them.
 void liveliness(dds::DataWriterQos& q) {
-  q.liveliness().kind = dds::AUTOMATIC_LIVELINESS_QOS;
+  q.liveliness().kind = dds::MANUAL_BY_TOPIC_LIVELINESS_QOS;
   q.liveliness().lease_duration = Duration_t(kUavLivelinessLease);
-  q.liveliness().announcement_period = Duration_t(kUavLivelinessLease / 4.0);
 }
 
 void liveliness(dds::DataReaderQos& q) {
-  q.liveliness().kind = dds::AUTOMATIC_LIVELINESS_QOS;
+  q.liveliness().kind = dds::MANUAL_BY_TOPIC_LIVELINESS_QOS;
   q.liveliness().lease_duration = Duration_t(kUavLivelinessLease);
 }
 
@@ -96,6 +110,7 @@ dds::DataWriterQos clock_writer_qos(TimeMode mode) {
   if (mode == TimeMode::lockstep) {
     keep_all(q, kLockstepWindow, 1);
     blocking(q);
+    repair_quickly(q);
   } else {
     keep_last(q, 64, 1);  // what a starved reader may still fetch before it is overwritten
   }
@@ -120,6 +135,7 @@ dds::DataWriterQos state_writer_qos(TimeMode mode) {
   // Durable, so that a world or monitor that starts later gets each UAV's latest pose.
   base(q);
   keep_last(q, mode == TimeMode::lockstep ? kStateDepth : 2, 1);
+  if (mode == TimeMode::lockstep) repair_quickly(q);
   liveliness(q);
   return q;
 }

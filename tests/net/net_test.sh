@@ -271,10 +271,16 @@ EOF
     # Lockstep runs too fast for progress lines: the cut starts when the world starts flying.
     wait_line world "flying" 60 || fail "the mission did not start"
     link_down uav2
+    t_cut=$(now)
     wait_line world "UAV 2 lost" 10 || fail "the world did not drop the cut-off UAV"
+    t_lost=$(now)
+    mark world
     link_up uav2
-    # Not asserted: that UAV 2 rejoins the lockstep team after the cut. It does not yet (after
-    # the link returns it receives no clock before the mission ends; docs/reliability.md).
+    t_up=$(now)
+    # Left out, UAV 2 announces its state again on a clock without its frame; the world takes it
+    # back into the team.
+    wait_new world "UAV 2 joined" 30 || fail "UAV 2 did not rejoin the lockstep team after the cut"
+    t_back=$(now)
     finish 200
     r=$dir/report/report.json
     expect_sane_report "$dir/report" 300
@@ -283,7 +289,8 @@ EOF
       [[ $(json "$r" "r['observed_to_s'] >= 299") == True ]] || fail "the run stopped early"
       ((($(dropped uav2)) > 0)) || fail "the loss rule dropped nothing"
       result "barrier_timeouts=$(json "$r" "int(r['counters']['barrier_timeouts'])") dropped_packets=$(dropped uav2)" \
-        "tau=$(json "$r" "round(r['max_revisit_s'], 1)")"
+        "tau=$(json "$r" "round(r['max_revisit_s'], 1)") lost_after_cut_s=$(elapsed "$t_cut" "$t_lost")" \
+        "rejoined_after_link_up_s=$(elapsed "$t_up" "$t_back")"
     }
     ;;
 
