@@ -16,7 +16,9 @@ add_library(uavcov_common STATIC
   geotiff_io.cpp
   grid_terrain.cpp
   guidance.cpp
+  kalman_filter.cpp
   kinematics.cpp
+  loss_statistics.cpp
   messages.cpp
   mission.cpp
   mission_report.cpp
@@ -29,6 +31,7 @@ add_library(uavcov_common STATIC
   revisit_statistics.cpp
   scenario.cpp
   scenario_loader.cpp
+  search_pattern.cpp
   target_motion.cpp
   target_path.cpp
   target_predictor.cpp

@@ -18,9 +18,9 @@ Belief::Belief(const Mission& mission) : visit_gap_(1.5 * mission.scenario.dt) {
     if (s.estimation.paths_known && spec != s.targets.end()) {
       slot.predictor = std::make_unique<PathPredictor>(std::make_shared<TargetPath>(spec->path));
     } else {
-      slot.predictor = std::make_unique<DeadReckoningPredictor>(s.region);
+      slot.predictor = std::make_unique<KalmanPredictor>(s.region, kalman_config(s.estimation));
     }
-    slot.predictor->update(slot.entry.measurement);
+    slot.predictor->observe(slot.entry.measurement, 0, true);
     entries_.push_back(std::move(slot));
   }
   std::sort(entries_.begin(), entries_.end(),
@@ -57,6 +57,8 @@ bool Belief::merge(const Observation& measurement, UavId observer) {
   // A real measurement beats the briefing (observer 0) at the same instant.
   const bool tie_wins = measurement.time == e.last_seen && observer != 0 &&
                         (e.observer == 0 || observer < e.observer);
+  // A filter fuses every measurement, the freshest or not (the path predictor only the freshest).
+  slot.predictor->observe(measurement, observer, newer || tie_wins);
   if (!newer && !tie_wins) return false;
   // The first real measurement is a visit even when it ties the briefing at t = 0.
   if (newer || slot.record.visits == 0) {
@@ -69,7 +71,6 @@ bool Belief::merge(const Observation& measurement, UavId observer) {
   e.last_seen = measurement.time;
   e.measurement = measurement;
   e.observer = observer;
-  slot.predictor->update(measurement);
   return true;
 }
 
@@ -84,6 +85,10 @@ int Belief::merge(const BeliefSnapshot& snapshot, double up_to_time) {
 
 Vec2 Belief::predict_at(std::size_t index, double time) const {
   return entries_[index].predictor->predict(time);
+}
+
+Mat2 Belief::covariance_at(std::size_t index, double time) const {
+  return entries_[index].predictor->position_covariance(time);
 }
 
 BeliefSnapshot Belief::snapshot(UavId self, double time) const {

@@ -32,6 +32,8 @@ class Belief {
   TargetId id_at(std::size_t index) const { return entries_[index].entry.target; }
   double last_seen_at(std::size_t index) const { return entries_[index].entry.last_seen; }
   Vec2 predict_at(std::size_t index, double time) const;
+  // Covariance of that prediction (zero when the paths are known), m^2.
+  Mat2 covariance_at(std::size_t index, double time) const;
   const TargetBeliefEntry& entry_at(std::size_t index) const { return entries_[index].entry; }
 
   BeliefSnapshot snapshot(UavId self, double time) const;

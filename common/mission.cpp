@@ -10,12 +10,16 @@ Mission make_mission(const Scenario& scenario) {
   Mission mission;
   mission.scenario = scenario;
   for (const TargetSpec& t : scenario.targets) {
-    const TargetMotion motion(t, scenario.seed);
-    // The briefing knows the nominal speed, not the seeded fluctuation of the truth.
+    const TargetMotion motion(t, scenario);
+    // The briefing knows the nominal speed, not the seeded fluctuation of the truth; off a
+    // fixed path it knows the first leg.
     const double s0 = motion.arc(0.0);
-    const Vec2 velocity = motion.path().moving(s0)
-                              ? Vec2(t.speed * motion.path().direction(s0))
-                              : Vec2(Vec2::Zero());
+    Vec2 velocity = Vec2::Zero();
+    if (motion.kind() == MotionKind::random_walk) {
+      velocity = motion.velocity(0.0);
+    } else if (motion.path().moving(s0)) {
+      velocity = t.speed * motion.path().direction(s0);
+    }
     mission.priors.push_back({t.id, motion.position(0.0), velocity});
   }
   std::sort(mission.priors.begin(), mission.priors.end(),

@@ -27,6 +27,7 @@ MissionRecorder::MissionRecorder(const Scenario& scenario, std::shared_ptr<const
       next_expected_(first_tick),
       truth_tracker_(target_ids(scenario), scenario.time_of(first_tick)),
       claim_tracker_(target_ids(scenario), scenario.time_of(first_tick)),
+      loss_tracker_(scenario.dt),
       occluded_ticks_(scenario.targets.size(), 0) {
   if (scenario.output.trajectory_period > 0.0) {
     trajectory_every_ =
@@ -66,6 +67,8 @@ void MissionRecorder::record(Tick tick, const std::vector<TargetTruth>& truth,
     for (auto& c : claims) std::sort(c.begin(), c.end());
     claim_tracker_.record(tick - 1, scenario_.time_of(tick - 1), claims);
   }
+
+  loss_tracker_.record(states);
 
   for (const UavState& s : states) {
     UavReport& r = uavs_[s.uav];
@@ -112,6 +115,7 @@ MissionReport MissionRecorder::finish(Tick last_tick, const std::string& runner)
   const double end = scenario_.time_of(last_tick);
   truth_tracker_.finish(end);
   claim_tracker_.finish(end);
+  loss_tracker_.finish(end);
 
   MissionReport r;
   r.scenario = scenario_.name;
@@ -140,6 +144,9 @@ MissionReport MissionRecorder::finish(Tick last_tick, const std::string& runner)
   r.min_separation = min_separation_;
   r.visits = truth_tracker_.visits();
   r.gaps = truth_tracker_.gaps();
+  r.paths_known = scenario_.estimation.paths_known;
+  r.loss_summary = loss_tracker_.summary();
+  r.losses = loss_tracker_.losses();
   r.trajectories = std::move(trajectories_);
   return r;
 }

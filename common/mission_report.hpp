@@ -2,6 +2,7 @@
 // Everything a run reports, and the recorder that computes it tick by tick from ground truth and
 // the UAVs' published states. The in-process runner and uavcov-monitor both fill it, so the two
 // write the same report for the same run.
+#include "loss_statistics.hpp"
 #include "messages.hpp"
 #include "revisit_statistics.hpp"
 #include "scenario.hpp"
@@ -75,6 +76,10 @@ struct MissionReport {
   std::optional<double> min_separation;  // m, absent with one UAV
   std::vector<Visit> visits;
   std::vector<Gap> gaps;
+  // Lost targets and searches (UAVs search only when the paths are unknown).
+  bool paths_known = true;
+  LossSummary loss_summary;
+  std::vector<TargetLoss> losses;
   std::vector<TrajectoryRow> trajectories;
   std::map<std::string, TopicAccount> topics;
   std::map<std::string, double> counters;  // e.g. barrier timeouts, wall time
@@ -105,6 +110,7 @@ class MissionRecorder {
   std::vector<Tick> missed_;
   RevisitTracker truth_tracker_;
   RevisitTracker claim_tracker_;
+  LossTracker loss_tracker_;
   std::vector<int> occluded_ticks_;
   std::map<UavId, UavReport> uavs_;
   std::map<UavId, UavState> last_state_;

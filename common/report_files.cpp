@@ -99,6 +99,14 @@ std::string report_json(const MissionReport& r) {
   }
   j["uavs"] = uavs;
   j["min_separation_m"] = optional_number(r.min_separation);
+  const LossSummary& l = r.loss_summary;
+  j["search"] = Json{{"paths_known", r.paths_known},
+                     {"losses", l.losses},
+                     {"found_again", l.found},
+                     {"never_found", l.never_found},
+                     {"median_search_s", l.median_search},
+                     {"max_search_s", l.max_search},
+                     {"total_search_s", l.total_search}};
   Json topics = Json::object();
   for (const auto& [name, a] : r.topics) {
     topics[name] = Json{{"expected", a.expected},
@@ -132,6 +140,18 @@ std::string gaps_csv(const MissionReport& r) {
   return out.str();
 }
 
+std::string losses_csv(const MissionReport& r) {
+  std::ostringstream out;
+  out << "target_id,searcher_uav,lost_s,found_s,found_by_uav,search_s\n";
+  for (const TargetLoss& l : r.losses) {
+    out << l.target << ',' << l.searcher << ',' << fixed(l.start, 3) << ','
+        << (l.found ? fixed(*l.found, 3) : std::string()) << ','
+        << (l.found ? std::to_string(l.found_by) : std::string()) << ','
+        << fixed(l.search_time, 3) << '\n';
+  }
+  return out.str();
+}
+
 std::string trajectories_csv(const MissionReport& r) {
   std::ostringstream out;
   out << "time_s,entity,id,x_m,y_m,z_m,heading_rad,speed_mps,pursuit_target,mode\n";
@@ -160,7 +180,15 @@ std::string report_markdown(const MissionReport& r) {
   out << "| tau the UAVs claim | " << fixed(r.max_claimed_revisit, 1) << " s |\n";
   out << "| moments hidden by the terrain (tick, target) | " << r.occluded_moments << " |\n";
   out << "| smallest separation | "
-      << (r.min_separation ? fixed(*r.min_separation, 2) + " m" : std::string("n/a")) << " |\n\n";
+      << (r.min_separation ? fixed(*r.min_separation, 2) + " m" : std::string("n/a")) << " |\n";
+  if (!r.paths_known) {
+    const LossSummary& l = r.loss_summary;
+    out << "| targets lost / found again / never found | " << l.losses << " / " << l.found << " / "
+        << l.never_found << " |\n";
+    out << "| search time median / max | " << fixed(l.median_search, 1) << " s / "
+        << fixed(l.max_search, 1) << " s |\n";
+  }
+  out << "\n";
   out << "## Targets (ground truth)\n\n";
   out << "| target | visits | first visit (s) | mean gap (s) | p95 gap (s) | max gap (s) | occluded ticks | claimed visits |\n";
   out << "|---:|---:|---:|---:|---:|---:|---:|---:|\n";
@@ -198,6 +226,7 @@ void write_report_folder(const std::filesystem::path& folder, const MissionRepor
   if (ec) throw std::runtime_error("cannot create " + folder.string() + ": " + ec.message());
   write_file(folder / "visits.csv", visits_csv(report));
   write_file(folder / "gaps.csv", gaps_csv(report));
+  write_file(folder / "losses.csv", losses_csv(report));
   write_file(folder / "trajectories.csv", trajectories_csv(report));
   write_file(folder / "report.md", report_markdown(report));
   // Last: a report.json present means the folder is complete.
@@ -220,6 +249,12 @@ void print_summary(std::ostream& out, const MissionReport& r) {
   out << "  max revisit time tau = " << fixed(r.max_revisit, 1) << " s";
   if (r.min_separation) out << ", smallest separation " << fixed(*r.min_separation, 2) << " m";
   out << '\n';
+  if (!r.paths_known) {
+    const LossSummary& l = r.loss_summary;
+    out << "  targets lost " << l.losses << ", found again " << l.found << ", never found "
+        << l.never_found << "; search time median " << fixed(l.median_search, 1) << " s, max "
+        << fixed(l.max_search, 1) << " s\n";
+  }
 }
 
 }  // namespace uavcov

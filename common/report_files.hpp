@@ -1,6 +1,6 @@
 #pragma once
 // The report folder of a run (docs/report.md documents it): report.json, visits.csv, gaps.csv,
-// trajectories.csv and report.md; and the short summary table printed at the end of a run.
+// losses.csv, trajectories.csv and report.md; and the short summary table printed at the end of a run.
 #include "mission_report.hpp"
 
 #include <filesystem>
@@ -19,6 +19,7 @@ std::string report_json(const MissionReport& report);
 
 std::string visits_csv(const MissionReport& report);
 std::string gaps_csv(const MissionReport& report);
+std::string losses_csv(const MissionReport& report);
 std::string trajectories_csv(const MissionReport& report);
 std::string report_markdown(const MissionReport& report);
 

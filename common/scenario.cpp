@@ -38,6 +38,15 @@ const char* to_string(PathKind k) {
   return "?";
 }
 
+const char* to_string(MotionKind k) {
+  switch (k) {
+    case MotionKind::path: return "path";
+    case MotionKind::random_walk: return "random_walk";
+    case MotionKind::roads: return "roads";
+  }
+  return "?";
+}
+
 const char* to_string(AvoidanceMode m) {
   switch (m) {
     case AvoidanceMode::hold: return "hold";

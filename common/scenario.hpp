@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace uavcov {
@@ -49,9 +50,34 @@ struct PathSpec {
   bool clockwise = false;      // circle
 };
 
+// How a target moves: along a fixed path (the paper), or not on any fixed path.
+enum class MotionKind {
+  path,         // along `path` at about constant speed
+  random_walk,  // straight legs of random heading and speed, reflected at the region's edges
+  roads,        // along the edges of the scenario's road network, turning at random at nodes
+};
+
+struct MotionSpec {
+  MotionKind kind = MotionKind::path;
+  // random_walk
+  Vec2 start = Vec2::Zero();  // m
+  double speed_max = 0.3;     // m/s: every leg's speed is uniform in [speed_max / 2, speed_max]
+  double turn_sigma = 0.5;    // rad: standard deviation of the heading change between legs
+  double leg_time = 5.0;      // s: duration of one straight leg
+  // roads
+  int start_node = 0;         // index into roads.nodes
+};
+
+// A road graph for `motion: {kind: roads}` targets: undirected edges between nodes.
+struct RoadNetwork {
+  std::vector<Vec2> nodes;                  // m
+  std::vector<std::pair<int, int>> edges;   // node indices
+};
+
 struct TargetSpec {
   TargetId id = 0;
-  PathSpec path;
+  MotionSpec motion;
+  PathSpec path;                 // motion.kind == path
   double speed = 0.2;            // nominal speed along the path, m/s
   double phase = 0.0;            // start position as a fraction [0, 1) of the path's period
   double speed_variation = 0.1;  // the speed is "about constant": +- this fraction, seeded
@@ -130,6 +156,7 @@ struct Scenario {
   OutputSpec output;
   std::vector<UavSpec> uavs;
   std::vector<TargetSpec> targets;
+  RoadNetwork roads;
 
   // Number of ticks after tick 0; tick k is at time k * dt.
   Tick tick_count() const;
@@ -139,6 +166,7 @@ struct Scenario {
 const char* to_string(Algorithm a);
 const char* to_string(BetaShape s);
 const char* to_string(PathKind k);
+const char* to_string(MotionKind k);
 const char* to_string(AvoidanceMode m);
 const char* to_string(TerrainKind k);
 

@@ -84,6 +84,9 @@ constexpr std::initializer_list<BetaShape> kBetaShapes = {BetaShape::linear, Bet
                                                           BetaShape::exponential};
 constexpr std::initializer_list<PathKind> kPathKinds = {PathKind::polyline, PathKind::loop,
                                                         PathKind::back_and_forth, PathKind::circle};
+// The motions a `motion:` map may name (kind path is written as a `path:` map instead).
+constexpr std::initializer_list<MotionKind> kMotionKinds = {MotionKind::random_walk,
+                                                            MotionKind::roads};
 constexpr std::initializer_list<AvoidanceMode> kAvoidanceModes = {AvoidanceMode::hold,
                                                                   AvoidanceMode::back_away};
 constexpr std::initializer_list<TerrainKind> kTerrainKinds = {
@@ -92,6 +95,9 @@ constexpr std::initializer_list<TerrainKind> kTerrainKinds = {
 std::optional<Algorithm> parse_algorithm(std::string_view s) { return parse_enum(s, kAlgorithms); }
 std::optional<BetaShape> parse_beta_shape(std::string_view s) { return parse_enum(s, kBetaShapes); }
 std::optional<PathKind> parse_path_kind(std::string_view s) { return parse_enum(s, kPathKinds); }
+std::optional<MotionKind> parse_motion_kind(std::string_view s) {
+  return parse_enum(s, kMotionKinds);
+}
 std::optional<AvoidanceMode> parse_avoidance(std::string_view s) {
   return parse_enum(s, kAvoidanceModes);
 }
@@ -278,6 +284,10 @@ std::string describe(const Bounds& b, std::string_view unit) {
 // Where the values that cross-section checks need came from.
 struct TargetWhere {
   Loc speed;
+  Loc motion;
+  Loc start;
+  Loc start_node;
+  Loc speed_max;
   Loc path;
   std::vector<Loc> points;
   Loc center;
@@ -288,6 +298,10 @@ struct Where {
   Loc team;
   std::vector<Loc> uav_position;
   std::vector<TargetWhere> targets;
+  Loc estimation_paths_known;
+  Loc roads;
+  std::vector<Loc> road_nodes;
+  std::vector<Loc> road_edges;
 };
 
 // ---- the reader -----------------------------------------------------------------------------
@@ -302,6 +316,8 @@ class Reader {
     s.source_path = file_;
     const Loc top;  // missing top-level keys have no line to point at
     where_.dt = absent(top, "dt");
+    where_.estimation_paths_known = absent(absent(top, "estimation"), "paths_known");
+    where_.roads = absent(top, "roads");
     read_map(root, top,
              {
                  {"name", [&](const Entry& e) { s.name = text(e, false); },
@@ -328,6 +344,7 @@ class Reader {
                   "a non-empty sequence of UAVs (required)"},
                  {"targets", [&](const Entry& e) { s.targets = read_targets(e); },
                   "a non-empty sequence of targets (required)"},
+                 {"roads", [&](const Entry& e) { s.roads = read_roads(e); }},
              });
     check_across(s);
     return s;
@@ -559,14 +576,18 @@ class Reader {
     return u;
   }
 
-  EstimationSpec read_estimation(const Entry& e) const {
+  EstimationSpec read_estimation(const Entry& e) {
     EstimationSpec x;
+    where_.estimation_paths_known = absent(e.loc, "paths_known");
     read_map(
         e.value, e.loc,
         {{"speed_error", [&](const Entry& f) { x.speed_error = number(f, kNonNegative, "m/s"); }},
          {"position_error",
           [&](const Entry& f) { x.position_error = number(f, kNonNegative, "m"); }},
-         {"paths_known", [&](const Entry& f) { x.paths_known = boolean(f); }}});
+         {"paths_known", [&](const Entry& f) {
+            x.paths_known = boolean(f);
+            where_.estimation_paths_known = f.loc;
+          }}});
     return x;
   }
 
@@ -646,6 +667,7 @@ class Reader {
       const Loc at = element(e.loc, i, n);
       TargetSpec t;
       TargetWhere w;
+      bool has_path = false;
       w.speed = absent(at, "speed");
       read_map(n, at,
                {{"id",
@@ -663,12 +685,102 @@ class Reader {
                  [&](const Entry& f) { t.phase = number(f, kFraction, "fraction of the period"); }},
                 {"speed_variation",
                  [&](const Entry& f) { t.speed_variation = number(f, kFraction, "fraction"); }},
-                {"path", [&](const Entry& f) { t.path = read_path(f, w); },
-                 "a path map {kind, ...} (required)"}});
+                {"path",
+                 [&](const Entry& f) {
+                   t.path = read_path(f, w);
+                   has_path = true;
+                 }},
+                {"motion", [&](const Entry& f) { t.motion = read_motion(f, w); }}});
+      // A target moves either on a fixed path or by a motion model, never both.
+      if (t.motion.kind == MotionKind::path && !has_path) {
+        fail(child(at, "path", at.line), "a path map {kind, ...} (required)", "");
+      }
+      if (t.motion.kind != MotionKind::path && has_path) {
+        fail(w.path, std::string("no path for a target with motion kind ") + to_string(t.motion.kind),
+             "a path", {w.motion.path});
+      }
       targets.push_back(t);
       where_.targets.push_back(w);
     }
     return targets;
+  }
+
+  MotionSpec read_motion(const Entry& e, TargetWhere& w) const {
+    MotionSpec m;
+    w.motion = e.loc;
+    if (!e.value.IsMap()) {
+      fail(e.loc, "a motion map {kind: random_walk, ...} or {kind: roads, start_node}",
+           render(e.value));
+    }
+    const auto kind = find_kind(e);
+    if (!kind) fail(child(e.loc, "kind", e.loc.line), enum_choices(kMotionKinds) + " (required)", "");
+    m.kind = choice(*kind, parse_motion_kind, kMotionKinds);
+    std::vector<Field> fields = {{"kind", [](const Entry&) {}, nullptr}};
+    if (m.kind == MotionKind::random_walk) {
+      fields.push_back({"start",
+                        [&](const Entry& f) {
+                          m.start = point(f.value, f.loc);
+                          w.start = f.loc;
+                        },
+                        "a point [x, y] of two finite numbers (m) (required)"});
+      w.speed_max = absent(e.loc, "speed_max");
+      fields.push_back({"speed_max", [&](const Entry& f) {
+                          m.speed_max = number(f, kPositive, "m/s");
+                          w.speed_max = f.loc;
+                        }});
+      fields.push_back(
+          {"turn_sigma", [&](const Entry& f) { m.turn_sigma = number(f, kNonNegative, "rad"); }});
+      fields.push_back(
+          {"leg_time", [&](const Entry& f) { m.leg_time = number(f, kPositive, "s"); }});
+    } else {
+      fields.push_back({"start_node",
+                        [&](const Entry& f) {
+                          m.start_node = static_cast<int>(integer(
+                              f, 0, std::numeric_limits<int>::max(), "a node index (from 0)"));
+                          w.start_node = f.loc;
+                        },
+                        "a node index of roads.nodes, from 0 (required)"});
+    }
+    read_map(e.value, e.loc, fields, child(e.loc, "kind", 0).path);
+    return m;
+  }
+
+  RoadNetwork read_roads(const Entry& e) {
+    RoadNetwork r;
+    where_.roads = e.loc;
+    read_map(
+        e.value, e.loc,
+        {{"nodes",
+          [&](const Entry& f) {
+            require_sequence(f, "a non-empty sequence of points [[x, y], ...]");
+            for (std::size_t k = 0; k < f.value.size(); ++k) {
+              const Loc at = element(f.loc, k, f.value[k]);
+              r.nodes.push_back(point(f.value[k], at));
+              where_.road_nodes.push_back(at);
+            }
+          },
+          "a non-empty sequence of points [[x, y], ...] (required)"},
+         {"edges",
+          [&](const Entry& f) {
+            const char* expected = "a pair of node indices [a, b] (from 0)";
+            require_sequence(f, "a non-empty sequence of node index pairs [[a, b], ...]");
+            for (std::size_t k = 0; k < f.value.size(); ++k) {
+              const YAML::Node n = f.value[k];
+              const Loc at = element(f.loc, k, n);
+              if (!n.IsSequence() || n.size() != 2) fail(at, expected, render(n));
+              int ends[2] = {0, 0};
+              for (std::size_t c = 0; c < 2; ++c) {
+                const YAML::Node v = n[c];
+                const auto x = is_plain(v) ? to_integer<std::int64_t>(v.Scalar()) : std::nullopt;
+                if (!x || *x < 0 || *x > std::numeric_limits<int>::max()) fail(at, expected, render(n));
+                ends[c] = static_cast<int>(*x);
+              }
+              r.edges.emplace_back(ends[0], ends[1]);
+              where_.road_edges.push_back(at);
+            }
+          },
+          "a non-empty sequence of node index pairs [[a, b], ...] (required)"}});
+    return r;
   }
 
   PathSpec read_path(const Entry& e, TargetWhere& w) const {
@@ -762,6 +874,7 @@ class Reader {
       fail(where_.team, "at least one UAV for algorithm coverage_path", "0 UAVs", {"algorithm"});
     }
 
+    check_roads(s);
     const std::string region =
         "the region [0, " + num(s.region.width) + "] x [0, " + num(s.region.height) + "] m";
     const auto in_region = [&](const Vec2& q) {
@@ -780,6 +893,40 @@ class Reader {
         fail(w.speed, "a speed below uav.vmax (" + num(s.uav.vmax) + " m/s)",
              found_number(t.speed, w.speed), {"uav.vmax"});
       }
+      if (t.motion.kind != MotionKind::path) {
+        // The UAVs cannot know a path that is drawn as the target goes.
+        if (s.estimation.paths_known) {
+          fail(where_.estimation_paths_known,
+               std::string("false: target ") + std::to_string(t.id) + " moves by " +
+                   to_string(t.motion.kind) + ", not on a path the UAVs could know",
+               "true", {w.motion.path});
+        }
+        if (t.motion.kind == MotionKind::random_walk) {
+          if (!in_region(t.motion.start)) {
+            fail(w.start, "a point inside " + region, point_text(t.motion.start), {"region"});
+          }
+          if (t.motion.speed_max >= s.uav.vmax) {
+            fail(w.speed_max, "a speed below uav.vmax (" + num(s.uav.vmax) + " m/s)",
+                 found_number(t.motion.speed_max, w.speed_max), {"uav.vmax"});
+          }
+        } else {
+          const auto nodes = static_cast<int>(s.roads.nodes.size());
+          if (t.motion.start_node >= nodes) {
+            fail(w.start_node,
+                 nodes == 0 ? std::string("a top-level roads: {nodes, edges} map for a roads target")
+                            : "a node index below " + std::to_string(nodes) + " (roads.nodes)",
+                 std::to_string(t.motion.start_node), {"roads"});
+          }
+          const bool has_edge = std::any_of(s.roads.edges.begin(), s.roads.edges.end(), [&](const auto& e) {
+            return e.first == t.motion.start_node || e.second == t.motion.start_node;
+          });
+          if (!has_edge) {
+            fail(w.start_node, "a node with at least one road (roads.edges)",
+                 std::to_string(t.motion.start_node), {"roads"});
+          }
+        }
+        continue;
+      }
       if (t.path.kind == PathKind::circle) {
         const Vec2& c = t.path.center;
         const double r = t.path.radius;
@@ -795,6 +942,29 @@ class Reader {
             fail(w.points[k], "a point inside " + region, point_text(t.path.points[k]), {"region"});
           }
         }
+      }
+    }
+  }
+
+  void check_roads(const Scenario& s) const {
+    const std::string region =
+        "the region [0, " + num(s.region.width) + "] x [0, " + num(s.region.height) + "] m";
+    for (std::size_t k = 0; k < s.roads.nodes.size(); ++k) {
+      const Vec2& q = s.roads.nodes[k];
+      if (q.x() < 0.0 || q.x() > s.region.width || q.y() < 0.0 || q.y() > s.region.height) {
+        fail(where_.road_nodes[k], "a point inside " + region, point_text(q), {"region"});
+      }
+    }
+    const auto n = static_cast<int>(s.roads.nodes.size());
+    for (std::size_t k = 0; k < s.roads.edges.size(); ++k) {
+      const auto [a, b] = s.roads.edges[k];
+      const std::string found = "[" + std::to_string(a) + ", " + std::to_string(b) + "]";
+      if (a >= n || b >= n) {
+        fail(where_.road_edges[k], "node indices below " + std::to_string(n) + " (roads.nodes)",
+             found);
+      }
+      if (a == b || s.roads.nodes[static_cast<std::size_t>(a)] == s.roads.nodes[static_cast<std::size_t>(b)]) {
+        fail(where_.road_edges[k], "an edge between two different places", found);
       }
     }
   }

@@ -1,10 +1,12 @@
 #pragma once
 // Prediction of a target's position out of view, from its last measurement.
+#include "kalman_filter.hpp"
 #include "messages.hpp"
 #include "scenario.hpp"
 #include "target_path.hpp"
 
 #include <memory>
+#include <vector>
 
 namespace uavcov {
 
@@ -12,7 +14,15 @@ class TargetPredictor {
  public:
   virtual ~TargetPredictor() = default;
   virtual void update(const Observation& measurement) = 0;
+  // Every measurement the belief hears of, with who made it and whether the belief took it as
+  // its freshest. Predictors that use only the freshest one (the default) ignore the rest; a
+  // filter fuses them all.
+  virtual void observe(const Observation& measurement, UavId /*observer*/, bool freshest) {
+    if (freshest) update(measurement);
+  }
   virtual Vec2 predict(double time) const = 0;
+  // Covariance of the predicted position, m^2; zero for predictors that do not carry one.
+  virtual Mat2 position_covariance(double /*time*/) const { return Mat2::Zero(); }
   virtual std::unique_ptr<TargetPredictor> clone() const = 0;
 };
 
@@ -47,6 +57,47 @@ class DeadReckoningPredictor final : public TargetPredictor {
  private:
   RegionSpec region_;
   Observation last_;
+};
+
+// Without a known path: the constant-velocity Kalman filter of kalman_filter.hpp, fed with every
+// measurement of the team. Measurements arrive late (teammates' one tick later, snapshots later
+// still), duplicated (a snapshot repeats what the state channel delivered) and out of order, yet
+// teammates that heard the same measurements must hold the same estimate. So the filter runs
+// over the measurements sorted by (time, observer), duplicates dropped: those of the last
+// `reorder_window` seconds are kept with their posteriors, and a late one is inserted in place
+// and the chain re-run from there. Older ones are folded into an anchor; a measurement from
+// before the anchor comes too late and is ignored.
+class KalmanPredictor final : public TargetPredictor {
+ public:
+  KalmanPredictor(const RegionSpec& region, const KalmanConfig& config,
+                  double reorder_window = 2.0);
+  void update(const Observation& measurement) override { observe(measurement, 0, true); }
+  void observe(const Observation& measurement, UavId observer, bool freshest) override;
+  Vec2 predict(double time) const override;
+  Mat2 position_covariance(double time) const override;
+  std::unique_ptr<TargetPredictor> clone() const override;
+
+  // The posterior after the newest measurement.
+  const KalmanEstimate& estimate() const;
+  // The estimate moved to `time` without a measurement (not clamped to the region).
+  KalmanEstimate estimate_at(double time) const;
+  std::size_t pending() const { return steps_.size(); }
+
+ private:
+  struct Step {
+    UavId observer = 0;
+    Vec4 z = Vec4::Zero();
+    KalmanEstimate posterior;
+  };
+  void rerun_from(std::size_t index);
+
+  RegionSpec region_;
+  KalmanConfig config_;
+  Mat4 R_;
+  double window_;
+  bool has_anchor_ = false;
+  KalmanEstimate anchor_;
+  std::vector<Step> steps_;  // sorted by (time, observer)
 };
 
 }  // namespace uavcov

@@ -49,6 +49,11 @@ UavAgent::UavAgent(const Mission& mission, UavId id, const AgentOptions& options
                       std::max(vmax_ * s.dt, 0.5));
     state_.mode = UavMode::coverage;
   }
+  searches_ = !s.estimation.paths_known && s.algorithm != Algorithm::coverage_path;
+  // The footprint shrinks over high ground; a procedural terrain states its highest hill, so the
+  // search plans with the footprint there. (A grid file's heights do not reach the agent here.)
+  const double ground = s.terrain.kind == TerrainKind::procedural ? s.terrain.max_height : 0.0;
+  search_radius_ = footprint_radius(s.camera, ground);
 }
 
 UavState UavAgent::initial_state() const {
@@ -130,6 +135,31 @@ TargetId UavAgent::select(double time, const std::vector<UavState>& team) const 
   return kNoTarget;
 }
 
+void UavAgent::update_search(double time) {
+  // The search ends with the pursuit: the target was seen (by anyone) or a teammate took it.
+  if (search_ && search_->target != state_.pursuit) search_.reset();
+  if (state_.pursuit == kNoTarget) return;
+  const auto index = static_cast<std::size_t>(belief_.index_of(state_.pursuit));
+  const Vec2 predicted = belief_.predict_at(index, time);
+  const auto plan = [&] {
+    return expanding_search(predicted, belief_.covariance_at(index, time), search_radius_,
+                            mission_.scenario.region);
+  };
+  // Arrival radius as the coverage baseline's: one step of flight.
+  const double arrive = std::max(vmax_ * mission_.scenario.dt, 0.5);
+  if (!search_) {
+    // Lost: the prediction is well inside the footprint (half its radius) and the target is not
+    // in view, or it would have been surveyed and released above.
+    if ((predicted - state_.position).norm() <= 0.5 * search_radius_) {
+      search_.emplace(Search{state_.pursuit, SearchFollower(plan(), arrive)});
+    }
+  } else if (search_->follower.finished()) {
+    // The pattern covered the region and missed a moving target: start again from where it is
+    // predicted now, with the covariance grown since.
+    search_->follower = SearchFollower(plan(), arrive);
+  }
+}
+
 UavState UavAgent::step(const CameraFrame& frame, const std::vector<UavState>& team) {
   const Scenario& s = mission_.scenario;
   const double time = frame.time;
@@ -157,10 +187,16 @@ UavState UavAgent::step(const CameraFrame& frame, const std::vector<UavState>& t
     state_.pursuit_since = time;
   }
 
+  if (searches_) update_search(time);
+
   Vec2 aim = state_.position;
   bool steering = false;
   UavMode mode = UavMode::idle;
-  if (coverage_) {
+  if (search_) {
+    aim = search_->follower.target(state_.position);
+    steering = true;
+    mode = UavMode::searching;
+  } else if (coverage_) {
     aim = coverage_->target(state_.position);
     steering = true;
     mode = UavMode::coverage;

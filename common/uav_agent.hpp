@@ -5,6 +5,7 @@
 #include "coverage_path.hpp"
 #include "messages.hpp"
 #include "mission.hpp"
+#include "search_pattern.hpp"
 
 #include <optional>
 #include <vector>
@@ -37,6 +38,8 @@ class UavAgent {
   BeliefSnapshot snapshot() const;
   const Belief& belief() const { return belief_; }
   const UavState& state() const { return state_; }
+  // The search under way (mode searching), if any.
+  const SearchFollower* search() const { return search_ ? &search_->follower : nullptr; }
   // Replaces the current pose (a restarted UAV takes the pose it last published).
   void reset_pose(const UavState& state);
 
@@ -45,6 +48,14 @@ class UavAgent {
   bool pursuit_conflicts(const std::vector<UavState>& team) const;
   TargetId select(double time, const std::vector<UavState>& team) const;
   bool teammate_committed(const UavState& teammate) const;
+  // With unknown paths: declares the pursuit target lost when the footprint is over its
+  // prediction and the target is not there, and keeps the search pattern going.
+  void update_search(double time);
+
+  struct Search {
+    TargetId target = 0;
+    SearchFollower follower;
+  };
 
   Mission mission_;
   UavId id_;
@@ -53,6 +64,9 @@ class UavAgent {
   Belief belief_;
   UavState state_;
   std::optional<CoveragePathFollower> coverage_;
+  bool searches_ = false;           // paths unknown: lost targets are searched for
+  double search_radius_ = 0.0;      // footprint radius the search is planned with, m
+  std::optional<Search> search_;
 };
 
 }  // namespace uavcov

@@ -34,7 +34,7 @@ WorldSim::WorldSim(const Scenario& scenario, std::shared_ptr<const Terrain> terr
   // The world is where every mission starts flying (uavcov-world and the in-process runner).
   require_condition_21(scenario_, *terrain_);
   targets_.reserve(scenario_.targets.size());
-  for (const TargetSpec& t : scenario_.targets) targets_.emplace_back(t, scenario_.seed);
+  for (const TargetSpec& t : scenario_.targets) targets_.emplace_back(t, scenario_);
   std::sort(targets_.begin(), targets_.end(),
             [](const TargetMotion& a, const TargetMotion& b) { return a.id() < b.id(); });
 }

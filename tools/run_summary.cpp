@@ -60,6 +60,15 @@ std::string summary_of(const Json& r) {
     out << ", smallest separation " << fixed(separation->get<double>(), 2) << " m";
   }
   out << '\n';
+  // Lost targets, as print_summary says them (only when the UAVs search: unknown paths).
+  const auto search = r.find("search");
+  if (search != r.end() && search->is_object() && search->value("paths_known", true) == false) {
+    out << "  targets lost " << text(field(*search, "losses")) << ", found again "
+        << text(field(*search, "found_again")) << ", never found "
+        << text(field(*search, "never_found")) << "; search time median "
+        << fixed(number(*search, "median_search_s"), 1) << " s, max "
+        << fixed(number(*search, "max_search_s"), 1) << " s\n";
+  }
   // The distributed monitor can miss ticks (the in-process runner cannot); say so beside tau.
   const auto missed = r.find("ticks_missed");
   if (missed != r.end() && missed->is_number() && missed->get<double>() > 0) {

@@ -928,3 +928,71 @@ TEST(ScenarioOverrides, ErrorInTheFileIsNotBlamedOnAnUnrelatedOverride) {
 
 }  // namespace
 }  // namespace uavcov
+
+// ---- targets off fixed paths (issue 9) --------------------------------------------------------
+
+namespace uavcov {
+namespace {
+
+const std::string kWalkers =
+    "name: walkers\n"                                                                   // 1
+    "estimation: {paths_known: false}\n"                                                // 2
+    "team:\n"                                                                           // 3
+    "  - {id: 1, position: [10, 10]}\n"                                                 // 4
+    "roads:\n"                                                                          // 5
+    "  nodes: [[10, 10], [90, 10], [50, 90]]\n"                                         // 6
+    "  edges: [[0, 1], [1, 2]]\n"                                                       // 7
+    "targets:\n"                                                                        // 8
+    "  - {id: 1, motion: {kind: random_walk, start: [20, 30], speed_max: 0.4, turn_sigma: 0.2, leg_time: 3}}\n"  // 9
+    "  - {id: 2, speed: 0.25, motion: {kind: roads, start_node: 2}}\n";                 // 10
+
+TEST(ScenarioLoaderMotion, RandomWalkAndRoadTargetsLoad) {
+  const Scenario s = load_scenario_text(kWalkers, kSource);
+  ASSERT_EQ(s.targets.size(), 2u);
+  EXPECT_EQ(s.targets[0].motion.kind, MotionKind::random_walk);
+  EXPECT_EQ(s.targets[0].motion.start, Vec2(20.0, 30.0));
+  EXPECT_DOUBLE_EQ(s.targets[0].motion.speed_max, 0.4);
+  EXPECT_DOUBLE_EQ(s.targets[0].motion.turn_sigma, 0.2);
+  EXPECT_DOUBLE_EQ(s.targets[0].motion.leg_time, 3.0);
+  EXPECT_EQ(s.targets[1].motion.kind, MotionKind::roads);
+  EXPECT_EQ(s.targets[1].motion.start_node, 2);
+  ASSERT_EQ(s.roads.nodes.size(), 3u);
+  ASSERT_EQ(s.roads.edges.size(), 2u);
+  EXPECT_EQ(s.roads.edges[1], std::make_pair(1, 2));
+  EXPECT_EQ(s.targets[0].path.points.size(), 0u);  // no path for a walker
+}
+
+TEST(ScenarioLoaderMotion, BadMotionFilesNameTheLineAndKey) {
+  struct Case {
+    std::string find, with, key;
+    int line;
+    std::string expected_part;
+  };
+  const std::vector<Case> cases = {
+      {"paths_known: false", "paths_known: true", "estimation.paths_known", 2,
+       "moves by random_walk"},
+      {"start_node: 2}", "start_node: 3}", "targets[1].motion.start_node", 10, "below 3"},
+      {"start_node: 2}", "start_node: 0}, path: {kind: loop, points: [[1, 1], [2, 1], [2, 2]]}",
+       "targets[1].path", 10, "no path for a target with motion kind roads"},
+      {"speed_max: 0.4", "speed_max: 1.5", "targets[0].motion.speed_max", 9, "below uav.vmax"},
+      {"start: [20, 30]", "start: [120, 30]", "targets[0].motion.start", 9, "inside the region"},
+      {"[1, 2]]\n", "[1, 7]]\n", "roads.edges[1]", 7, "below 3"},
+      {"kind: roads,", "kind: teleport,", "targets[1].motion.kind", 10, "random_walk"},
+      {"turn_sigma: 0.2", "turn_rate: 0.2", "targets[0].motion.turn_rate", 9, "turn_sigma"},
+  };
+  for (const Case& c : cases) {
+    const ScenarioError e = load_error(replaced(kWalkers, c.find, c.with));
+    EXPECT_EQ(e.key(), c.key) << c.with;
+    EXPECT_EQ(e.line(), c.line) << c.with;
+    EXPECT_TRUE(contains(e.expected(), c.expected_part)) << c.with << ": " << e.expected();
+  }
+}
+
+TEST(ScenarioLoaderMotion, ATargetNeedsAPathOrAMotion) {
+  const ScenarioError e = load_error(replaced(kMinimal, "    path: {kind: loop, points: [[1, 1], [2, 1], [2, 2]]}\n", "    speed: 0.1\n"));
+  EXPECT_EQ(e.key(), "targets[0].path");
+  EXPECT_TRUE(contains(e.expected(), "required"));
+}
+
+}  // namespace
+}  // namespace uavcov

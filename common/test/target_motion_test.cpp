@@ -149,3 +149,147 @@ TEST(TargetMotion, CircleVelocityIsTangent) {
 
 }  // namespace
 }  // namespace uavcov
+
+// ---- targets off fixed paths (issue 9) --------------------------------------------------------
+
+namespace uavcov {
+namespace {
+
+Scenario walk_scenario(std::uint64_t seed) {
+  Scenario s;
+  s.duration = 500.0;
+  s.seed = seed;
+  s.region = {100.0, 60.0};
+  TargetSpec t;
+  t.id = 3;
+  t.motion.kind = MotionKind::random_walk;
+  t.motion.start = Vec2(50.0, 30.0);
+  t.motion.speed_max = 0.4;
+  t.motion.turn_sigma = 0.6;
+  t.motion.leg_time = 4.0;
+  s.targets.push_back(t);
+  return s;
+}
+
+TEST(RandomWalkMotion, SpeedIsBoundedAndTheTargetStaysInTheRegion) {
+  const Scenario s = walk_scenario(5);
+  const TargetMotion m(s.targets[0], s);
+  double slowest = 1e9;
+  Vec2 previous = m.position(0.0);
+  EXPECT_NEAR((previous - Vec2(50.0, 30.0)).norm(), 0.0, 1e-12);
+  for (int k = 1; k <= 5000; ++k) {
+    const double t = 0.1 * k;
+    const Vec2 p = m.position(t);
+    const double v = m.velocity(t).norm();
+    EXPECT_LE(v, 0.4 + 1e-12);
+    EXPECT_GE(v, 0.2 - 1e-12);  // speed_max / 2
+    slowest = std::min(slowest, v);
+    EXPECT_GE(p.x(), 0.0);
+    EXPECT_LE(p.x(), 100.0);
+    EXPECT_GE(p.y(), 0.0);
+    EXPECT_LE(p.y(), 60.0);
+    // Displacement over a tick never exceeds what the speed bound allows (reflections included).
+    EXPECT_LE((p - previous).norm(), 0.4 * 0.1 + 1e-9);
+    previous = p;
+  }
+}
+
+TEST(RandomWalkMotion, TurnsAndIsDeterminedByTheSeed) {
+  const Scenario s5 = walk_scenario(5);
+  const Scenario s6 = walk_scenario(6);
+  const TargetMotion a(s5.targets[0], s5);
+  const TargetMotion b(s5.targets[0], s5);
+  const TargetMotion c(s6.targets[0], s6);
+  bool differs = false;
+  double largest_turn = 0.0;
+  for (int k = 0; k <= 1000; ++k) {
+    const double t = 0.5 * k;
+    EXPECT_EQ(a.position(t), b.position(t));
+    EXPECT_EQ(a.velocity(t), b.velocity(t));
+    differs = differs || (a.position(t) - c.position(t)).norm() > 1.0;
+    const Vec2 v0 = a.velocity(t);
+    const Vec2 v1 = a.velocity(t + 4.0);
+    largest_turn = std::max(largest_turn, std::abs(std::atan2(cross(v0, v1), v0.dot(v1))));
+  }
+  EXPECT_TRUE(differs);
+  EXPECT_GT(largest_turn, 0.3);  // it does turn, not only reflect
+}
+
+Scenario road_scenario(std::uint64_t seed) {
+  Scenario s;
+  s.duration = 500.0;
+  s.seed = seed;
+  s.roads.nodes = {Vec2(10, 10), Vec2(50, 10), Vec2(90, 10), Vec2(10, 50), Vec2(50, 50),
+                   Vec2(90, 50)};
+  s.roads.edges = {{0, 1}, {1, 2}, {3, 4}, {4, 5}, {0, 3}, {1, 4}, {2, 5}};
+  TargetSpec t;
+  t.id = 2;
+  t.speed = 0.5;
+  t.speed_variation = 0.1;
+  t.motion.kind = MotionKind::roads;
+  t.motion.start_node = 4;
+  s.targets.push_back(t);
+  return s;
+}
+
+double distance_to_road(const Scenario& s, const Vec2& p) {
+  double best = 1e9;
+  for (const auto& [i, j] : s.roads.edges) {
+    const Vec2 a = s.roads.nodes[static_cast<std::size_t>(i)];
+    const Vec2 d = s.roads.nodes[static_cast<std::size_t>(j)] - a;
+    const double u = std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
+    best = std::min(best, (a + u * d - p).norm());
+  }
+  return best;
+}
+
+TEST(RoadMotion, StaysOnTheEdgesAndTurnsAtRandomAtTheNodes) {
+  const Scenario s = road_scenario(3);
+  const TargetMotion m(s.targets[0], s);
+  EXPECT_EQ(m.position(0.0), Vec2(50.0, 50.0));
+  std::vector<int> visited(s.roads.nodes.size(), 0);
+  for (int k = 0; k <= 5000; ++k) {
+    const double t = 0.1 * k;
+    const Vec2 p = m.position(t);
+    EXPECT_LT(distance_to_road(s, p), 1e-9) << "t = " << t;
+    EXPECT_GT(m.velocity(t).norm(), 0.0);
+    for (std::size_t n = 0; n < s.roads.nodes.size(); ++n) {
+      if ((p - s.roads.nodes[n]).norm() < 0.06) visited[n] = 1;
+    }
+  }
+  // 250 m of road (over 6 edges of 40 m) through junctions: it passes several, not one road
+  // back and forth.
+  EXPECT_GE(std::count(visited.begin(), visited.end(), 1), 4);
+  // The route is drawn long enough for the fastest speed the fluctuation allows.
+  EXPECT_GT(m.path().length(), 0.5 * 1.1 * 500.0);
+}
+
+TEST(RoadMotion, TheRouteIsDeterminedByTheSeed) {
+  const Scenario a = road_scenario(3);
+  const Scenario b = road_scenario(4);
+  const TargetMotion m1(a.targets[0], a);
+  const TargetMotion m2(a.targets[0], a);
+  const TargetMotion m3(b.targets[0], b);
+  bool differs = false;
+  for (int k = 0; k <= 500; ++k) {
+    EXPECT_EQ(m1.position(k * 1.0), m2.position(k * 1.0));
+    differs = differs || (m1.position(k * 1.0) - m3.position(k * 1.0)).norm() > 1.0;
+  }
+  EXPECT_TRUE(differs);
+}
+
+TEST(TargetMotion, ThePathKindIsTheSameWithEitherConstructor) {
+  // The world builds every motion from the scenario; for a path it must be the paper's motion.
+  Scenario s;
+  s.seed = 7;
+  s.targets.push_back(square_target(0.2));
+  const TargetMotion a(s.targets[0], 7);
+  const TargetMotion b(s.targets[0], s);
+  for (int k = 0; k <= 200; ++k) {
+    EXPECT_EQ(a.position(0.37 * k), b.position(0.37 * k));
+    EXPECT_EQ(a.velocity(0.37 * k), b.velocity(0.37 * k));
+  }
+}
+
+}  // namespace
+}  // namespace uavcov

@@ -1,0 +1,53 @@
+#pragma once
+// The search for a lost target (the paper's future work, section 6): an expanding square around
+// the prediction, stretched along the major axis of the prediction's covariance, flown with the
+// same guidance law as a pursuit.
+#include "kalman_filter.hpp"
+#include "scenario.hpp"
+#include "types.hpp"
+
+#include <vector>
+
+namespace uavcov {
+
+struct SearchPattern {
+  std::vector<Vec2> waypoints;  // the prediction first
+  double spacing = 0.0;         // m between neighbouring legs
+  Vec2 major_axis{1.0, 0.0};    // unit, the covariance's principal axis of largest variance
+  int seed_half_cells = 0;      // half-length of the first leg along the major axis, in legs
+};
+
+// The lane spacing of a search: R sqrt(2), the side of the square inscribed in the footprint.
+// The camera sweeps a band 2R wide along long lanes, but the short legs at the centre of an
+// expanding square leave the corners of its cells to a single pass, which sees all of a cell
+// only when the cell's half-diagonal is at most R.
+double search_spacing(double footprint_radius);
+
+// An expanding square in the frame of the covariance's principal axes (u major, v minor),
+// centred on `center`: it starts with a leg of 2 a0 + 1 cells along u, where
+// a0 = floor(2 (sigma_major - sigma_minor) / spacing) (the excess of the 2-sigma ellipse along
+// its major axis), then legs of m cells along v and 2 a0 + m along u, m = 1, 2, ..., turning
+// the same way, so that each ring lies one spacing outside the last. It ends with the first ring
+// whose lanes cover the whole region. Waypoints are clamped to the region shrunk by half a spacing
+// (the footprint still covers the edge), and consecutive repeats are dropped.
+// @pre footprint_radius > 0.
+SearchPattern expanding_search(const Vec2& center, const Mat2& covariance,
+                               double footprint_radius, const RegionSpec& region);
+
+// Flies a search pattern once, waypoint after waypoint.
+class SearchFollower {
+ public:
+  SearchFollower(SearchPattern pattern, double arrive_radius);
+  // The waypoint to steer to from `position`, advancing past any reached.
+  Vec2 target(const Vec2& position);
+  bool finished() const { return index_ >= pattern_.waypoints.size(); }
+  const SearchPattern& pattern() const { return pattern_; }
+  std::size_t next_index() const { return index_; }
+
+ private:
+  SearchPattern pattern_;
+  double arrive_radius_;
+  std::size_t index_ = 0;
+};
+
+}  // namespace uavcov
