@@ -12,7 +12,8 @@ namespace uavcov {
 double search_spacing(double footprint_radius) { return footprint_radius * std::sqrt(2.0); }
 
 SearchPattern expanding_search(const Vec2& center, const Mat2& covariance,
-                               double footprint_radius, const RegionSpec& region) {
+                               double footprint_radius, const RegionSpec& region,
+                               const Vec2& heading) {
   SearchPattern out;
   const double s = search_spacing(footprint_radius);
   out.spacing = s;
@@ -20,13 +21,21 @@ SearchPattern expanding_search(const Vec2& center, const Mat2& covariance,
   const Eigen::SelfAdjointEigenSolver<Mat2> eig(0.5 * (covariance + covariance.transpose()));
   double sigma_major = 0.0;
   double sigma_minor = 0.0;
+  Vec2 major = Vec2::Zero();
   if (eig.info() == Eigen::Success) {
     sigma_minor = std::sqrt(std::max(0.0, eig.eigenvalues()(0)));
     sigma_major = std::sqrt(std::max(0.0, eig.eigenvalues()(1)));
-    Vec2 axis = eig.eigenvectors().col(1);
-    // A sign fixed by the axis, not by the solver, so that equal inputs give equal patterns.
-    if (axis.x() < 0.0 || (axis.x() == 0.0 && axis.y() < 0.0)) axis = -axis;
-    if (sigma_major > sigma_minor && axis.allFinite()) out.major_axis = axis.normalized();
+    major = eig.eigenvectors().col(1);
+  }
+  // The swath the UAV flew to get here was just seen: the first leg goes on ahead.
+  const Vec2 ahead = heading.norm() > 0.0 ? Vec2(heading.normalized()) : Vec2(1.0, 0.0);
+  if (sigma_major - sigma_minor >= s / 2.0 && major.allFinite() && major.norm() > 0.0) {
+    // Stretched (a0 >= 1): the first leg goes to the end at -a0 u, so -u is the end ahead.
+    major.normalize();
+    out.major_axis = major.dot(ahead) > 0.0 ? Vec2(-major) : major;
+  } else {
+    // About round: nothing to stretch along, so straight on.
+    out.major_axis = ahead;
   }
   const double span = std::hypot(region.width, region.height);
   const double excess = std::min(2.0 * (sigma_major - sigma_minor), span);

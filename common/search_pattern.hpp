@@ -13,7 +13,7 @@ namespace uavcov {
 struct SearchPattern {
   std::vector<Vec2> waypoints;  // the prediction first
   double spacing = 0.0;         // m between neighbouring legs
-  Vec2 major_axis{1.0, 0.0};    // unit, the covariance's principal axis of largest variance
+  Vec2 major_axis{1.0, 0.0};    // unit, the first leg's axis (the covariance's major axis)
   int seed_half_cells = 0;      // half-length of the first leg along the major axis, in legs
 };
 
@@ -31,8 +31,13 @@ double search_spacing(double footprint_radius);
 // whose lanes cover the whole region. Waypoints are clamped to the region shrunk by half a spacing
 // (the footprint still covers the edge), and consecutive repeats are dropped.
 // @pre footprint_radius > 0.
+// `heading` is the searching UAV's: the swath it flew to get here was just seen empty, so the
+// pattern first goes on ahead: to the end of the stretched leg that lies ahead (a0 >= 1, u
+// chosen with u . heading <= 0), or, when the covariance is about round (a0 = 0), with u the
+// heading itself.
 SearchPattern expanding_search(const Vec2& center, const Mat2& covariance,
-                               double footprint_radius, const RegionSpec& region);
+                               double footprint_radius, const RegionSpec& region,
+                               const Vec2& heading = Vec2(1.0, 0.0));
 
 // Flies a search pattern once, waypoint after waypoint.
 class SearchFollower {

@@ -45,8 +45,8 @@ class PathPredictor final : public TargetPredictor {
   double speed_ = 0.0;
 };
 
-// Without a known path: straight-line dead reckoning from the last measurement, kept inside
-// the region (a target does not leave it).
+// Straight-line dead reckoning from the last measurement, kept inside the region (a target does
+// not leave it): what unknown paths used before the Kalman filter below; Belief no longer uses it.
 class DeadReckoningPredictor final : public TargetPredictor {
  public:
   explicit DeadReckoningPredictor(const RegionSpec& region);

@@ -143,7 +143,7 @@ void UavAgent::update_search(double time) {
   const Vec2 predicted = belief_.predict_at(index, time);
   const auto plan = [&] {
     return expanding_search(predicted, belief_.covariance_at(index, time), search_radius_,
-                            mission_.scenario.region);
+                            mission_.scenario.region, state_.heading);
   };
   // Arrival radius as the coverage baseline's: one step of flight.
   const double arrive = std::max(vmax_ * mission_.scenario.dt, 0.5);

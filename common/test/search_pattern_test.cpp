@@ -98,7 +98,8 @@ TEST(SearchPattern, AnElongatedCovarianceStretchesTheFirstLegAlongItsMajorAxis) 
   const Vec2 u = Vec2(1.0, 1.0).normalized();
   const Vec2 v(-u.y(), u.x());
   const Mat2 cov = 3600.0 * u * u.transpose() + 100.0 * v * v.transpose();
-  const SearchPattern p = expanding_search(Vec2(500.0, 500.0), cov, 10.0, region);
+  // The UAV arrived heading along -u: the pattern goes on that way first, to -a0 u.
+  const SearchPattern p = expanding_search(Vec2(500.0, 500.0), cov, 10.0, region, -u);
   EXPECT_EQ(p.seed_half_cells, 7);
   EXPECT_NEAR(p.major_axis.dot(u), 1.0, 1e-9);
   const double s = p.spacing;
@@ -107,6 +108,27 @@ TEST(SearchPattern, AnElongatedCovarianceStretchesTheFirstLegAlongItsMajorAxis) 
   expect_point(p.waypoints[1], start.x(), start.y());
   const Vec2 end = start + 15 * s * u;  // 2 a0 + 1 cells
   expect_point(p.waypoints[2], end.x(), end.y());
+}
+
+TEST(SearchPattern, ARoundSearchStartsStraightAheadOfTheUav) {
+  // The UAV came flying south: the ground north of the prediction was just seen, so the first
+  // leg goes on south, and the pattern still covers the region.
+  const RegionSpec region{100.0, 100.0};
+  const SearchPattern p = expanding_search(Vec2(50.0, 60.0), 4.0 * Mat2::Identity(), 10.0, region,
+                                           Vec2(0.0, -2.0));
+  EXPECT_EQ(p.seed_half_cells, 0);
+  ASSERT_GE(p.waypoints.size(), 2u);
+  expect_point(p.waypoints[1], 50.0, 60.0 - 10.0 * std::sqrt(2.0));
+  for (double x = 0.0; x <= 100.0; x += 5.0) {
+    for (double y = 0.0; y <= 100.0; y += 5.0) {
+      EXPECT_LE(distance_to_polyline(Vec2(x, y), p.waypoints), 10.0 + 1e-9);
+    }
+  }
+  // And an elongated one starts at the end of its stretched leg that lies ahead.
+  const Mat2 along_x = (Mat2() << 900.0, 0.0, 0.0, 4.0).finished();
+  const SearchPattern q = expanding_search(Vec2(50.0, 50.0), along_x, 10.0, region, Vec2(-1.0, 0.2));
+  ASSERT_GE(q.seed_half_cells, 1);
+  EXPECT_LT(q.waypoints[1].x(), 50.0);
 }
 
 TEST(SearchFollower, AdvancesThroughTheWaypointsAndFinishes) {
