@@ -50,10 +50,10 @@ UavAgent::UavAgent(const Mission& mission, UavId id, const AgentOptions& options
     state_.mode = UavMode::coverage;
   }
   searches_ = !s.estimation.paths_known && s.algorithm != Algorithm::coverage_path;
-  // The footprint shrinks over high ground; a procedural terrain states its highest hill, so the
-  // search plans with the footprint there. (A grid file's heights do not reach the agent here.)
-  const double ground = s.terrain.kind == TerrainKind::procedural ? s.terrain.max_height : 0.0;
-  search_radius_ = footprint_radius(s.camera, ground);
+  // The footprint on flat ground: the agent holds no terrain, and only what the mission briefing
+  // carries may shape a decision (or a distributed UAV would plan another search than the
+  // in-process one). Over high ground the true footprint is smaller and the lanes leave gaps.
+  search_radius_ = footprint_radius(s.camera);
 }
 
 UavState UavAgent::initial_state() const {
