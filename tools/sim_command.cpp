@@ -29,7 +29,7 @@ int sim_command(const std::vector<std::string>& args) {
   bool help = false;
   if (!parse_command_line(args, options, "scenario", &help)) return kExitUsage;
   if (help) {
-    std::cout << options << "\nWrites report.json, visits.csv, gaps.csv, trajectories.csv and "
+    std::cout << options << "\nWrites report.json, visits.csv, gaps.csv, losses.csv, trajectories.csv and "
                             "report.md into the report folder.\n";
     return kExitOk;
   }

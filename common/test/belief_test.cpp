@@ -193,3 +193,53 @@ TEST(Belief, BelievedVisitRecordCountsAVisitAtTimeZero) {
 
 }  // namespace
 }  // namespace uavcov
+
+// ---- unknown paths: the Kalman filter behind the belief (issue 9) ---------------------------
+
+namespace uavcov {
+namespace {
+
+TEST(BeliefUnknownPaths, TeammatesThatHeardTheSameMeasurementsHoldTheSameEstimate) {
+  // GIVEN two UAVs' beliefs with unknown paths
+  // WHEN UAV 1 hears its own measurements at once and UAV 2's a tick later, while UAV 2 hears
+  //      them the other way round, plus a snapshot repeating what already arrived
+  // THEN both predict the same position with the same covariance, bit for bit.
+  Scenario s = three_targets();
+  s.estimation.paths_known = false;
+  s.estimation.position_error = 0.4;
+  const Mission mission = make_mission(s);
+  Belief a(mission);
+  Belief b(mission);
+  std::vector<Observation> by1, by2;
+  for (int k = 1; k <= 40; ++k) {
+    const double t = 0.1 * k;
+    by1.push_back(obs(1, t, Vec2(20.0 + 0.2 * t, 30.0 + 0.01 * (k % 3)), Vec2(0.2, 0.0)));
+    by2.push_back(obs(1, t, Vec2(20.0 + 0.2 * t + 0.05, 30.0 - 0.02), Vec2(0.21, -0.01)));
+  }
+  for (std::size_t k = 0; k < by1.size(); ++k) {
+    a.merge(by1[k], 1);
+    if (k > 0) a.merge(by2[k - 1], 2);
+    b.merge(by2[k], 2);
+    if (k > 0) b.merge(by1[k - 1], 1);
+  }
+  a.merge(by2.back(), 2);
+  b.merge(by1.back(), 1);
+  b.merge(a.snapshot(1, 4.0), 4.0);  // duplicates only
+  const std::size_t j = static_cast<std::size_t>(a.index_of(1));
+  for (double t : {4.0, 10.0, 60.0}) {
+    EXPECT_EQ(a.predict_at(j, t), b.predict_at(j, t)) << t;
+    EXPECT_EQ(a.covariance_at(j, t), b.covariance_at(j, t)) << t;
+  }
+  // The estimate moved with the measurements, and its uncertainty grows out of view.
+  EXPECT_NEAR(a.predict_at(j, 4.0).x(), 20.8, 0.1);
+  EXPECT_GT(a.covariance_at(j, 60.0)(0, 0), a.covariance_at(j, 4.0)(0, 0));
+}
+
+TEST(BeliefUnknownPaths, KnownPathsCarryNoCovariance) {
+  const Mission mission = make_mission(three_targets());
+  const Belief a(mission);
+  EXPECT_EQ(a.covariance_at(0, 10.0), Mat2::Zero());
+}
+
+}  // namespace
+}  // namespace uavcov
