@@ -109,7 +109,7 @@ void TargetMotion::draw_random_walk(const TargetSpec& spec, const Scenario& scen
   }
 }
 
-PathSpec TargetMotion::draw_route(const TargetSpec& spec, const Scenario& scenario) const {
+PathSpec TargetMotion::draw_route(const TargetSpec& spec, const Scenario& scenario) {
   const RoadNetwork& roads = scenario.roads;
   const auto n = static_cast<int>(roads.nodes.size());
   const int start = spec.motion.start_node;

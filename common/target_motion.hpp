@@ -42,7 +42,7 @@ class TargetMotion {
     double arc = 0.0;           // distance travelled before the leg
   };
   void draw_random_walk(const TargetSpec& spec, const Scenario& scenario);
-  PathSpec draw_route(const TargetSpec& spec, const Scenario& scenario) const;
+  static PathSpec draw_route(const TargetSpec& spec, const Scenario& scenario);
   const Leg& leg_at(double t) const;
 
   TargetId id_;
