@@ -44,6 +44,19 @@ case $case in
     expect_complete_report "$dir/first"
     ;;
 
+  unknown-paths)
+    # Targets on a random walk the UAVs do not know: the Kalman filters, the lost-target search
+    # and the loss accounting give the same result over the bus as in process (seed 3 has a
+    # loss found again).
+    walk=$src/scenarios/random_walk.yaml
+    "$bin/uavcov" sim "$walk" --seed 3 --out "$dir/sim" -q >/dev/null || fail "uavcov sim failed"
+    timeout 120 "$bin/uavcov" run "$walk" --seed 3 --barrier-timeout 20 --out "$dir/run" -q >"$dir/run.log" 2>&1 ||
+      fail "uavcov run exited with $?"
+    same_files "$dir/sim" "$dir/run" visits.csv gaps.csv trajectories.csv losses.csv
+    (($(wc -l <"$dir/run/losses.csv") > 1)) || fail "no loss in losses.csv: the case tests no search"
+    expect_complete_report "$dir/run"
+    ;;
+
   discovery-server)
     # `uavcov run --discovery-server` starts a server, every process discovers through it
     # alone, and the launcher stops it at the end.
