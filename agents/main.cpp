@@ -23,6 +23,9 @@ int main(int argc, char** argv) {
       ("id", po::value(&config.id)->required(), "this UAV's id in the mission roster")
       ("vmax", po::value<double>(), "override this UAV's maximum speed, m/s")
       ("umax", po::value<double>(), "override this UAV's maximum turn rate, rad/s")
+      ("id-check", po::value(&config.identity_check)->default_value(1.0),
+       "seconds spent looking for another process already flying this id before starting; "
+       "0 skips the check (uavcov run does: it gives every UAV its own id)")
       ("quiet,q", po::bool_switch(&config.quiet), "print only errors");
   uavcov::wire::add_bus_options(options, bus);
   try {
@@ -34,6 +37,7 @@ int main(int argc, char** argv) {
     }
     po::notify(vm);
     if (config.id <= 0) throw po::error("--id must be a positive integer");
+    if (!(config.identity_check >= 0.0)) throw po::error("--id-check must be 0 or more seconds");
     if (vm.count("vmax")) config.agent.vmax = vm["vmax"].as<double>();
     if (vm.count("umax")) config.agent.umax = vm["umax"].as<double>();
     if ((config.agent.vmax && !(*config.agent.vmax > 0.0)) ||

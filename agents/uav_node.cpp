@@ -20,6 +20,7 @@
 #include <mutex>
 #include <optional>
 #include <random>
+#include <set>
 #include <string>
 
 namespace uavcov::agents {
@@ -51,6 +52,12 @@ struct UavNode::Impl {
   // outlive the readers that call them.
   std::mutex lock;
   bool answering = false;  // lockstep and briefed: the listener steps the agent
+  // A lockstep UAV whose first frame is not tick 0 joined late: before its first step it reads
+  // the teammates' belief snapshots, for at most kLateBriefing.
+  bool may_step = false;
+  bool briefing_wanted = false;
+  std::optional<std::chrono::steady_clock::time_point> briefing_since;
+  static constexpr double kLateBriefing = 1.0;
   struct ClockListener final : dds::DataReaderListener {
     explicit ClockListener(Impl& n) : node(n) {}
     void on_data_available(dds::DataReader*) override { node.on_clock(); }
@@ -142,14 +149,28 @@ struct UavNode::Impl {
     const wire::QosSizing sizing{static_cast<std::int32_t>(mission->scenario.uavs.size()),
                                  static_cast<std::int32_t>(mission->scenario.targets.size())};
     auto* bell = &stop.doorbell();
-    state_reader = bus.reader(bus.topic<wire::UavStatePubSubType>(kUavState),
-                              wire::state_reader_qos(runtime.mode, sizing), bell);
+    // Lockstep: the clock brings the teammates' states, and a teammates' reader here would make
+    // every UAV discover every other (through a discovery server too, which passes on only the
+    // participants a client shares a topic with): it is made only for the duplicate-id check.
+    const bool lockstep = runtime.mode == TimeMode::lockstep;
+    if (!lockstep || cfg.identity_check > 0.0) {
+      state_reader = bus.reader(bus.topic<wire::UavStatePubSubType>(kUavState),
+                                wire::state_reader_qos(runtime.mode, sizing), bell);
+    }
     dds::DataReaderListener* clock_listener_or_bell = bell;
     if (runtime.mode == TimeMode::lockstep) clock_listener_or_bell = &clock_listener;
     clock_reader = bus.reader(bus.topic<wire::ClockPubSubType>(kClock),
                               wire::clock_reader_qos(runtime.mode), clock_listener_or_bell);
-    belief_reader = bus.reader(bus.topic<wire::BeliefSnapshotPubSubType>(kTeamBelief),
-                               wire::belief_reader_qos(sizing), bell);
+    // Lockstep: snapshots brief only a late joiner, and it makes its reader when it finds it is
+    // one (fly_lockstep).
+    if (!lockstep) create_belief_reader();
+  }
+
+  void create_belief_reader() {
+    const wire::QosSizing sizing{static_cast<std::int32_t>(mission->scenario.uavs.size()),
+                                 static_cast<std::int32_t>(mission->scenario.targets.size())};
+    belief_reader = bus.reader(bus.topic<wire::BeliefSnapshotPubSubType>(wire::topics::kTeamBelief),
+                               wire::belief_reader_qos(sizing), &stop.doorbell());
   }
 
   // Another live process already flying this id? Its durable state reaches us once discovery
@@ -177,7 +198,7 @@ struct UavNode::Impl {
   void publish(const UavState& state) {
     wire::UavState w = wire::to_wire(state, runtime.mission_id, session);
     state_writer->write(&w);
-    last_write = Clock::now();
+    last_write = last_state = Clock::now();
   }
 
   // The state writer's liveliness is manual (idl/qos.cpp): each state written asserts it, and
@@ -186,9 +207,10 @@ struct UavNode::Impl {
   // Until the first clock comes the state itself is sent again, once a lease: a world that took
   // us for lost while the team was still starting (a loaded machine can starve a process for
   // a lease) takes us back on the next state it receives.
-  Clock::time_point last_write = Clock::now();
+  Clock::time_point last_write = Clock::now();  // a state or an assertion
+  Clock::time_point last_state = Clock::now();
   void keep_alive() {
-    if (!last_clock && seconds_since(last_write) >= wire::kUavLivelinessLease) {
+    if (!last_clock && seconds_since(last_state) >= wire::kUavLivelinessLease) {
       publish(agent->state());
       return;
     }
@@ -202,8 +224,25 @@ struct UavNode::Impl {
   // the middleware around this call) is never wanted by a thread that holds `lock`.
   void on_clock() {
     std::lock_guard<std::mutex> guard(lock);
-    if (!answering) return;  // not briefed yet: nothing of ours is in these clocks
+    // Taken even before we answer: left in the reader, they would fill its history, which then
+    // refuses the next samples (no further call here) and stalls the world's writer.
     drain_clock();
+    if (!answering) {
+      pending.clear();  // not briefed yet: the world puts no frame of ours in a clock before
+      return;           // it has our first state
+    }
+    if (!may_step) {
+      if (pending.empty()) return;
+      if (pending.front().frame.tick == 0) {
+        may_step = true;  // flying from the start: there is nothing to be briefed on
+      } else if (!briefing_wanted) {
+        briefing_wanted = true;  // a late joiner: the main thread fetches the snapshots first
+        stop.doorbell().ring();
+        return;
+      } else {
+        return;
+      }
+    }
     drain_beliefs();
     for (; !pending.empty() && !stop.requested(); pending.pop_front()) {
       step(pending.front().frame, pending.front().teammates);
@@ -461,12 +500,15 @@ struct UavNode::Impl {
   int fly_lockstep() {
     for (;;) {
       dds::DataReader* retired = nullptr;
+      bool make_belief_reader = false;
       {
         std::lock_guard<std::mutex> guard(lock);
         if (stop.requested() || finished) {
           answering = false;
           break;
         }
+        make_belief_reader = briefing_wanted && !briefing_since;
+        if (briefing_since && !may_step) brief_late_joiner();
         if (belief_reader != nullptr && agent->state().tick > 0) {
           // The teammates' states in every clock carry all the team learns (merging snapshots
           // on top was measured to change nothing), so after the snapshots that brief a late
@@ -477,12 +519,33 @@ struct UavNode::Impl {
         announce_if_left_out();
         keep_alive();
       }
-      // Outside `lock`: deleting a reader waits for the receive thread, which may be waiting
-      // for `lock` in on_clock.
+      // Outside `lock`: creating or deleting a reader waits for the receive thread, which may
+      // be waiting for `lock` in on_clock.
       if (retired != nullptr) bus.subscriber()->delete_datareader(retired);
-      wait(0.2);
+      if (make_belief_reader) {
+        say("joined a mission in flight: reading the teammates' belief snapshots first");
+        create_belief_reader();
+        std::lock_guard<std::mutex> guard(lock);
+        briefing_since = Clock::now();
+      }
+      wait(briefing_wanted && !may_step ? 0.05 : 0.2);
     }
     return 0;
+  }
+
+  // Steps the frames that waited once every teammate's snapshot came, or kLateBriefing passed.
+  void brief_late_joiner() {
+    drain_beliefs();
+    std::set<UavId> briefed_by;
+    for (const BeliefSnapshot& b : snapshots) briefed_by.insert(b.uav);
+    const std::size_t teammates = mission->scenario.uavs.size() - 1;
+    if (briefed_by.size() < teammates && seconds_since(*briefing_since) < kLateBriefing) return;
+    say("briefed by " + std::to_string(briefed_by.size()) + " of " + std::to_string(teammates) +
+        " teammates' snapshots");
+    may_step = true;
+    for (; !pending.empty() && !stop.requested(); pending.pop_front()) {
+      step(pending.front().frame, pending.front().teammates);
+    }
   }
 
   int run() {
@@ -497,7 +560,7 @@ struct UavNode::Impl {
       return 2;
     }
     create_team_entities();
-    if (id_is_taken()) {
+    if (cfg.identity_check > 0.0 && id_is_taken()) {
       std::cerr << "uavcov-uav: UAV id " << cfg.id
                 << " is already flying on this domain (another uavcov-uav --id " << cfg.id
                 << " is running); refusing to start a second one\n";
@@ -506,7 +569,7 @@ struct UavNode::Impl {
     if (runtime.mode == TimeMode::lockstep) {
       // Teammates' states come inside the clock; reading them here too would make N^2
       // deliveries per tick for nothing.
-      bus.subscriber()->delete_datareader(state_reader);
+      if (state_reader != nullptr) bus.subscriber()->delete_datareader(state_reader);
       state_reader = nullptr;
     }
     state_writer = bus.writer(bus.topic<wire::UavStatePubSubType>(wire::topics::kUavState),

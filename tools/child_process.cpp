@@ -136,7 +136,7 @@ ChildProcess::~ChildProcess() {
 }
 
 void ChildProcess::send(int sig) {
-  if (running()) ::kill(pid_, sig);
+  if (running()) ::kill(-pid_, sig);
 }
 
 void ChildProcess::kill_group() {

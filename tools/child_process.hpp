@@ -44,7 +44,9 @@ class ChildProcess {
   bool running() const { return !status_; }
   const std::optional<ExitStatus>& status() const { return status_; }
 
-  // Sends `sig` to the process itself; nothing once it has been reaped (its pid may be reused).
+  // Sends `sig` to the child's process group (the child and whatever it started: `fastdds
+  // discovery` is a script that runs the server as its own child, and left it running when only
+  // the script was told to stop); nothing once the child has been reaped (its pid may be reused).
   void send(int sig);
   // SIGKILL to the child's whole process group; nothing once it has been reaped.
   void kill_group();

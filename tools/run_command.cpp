@@ -486,7 +486,9 @@ std::vector<ChildSpec> make_plan(const RunRequest& request, const Scenario& scen
   append(monitor_args, bus);
   plan.push_back({Role::monitor, "monitor", bin / "uavcov-monitor", monitor_args});
   for (const UavSpec& uav : scenario.uavs) {
-    std::vector<std::string> uav_args = {"--id", std::to_string(uav.id)};
+    // The roster's ids are unique, so the UAVs skip the duplicate-id check; in lockstep that
+    // also spares them the teammates' reader that makes every UAV discover every other.
+    std::vector<std::string> uav_args = {"--id", std::to_string(uav.id), "--id-check", "0"};
     append(uav_args, bus);
     plan.push_back({Role::uav, "uav " + std::to_string(uav.id), bin / "uavcov-uav", uav_args});
   }

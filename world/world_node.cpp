@@ -47,6 +47,9 @@ struct WorldNode::Impl {
     std::map<Tick, UavState> states;  // the recent ones, by the tick of their pose
     std::int64_t barrier_timeouts = 0;
     std::optional<Tick> last_relayed;  // tick of the state the last clock carried
+    // The last tick whose clock carried this UAV's frame: the barrier of the next tick waits for
+    // its answer, and only then (a UAV that joins during a barrier was sent no frame to answer).
+    std::optional<Tick> framed;
     dds::InstanceHandle_t handle;
     dds::InstanceHandle_t writer;  // the UAV process's state writer, for its liveliness
   };
@@ -163,9 +166,13 @@ struct WorldNode::Impl {
     drain_states();
   }
 
+  bool owes_answer(const UavSlot& slot, Tick tick) const {
+    return slot.live && slot.framed == tick - 1 && slot.states.find(tick) == slot.states.end();
+  }
+
   bool everyone_answered(Tick tick) const {
     for (const auto& [id, slot] : uavs) {
-      if (slot.live && slot.states.find(tick) == slot.states.end()) return false;
+      if (owes_answer(slot, tick)) return false;
     }
     return true;
   }
@@ -262,6 +269,7 @@ struct WorldNode::Impl {
     if (!finished) {
       const TickCoverage coverage = compute_coverage(cfg.scenario.camera, *terrain, truth, positions);
       tick.frames = sim.camera_frames(k, truth, positions, coverage);
+      for (const CameraFrame& f : tick.frames) uavs[f.uav].framed = k;
     }
     wire::Clock clock = wire::to_wire(tick, mission_id);
     clock_writer->write(&clock);
@@ -273,7 +281,7 @@ struct WorldNode::Impl {
       const double left = cfg.barrier_timeout - seconds_since(start);
       if (left <= 0.0) {
         for (auto& [id, slot] : uavs) {
-          if (slot.live && slot.states.find(answered_tick) == slot.states.end()) {
+          if (owes_answer(slot, answered_tick)) {
             ++slot.barrier_timeouts;
             ++barrier_timeouts;
           }

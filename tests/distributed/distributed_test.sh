@@ -67,6 +67,9 @@ case $case in
     same_files "$dir/sim" "$dir/report" visits.csv
     pgrep -f -- "--domain 78" >/dev/null && fail "processes left: $(pgrep -af -- "--domain 78")"
     pgrep -f "fastdds discovery -i 0 -l 127.0.0.1 -p 11811" >/dev/null && fail "the server was left running"
+    # The server binary that the `fastdds` script starts too: it would hold the port (this
+    # namespace is the test's own, so any socket on it is ours).
+    ss -Hlun "sport = :11811" | grep -q . && fail "the discovery server still holds port 11811: $(ss -Hlunp "sport = :11811")"
     ;;
 
   manual-order)
@@ -88,6 +91,27 @@ case $case in
     expect_complete_report "$dir/report"
     "$bin/uavcov" sim "$fig9" --seed 3 --out "$dir/sim" -q >/dev/null
     same_files "$dir/sim" "$dir/report" visits.csv
+    ;;
+
+  late-joiner)
+    # Lockstep: a UAV that joins a mission in flight reads its teammate's belief snapshot before
+    # its first step, and the world takes it into the team. (A long mission, so that it is still
+    # flying when the late UAV is up: lockstep fig9 runs at thousands of ticks per second.)
+    start monitor "$bin/uavcov-monitor" --out "$dir/report"
+    start uav1 "$bin/uavcov-uav" --id 1
+    start world "$bin/uavcov-world" "$fig9" --seed 3 --set duration=20000 --start-timeout 3 --barrier-timeout 20
+    wait_line world "flying" 60 || fail "the world did not start flying with UAV 1"
+    start uav2 "$bin/uavcov-uav" --id 2
+    wait_line uav2 "joined a mission in flight" 60 || fail "UAV 2 did not see it joined late"
+    wait_line uav2 "briefed by 1 of 1 teammates' snapshots" 30 || fail "UAV 2 was not briefed by UAV 1"
+    wait_line world "UAV 2 joined" 30 || fail "the world did not take UAV 2 into the team"
+    for name in world uav1 uav2 monitor; do
+      eval "pid=\$pid_$name"
+      wait_exit "$pid" 180; rc=$?
+      ((rc == 0)) || fail "$name exited with $rc"
+    done
+    [[ $(json "$dir/report/report.json" "r['observed_to_s'] >= 19999") == True ]] ||
+      fail "the report does not cover the mission"
     ;;
 
   realtime)
