@@ -27,6 +27,7 @@ add_library(uavcov_common STATIC
   report_files.cpp
   report_html.cpp
   revisit_statistics.cpp
+  rollout_planner.cpp
   scenario.cpp
   scenario_loader.cpp
   target_motion.cpp

@@ -15,6 +15,7 @@ const char* to_string(Algorithm a) {
     case Algorithm::gamma_matrix: return "gamma_matrix";
     case Algorithm::voronoi: return "voronoi";
     case Algorithm::coverage_path: return "coverage_path";
+    case Algorithm::rollout: return "rollout";
   }
   return "?";
 }

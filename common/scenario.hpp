@@ -15,6 +15,7 @@ enum class Algorithm {
   gamma_matrix,   // Algorithm 2: greedy matching on the N-by-M matrix of gamma
   voronoi,        // Algorithm 3: pursuit target chosen inside the own Voronoi cell
   coverage_path,  // the figure 7 baseline: a boustrophedon path, no target selection
+  rollout,        // ours: each candidate scored by playing the team ahead (rollout_planner.hpp)
 };
 
 // Shape of the uncertainty beta after the hold time T (condition (13) holds for each).

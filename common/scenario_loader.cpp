@@ -79,7 +79,8 @@ std::string enum_choices(std::initializer_list<E> all) {
 }
 
 constexpr std::initializer_list<Algorithm> kAlgorithms = {
-    Algorithm::single_uav, Algorithm::gamma_matrix, Algorithm::voronoi, Algorithm::coverage_path};
+    Algorithm::single_uav, Algorithm::gamma_matrix, Algorithm::voronoi, Algorithm::coverage_path,
+    Algorithm::rollout};
 constexpr std::initializer_list<BetaShape> kBetaShapes = {BetaShape::linear, BetaShape::quadratic,
                                                           BetaShape::exponential};
 constexpr std::initializer_list<PathKind> kPathKinds = {PathKind::polyline, PathKind::loop,

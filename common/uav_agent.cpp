@@ -4,6 +4,7 @@
 #include "camera.hpp"
 #include "guidance.hpp"
 #include "kinematics.hpp"
+#include "rollout_planner.hpp"
 #include "uncertainty.hpp"
 
 #include <algorithm>
@@ -126,6 +127,9 @@ TargetId UavAgent::select(double time, const std::vector<UavState>& team) const 
       return select_voronoi(problem);
     case Algorithm::coverage_path:
       return kNoTarget;
+    case Algorithm::rollout:
+      return select_rollout(
+          make_rollout_problem(s, belief_, state_, team, problem, time, vmax_, umax_));
   }
   return kNoTarget;
 }
@@ -165,7 +169,9 @@ UavState UavAgent::step(const CameraFrame& frame, const std::vector<UavState>& t
     steering = true;
     mode = UavMode::coverage;
   } else if (state_.pursuit != kNoTarget) {
-    aim = belief_.predict_at(static_cast<std::size_t>(belief_.index_of(state_.pursuit)), time);
+    const auto j = static_cast<std::size_t>(belief_.index_of(state_.pursuit));
+    aim = belief_.predict_at(j, time);
+    if (s.algorithm == Algorithm::rollout) aim = rollout_aim(s, belief_, j, state_, time, vmax_, umax_);
     steering = true;
     mode = UavMode::pursuing;
   }

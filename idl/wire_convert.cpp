@@ -196,7 +196,7 @@ std::optional<uavcov::Mission> from_wire(const wire::Mission& m, MissionRuntime*
   c.positive(m.duration_s(), "duration is not positive");
   c.positive(m.dt_s(), "dt is not positive");
   c.that(c.ok() && m.duration_s() / m.dt_s() <= 1e9, "too many ticks");
-  enum_from_octet(c, m.algorithm(), 3, &s.algorithm, "algorithm out of range");
+  enum_from_octet(c, m.algorithm(), 4, &s.algorithm, "algorithm out of range");
   c.positive(m.region_width_m(), "region width is not positive");
   c.positive(m.region_height_m(), "region height is not positive");
   c.positive(m.camera_altitude_m(), "camera altitude is not positive");

@@ -11,6 +11,7 @@ add_executable(uavcov_common_tests
   paper_analysis_test.cpp
   pursuit_selection_test.cpp
   revisit_statistics_test.cpp
+  rollout_planner_test.cpp
   scenario_loader_test.cpp
   target_motion_test.cpp
   target_path_test.cpp

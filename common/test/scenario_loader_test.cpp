@@ -278,7 +278,7 @@ TEST(ScenarioLoader, TickCountRoundsAnInexactRatio) {
 
 TEST(ScenarioLoader, EveryEnumNameLoadsAndPrintsBack) {
   for (Algorithm a : {Algorithm::single_uav, Algorithm::gamma_matrix, Algorithm::voronoi,
-                      Algorithm::coverage_path}) {
+                      Algorithm::coverage_path, Algorithm::rollout}) {
     const Scenario s = load_scenario_text(kMinimal + "algorithm: " + to_string(a) + "\n", kSource);
     EXPECT_EQ(s.algorithm, a) << to_string(a);
   }
@@ -296,6 +296,7 @@ TEST(ScenarioLoader, EveryEnumNameLoadsAndPrintsBack) {
   EXPECT_STREQ(to_string(Algorithm::gamma_matrix), "gamma_matrix");
   EXPECT_STREQ(to_string(Algorithm::voronoi), "voronoi");
   EXPECT_STREQ(to_string(Algorithm::coverage_path), "coverage_path");
+  EXPECT_STREQ(to_string(Algorithm::rollout), "rollout");
   EXPECT_STREQ(to_string(BetaShape::linear), "linear");
   EXPECT_STREQ(to_string(BetaShape::quadratic), "quadratic");
   EXPECT_STREQ(to_string(BetaShape::exponential), "exponential");
@@ -436,7 +437,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"SeedNegative", "seed: 7", "seed: -1", "seed", 5, "non-negative integer", "-1"},
         BadCase{"SeedFractional", "seed: 7", "seed: 1.5", "seed", 5, "non-negative integer", "1.5"},
         BadCase{"AlgorithmUnknown", "algorithm: voronoi", "algorithm: vornoi", "algorithm", 6,
-                "single | gamma_matrix | voronoi | coverage_path", "vornoi"},
+                "single | gamma_matrix | voronoi | coverage_path | rollout", "vornoi"},
         BadCase{"SingleNeedsExactlyOneUav", "algorithm: voronoi", "algorithm: single", "team", 38,
                 "exactly one UAV", "2 UAVs"},
         // region

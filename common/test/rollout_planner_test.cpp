@@ -1,0 +1,229 @@
+// The rollout planner: intercept times, its choice on crafted situations, and that it lowers tau
+// on the figure 9 mission.
+#include "rollout_planner.hpp"
+
+#include "default_mission.hpp"
+#include "mission_runner.hpp"
+#include "pursuit_selection.hpp"
+#include "scenario_loader.hpp"
+#include "uncertainty.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <memory>
+#include <vector>
+
+namespace uavcov {
+namespace {
+
+RolloutLimits paper_limits() {
+  RolloutLimits l;
+  l.vmax = 1.0;
+  l.umax = 0.2;
+  l.reach = 18.0;
+  l.horizon = 120.0;
+  return l;
+}
+
+std::function<Vec2(double)> standing(const Vec2& where) {
+  return [where](double) { return where; };
+}
+
+// Moves in a straight line from `from` at t = 0 with velocity v.
+std::function<Vec2(double)> moving(const Vec2& from, const Vec2& v) {
+  return [from, v](double t) { return Vec2(from + v * t); };
+}
+
+RolloutTarget target(TargetId id, double last_seen, std::function<Vec2(double)> predict) {
+  RolloutTarget t;
+  t.id = id;
+  t.last_seen = last_seen;
+  t.predict = std::move(predict);
+  return t;
+}
+
+TEST(RolloutIntercept, StraightAheadIsTheDistanceLessTheReachAtVmax) {
+  const RolloutLimits l = paper_limits();
+  const Intercept x = intercept(Vec2(0.0, 0.0), Vec2(1.0, 0.0), standing(Vec2(50.0, 0.0)), 10.0, l);
+  EXPECT_NEAR(x.time, 10.0 + (50.0 - l.reach) / l.vmax, 1e-9);
+  EXPECT_NEAR((x.point - Vec2(50.0, 0.0)).norm(), 0.0, 1e-12);
+}
+
+TEST(RolloutIntercept, WithinReachIsNow) {
+  const Intercept x =
+      intercept(Vec2(0.0, 0.0), Vec2(0.0, 1.0), standing(Vec2(10.0, 0.0)), 3.0, paper_limits());
+  EXPECT_DOUBLE_EQ(x.time, 3.0);
+}
+
+TEST(RolloutIntercept, TargetBehindIsReachedByBackingUpAsFastAsAhead) {
+  // The guidance law flies backwards at Vmax towards a target behind (Remark 1): no U-turn.
+  const RolloutLimits l = paper_limits();
+  const Intercept ahead = intercept(Vec2(50.0, 50.0), Vec2(1.0, 0.0), standing(Vec2(90.0, 50.0)), 0.0, l);
+  const Intercept behind = intercept(Vec2(50.0, 50.0), Vec2(1.0, 0.0), standing(Vec2(10.0, 50.0)), 0.0, l);
+  EXPECT_NEAR(behind.time, ahead.time, 1e-9);
+}
+
+TEST(RolloutIntercept, ASideTargetCostsTheTurn) {
+  // A target square to the side: a quarter turn at Umax first, during which the UAV moves along
+  // a circle of radius Vmax / Umax, so it gets there later than one at the same distance ahead.
+  const RolloutLimits l = paper_limits();
+  const Intercept ahead = intercept(Vec2(50.0, 50.0), Vec2(1.0, 0.0), standing(Vec2(90.0, 50.0)), 0.0, l);
+  const Intercept side = intercept(Vec2(50.0, 50.0), Vec2(1.0, 0.0), standing(Vec2(50.0, 90.0)), 0.0, l);
+  EXPECT_GT(side.time, ahead.time);
+  EXPECT_LT(side.time, ahead.time + (kPi / 2.0) / l.umax);
+}
+
+TEST(RolloutIntercept, MovingTowardsComesSoonerMovingAwayLater) {
+  // On the line of flight the closing speed is Vmax + v or Vmax - v.
+  const RolloutLimits l = paper_limits();
+  const Vec2 p(0.0, 0.0), h(1.0, 0.0), q(60.0, 0.0);
+  const double v = 0.25;
+  const Intercept towards = intercept(p, h, moving(q, Vec2(-v, 0.0)), 0.0, l);
+  const Intercept away = intercept(p, h, moving(q, Vec2(v, 0.0)), 0.0, l);
+  EXPECT_NEAR(towards.time, (60.0 - l.reach) / (l.vmax + v), 0.05);
+  EXPECT_NEAR(away.time, (60.0 - l.reach) / (l.vmax - v), 0.05);
+  // The aim point is where the target will be then, not where it is now.
+  EXPECT_NEAR(towards.point.x(), 60.0 - v * towards.time, 0.05);
+  EXPECT_NEAR(away.point.x(), 60.0 + v * away.time, 0.05);
+}
+
+TEST(RolloutSelection, TakesTheTargetThatWouldBeOldestWhenReachedOverTheLargestGamma) {
+  // A is near with the larger gamma; B is far the other way and older. Going to A first, B is
+  // reached some 55 s later and is then about 205 s old; going to B first, B is about 190 s old
+  // and A about 190 s too. Algorithm 3 takes A, the rollout B.
+  RolloutProblem p;
+  p.self = 1;
+  p.time = 200.0;
+  p.limits = paper_limits();
+  p.uavs = {{1, Vec2(50.0, 50.0), Vec2(1.0, 0.0), kNoTarget}};
+  p.targets = {target(1, 100.0, standing(Vec2(50.0, 25.0))),   // A: 100 s old, 25 m
+               target(2, 50.0, standing(Vec2(50.0, 110.0)))};  // B: 150 s old, 60 m
+  SelectionProblem alg3;
+  alg3.self = 1;
+  alg3.uavs = {{1, Vec2(50.0, 50.0), kNoTarget}};
+  const UncertaintySpec beta_spec;
+  alg3.targets = {{1, Vec2(50.0, 25.0), beta(beta_spec, 100.0), true},
+                  {2, Vec2(50.0, 110.0), beta(beta_spec, 150.0), true}};
+  ASSERT_EQ(select_voronoi(alg3), 1);
+  EXPECT_EQ(select_rollout(p), 2);
+  EXPECT_LT(rollout_cost(p, 2), rollout_cost(p, 1));
+}
+
+TEST(RolloutSelection, IgnoresTargetsInViewAndReturnsNoneWithoutCandidates) {
+  RolloutProblem p;
+  p.self = 1;
+  p.time = 50.0;
+  p.limits = paper_limits();
+  p.uavs = {{1, Vec2(50.0, 50.0), Vec2(1.0, 0.0), kNoTarget}};
+  p.targets = {target(1, 0.0, standing(Vec2(10.0, 10.0))),
+               target(2, 50.0, standing(Vec2(55.0, 50.0)))};
+  p.targets[0].eligible = false;
+  EXPECT_EQ(select_rollout(p), 2);
+  p.targets[1].eligible = false;
+  EXPECT_EQ(select_rollout(p), kNoTarget);
+}
+
+TEST(RolloutSelection, NeverTakesATeammatesCommittedTarget) {
+  // Target 1 is the best for UAV 1 by far (old, right ahead), but UAV 2 has committed to it.
+  RolloutProblem p;
+  p.self = 1;
+  p.time = 100.0;
+  p.limits = paper_limits();
+  p.uavs = {{1, Vec2(20.0, 50.0), Vec2(1.0, 0.0), kNoTarget},
+            {2, Vec2(90.0, 50.0), Vec2(-1.0, 0.0), 1}};
+  p.targets = {target(1, 0.0, standing(Vec2(45.0, 50.0))),
+               target(2, 80.0, standing(Vec2(20.0, 90.0)))};
+  EXPECT_EQ(select_rollout(p), 2);
+}
+
+TEST(RolloutSelection, TwoUavsChoosingTogetherSplitTheTargets) {
+  // Both UAVs choose in the same tick (nobody committed yet). Each target is near one UAV and
+  // far from the other; each UAV, playing the other forward, leaves the far one to its teammate.
+  RolloutProblem p;
+  p.time = 100.0;
+  p.limits = paper_limits();
+  p.uavs = {{1, Vec2(20.0, 20.0), Vec2(1.0, 0.0), kNoTarget},
+            {2, Vec2(80.0, 80.0), Vec2(-1.0, 0.0), kNoTarget}};
+  // Target 1 is the older one, so a UAV that ignored its teammate would take it in either case.
+  p.targets = {target(1, 0.0, standing(Vec2(85.0, 50.0))),
+               target(2, 20.0, standing(Vec2(15.0, 50.0)))};
+  p.self = 1;
+  const TargetId first = select_rollout(p);
+  p.self = 2;
+  const TargetId second = select_rollout(p);
+  EXPECT_NE(first, kNoTarget);
+  EXPECT_NE(second, kNoTarget);
+  EXPECT_NE(first, second);
+  EXPECT_EQ(first, 2);
+  EXPECT_EQ(second, 1);
+}
+
+TEST(RolloutCost, CountsATargetFlownOverOnTheWay) {
+  // Flying to target 3 along y = 50: target 2, 50 s old, is either on that line (seen in
+  // passing, about 22 s in, so its worst age is about 72 s) or 45 m off it (not reached within
+  // the 60 s horizon, so it ends 110 s old). Everything else is the same.
+  RolloutProblem p;
+  p.self = 1;
+  p.time = 100.0;
+  p.limits = paper_limits();
+  p.limits.horizon = 60.0;
+  p.uavs = {{1, Vec2(5.0, 50.0), Vec2(1.0, 0.0), kNoTarget}};
+  p.targets = {target(2, 50.0, standing(Vec2(45.0, 50.0))),
+               target(3, 90.0, standing(Vec2(80.0, 50.0)))};
+  const double on_the_way = rollout_cost(p, 3);
+  p.targets[0].predict = standing(Vec2(45.0, 95.0));
+  const double off_the_way = rollout_cost(p, 3);
+  EXPECT_LT(on_the_way, off_the_way);
+  EXPECT_GE(on_the_way, 72.0 - 2.0);
+  EXPECT_GE(off_the_way, 110.0);
+}
+
+TEST(RolloutPartition, GivesAFarCornerToTheIdleUavInsteadOfOneUavTakingAll) {
+  // UAV 1 (at x = 10) is the nearest to all three targets, so its Voronoi cell holds them all
+  // and UAV 2 (x = 90) would have nothing. Tours: all three cost about 98, the corners A and B
+  // together 112, one corner and C 42, a single target 0; UAV 2's way in is 32 m to C, 63 m to
+  // a corner. The most balanced split leaves C and one corner to UAV 1 and gives UAV 2 the
+  // other corner (largest cost about 48, against 58 when UAV 2 takes C and a corner).
+  RolloutProblem p;
+  p.self = 1;
+  p.time = 0.0;
+  p.limits = paper_limits();
+  p.uavs = {{1, Vec2(10.0, 50.0), Vec2(1.0, 0.0), kNoTarget},
+            {2, Vec2(90.0, 50.0), Vec2(-1.0, 0.0), kNoTarget}};
+  p.targets = {target(1, 0.0, standing(Vec2(20.0, 10.0))),   // A
+               target(2, 0.0, standing(Vec2(20.0, 90.0))),   // B
+               target(3, 0.0, standing(Vec2(40.0, 50.0)))};  // C
+  std::vector<UavView> views = {{1, Vec2(10.0, 50.0), kNoTarget}, {2, Vec2(90.0, 50.0), kNoTarget}};
+  std::vector<TargetView> cells = {{1, Vec2(20.0, 10.0), 1.0, true},
+                                   {2, Vec2(20.0, 90.0), 1.0, true},
+                                   {3, Vec2(40.0, 50.0), 1.0, true}};
+  ASSERT_EQ(voronoi_owners(views, cells), (std::vector<int>{0, 0, 0}));
+  const std::vector<int> owner = balanced_partition(p);
+  ASSERT_EQ(owner.size(), 3u);
+  EXPECT_EQ(owner[2], 0);  // C stays with UAV 1
+  EXPECT_EQ(std::count(owner.begin(), owner.end(), 1), 1);  // UAV 2 gets exactly one corner
+  EXPECT_NE(owner[0], owner[1]);
+}
+
+// Median of tau over seeds of the embedded figure 9 mission under an algorithm.
+double median_tau(Algorithm algorithm, int seeds) {
+  std::vector<double> taus;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    Scenario s = load_scenario_text(default_mission_yaml(), kDefaultMissionName);
+    s.algorithm = algorithm;
+    s.seed = static_cast<std::uint64_t>(seed);
+    taus.push_back(run_in_process(s, std::make_shared<FlatTerrain>()).max_revisit);
+  }
+  std::sort(taus.begin(), taus.end());
+  return taus[taus.size() / 2];
+}
+
+TEST(RolloutMission, LowersTheMedianTauOfFigure9BelowAlgorithm3) {
+  const double voronoi = median_tau(Algorithm::voronoi, 5);
+  const double rollout = median_tau(Algorithm::rollout, 5);
+  EXPECT_LT(rollout, voronoi);
+}
+
+}  // namespace
+}  // namespace uavcov
