@@ -262,13 +262,18 @@ double tour_cost(const std::vector<Vec2>& points, double reach) {
   return length(tour);
 }
 
-// (largest, total) per-UAV cost of a partition, compared lexicographically with a tolerance so
-// that rounding cannot make two UAVs disagree.
+// The per-UAV costs of a partition, largest first, compared lexicographically (the largest,
+// then the next largest, ...) with a tolerance so that rounding cannot make two UAVs disagree.
+// Comparing only the largest and the total stalls with three or more UAVs: a move that relieves
+// the second busiest UAV changes neither.
 struct PartitionScore {
-  double worst = 0.0;
-  double total = 0.0;
+  std::vector<double> costs;  // sorted, largest first
   bool better_than(const PartitionScore& o) const {
-    return worst + 1e-9 < o.worst || (worst <= o.worst + 1e-9 && total + 1e-9 < o.total);
+    for (std::size_t i = 0; i < costs.size(); ++i) {
+      if (costs[i] + 1e-9 < o.costs[i]) return true;
+      if (costs[i] > o.costs[i] + 1e-9) return false;
+    }
+    return false;
   }
 };
 
@@ -303,9 +308,9 @@ std::vector<int> balanced_partition(const RolloutProblem& problem) {
         way_in = std::min(way_in, std::max(0.0, (q[j] - problem.uavs[i].position).norm() - reach));
       }
       const double c = points.empty() ? 0.0 : tour_cost(points, reach) + kWayInWeight * way_in;
-      s.worst = std::max(s.worst, c);
-      s.total += c;
+      s.costs.push_back(c);
     }
+    std::sort(s.costs.begin(), s.costs.end(), std::greater<>());
     return s;
   };
   PartitionScore current = score(owner);
@@ -337,8 +342,10 @@ TargetId select_rollout(const RolloutProblem& problem) {
   if (self_index == problem.uavs.size()) return kNoTarget;
   const std::vector<int> partition = balanced_partition(problem);
   std::vector<const RolloutTarget*> own, free;
+  bool own_in_view = false;
   for (std::size_t j = 0; j < problem.targets.size(); ++j) {
     const RolloutTarget& t = problem.targets[j];
+    if (!t.eligible && partition[j] == static_cast<int>(self_index)) own_in_view = true;
     if (!t.eligible) continue;
     bool taken = false;
     for (const RolloutUav& u : problem.uavs) {
@@ -348,7 +355,10 @@ TargetId select_rollout(const RolloutProblem& problem) {
     free.push_back(&t);
     if (partition[j] == static_cast<int>(self_index)) own.push_back(&t);
   }
-  // As Algorithm 3, a UAV without a free target of its own does not hover.
+  // Own targets all in view: stay and keep them so. Leaving to help elsewhere (as Algorithm 3's
+  // fallback does) is what opened the longest gaps on figures 9 and 11: the own part is then
+  // left to nobody. A UAV with no own target at all helps with any free one.
+  if (own.empty() && own_in_view) return kNoTarget;
   const std::vector<const RolloutTarget*>& candidates = own.empty() ? free : own;
   TargetId pick = kNoTarget;
   double best = std::numeric_limits<double>::infinity();
@@ -366,10 +376,11 @@ RolloutLimits rollout_limits(const Scenario& scenario, double vmax, double umax)
   RolloutLimits limits;
   limits.vmax = vmax;
   limits.umax = umax;
-  // Over uneven ground the footprint shrinks with the ground height; plan with the smallest,
-  // less a margin for the measurement error of the predicted position.
+  // Over uneven ground the footprint shrinks with the ground height (R = (Z - z) tan(alpha/2));
+  // the agent knows only the highest point, so it plans for half of it, less a margin for the
+  // error of the predicted position. (The smallest footprint made it plan too cautiously.)
   const double ground =
-      scenario.terrain.kind == TerrainKind::procedural ? scenario.terrain.max_height : 0.0;
+      scenario.terrain.kind == TerrainKind::procedural ? 0.5 * scenario.terrain.max_height : 0.0;
   limits.reach = std::max(0.0, footprint_radius(scenario.camera, ground) - kReachMargin);
   return limits;
 }

@@ -76,8 +76,9 @@ double rollout_cost(const RolloutProblem& problem, TargetId first);
 std::vector<int> balanced_partition(const RolloutProblem& problem);
 
 // Among the eligible targets of the own part of balanced_partition that no teammate is committed
-// to (all such targets when the own part has none), the one of the smallest rollout_cost (ties
-// to the smaller id); kNoTarget when there is none.
+// to, the one of the smallest rollout_cost (ties to the smaller id). When the own part has none
+// because its targets are in view, kNoTarget: the UAV stays over them. When the own part has
+// none for another reason, the same choice among all free targets; kNoTarget when none is free.
 TargetId select_rollout(const RolloutProblem& problem);
 
 // The planner's limits for a UAV of the scenario with limits vmax and umax.

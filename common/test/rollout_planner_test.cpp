@@ -124,6 +124,29 @@ TEST(RolloutSelection, IgnoresTargetsInViewAndReturnsNoneWithoutCandidates) {
   EXPECT_EQ(select_rollout(p), kNoTarget);
 }
 
+TEST(RolloutSelection, StaysOverItsOwnTargetsInViewInsteadOfLeavingThem) {
+  // UAV 1 sits over its two targets (in view); UAV 2's part holds an old target far away.
+  // Algorithm 3 would send UAV 1 after it; the rollout planner keeps UAV 1 where it is. Once
+  // UAV 1's targets are out of view, it pursues one of them, not UAV 2's.
+  RolloutProblem p;
+  p.self = 1;
+  p.time = 100.0;
+  p.limits = paper_limits();
+  p.uavs = {{1, Vec2(20.0, 20.0), Vec2(1.0, 0.0), kNoTarget},
+            {2, Vec2(80.0, 80.0), Vec2(-1.0, 0.0), kNoTarget}};
+  p.targets = {target(1, 100.0, standing(Vec2(25.0, 20.0))),
+               target(2, 100.0, standing(Vec2(20.0, 28.0))),
+               target(3, 0.0, standing(Vec2(85.0, 90.0)))};
+  const std::vector<int> owner = balanced_partition(p);
+  ASSERT_EQ(owner, (std::vector<int>{0, 0, 1}));
+  p.targets[0].eligible = false;
+  p.targets[1].eligible = false;
+  EXPECT_EQ(select_rollout(p), kNoTarget);
+  p.targets[0].eligible = true;
+  p.targets[0].last_seen = 60.0;
+  EXPECT_EQ(select_rollout(p), 1);
+}
+
 TEST(RolloutSelection, NeverTakesATeammatesCommittedTarget) {
   // Target 1 is the best for UAV 1 by far (old, right ahead), but UAV 2 has committed to it.
   RolloutProblem p;
