@@ -24,7 +24,7 @@ struct RolloutLimits {
   double vmax = 1.0;      // m/s
   double umax = 0.2;      // rad/s
   double reach = 18.0;    // m: a target counts as seen within this horizontal distance
-  double horizon = 90.0;  // s: how far ahead the team is played
+  double horizon = 75.0;  // s: how far ahead the team is played
 };
 
 struct RolloutUav {

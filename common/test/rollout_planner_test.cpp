@@ -242,6 +242,23 @@ double median_tau(Algorithm algorithm, int seeds) {
   return taus[taus.size() / 2];
 }
 
+TEST(RolloutMission, IsDeterministic) {
+  // The DDS agents must agree with the in-process run: no clock, no unseeded randomness.
+  Scenario s = load_scenario_text(default_mission_yaml(), kDefaultMissionName);
+  s.algorithm = Algorithm::rollout;
+  s.seed = 3;
+  s.duration = 200.0;
+  const MissionReport a = run_in_process(s, std::make_shared<FlatTerrain>());
+  const MissionReport b = run_in_process(s, std::make_shared<FlatTerrain>());
+  ASSERT_EQ(a.visits.size(), b.visits.size());
+  for (std::size_t i = 0; i < a.visits.size(); ++i) {
+    EXPECT_EQ(a.visits[i].target, b.visits[i].target);
+    EXPECT_EQ(a.visits[i].start, b.visits[i].start);
+    EXPECT_EQ(a.visits[i].end, b.visits[i].end);
+  }
+  EXPECT_EQ(a.max_revisit, b.max_revisit);
+}
+
 TEST(RolloutMission, LowersTheMedianTauOfFigure9BelowAlgorithm3) {
   const double voronoi = median_tau(Algorithm::voronoi, 5);
   const double rollout = median_tau(Algorithm::rollout, 5);
