@@ -118,7 +118,8 @@ Intercept intercept(const Vec2& position, const Vec2& heading,
   return out;
 }
 
-double rollout_cost(const RolloutProblem& problem, TargetId first) {
+double rollout_cost(const RolloutProblem& problem, TargetId first,
+                    const std::vector<int>& partition) {
   const RolloutLimits& limits = problem.limits;
   const double end = problem.time + limits.horizon;
   const std::size_t m = problem.targets.size();
@@ -152,6 +153,11 @@ double rollout_cost(const RolloutProblem& problem, TargetId first) {
     worst = std::max(worst, t - seen[k]);
     seen[k] = t;
   };
+  // Which rows own a part: those choose inside it, as select_rollout makes every UAV do.
+  std::vector<bool> has_part(uavs.size(), false);
+  for (const int owner : partition) {
+    if (owner >= 0) has_part[static_cast<std::size_t>(owner)] = true;
+  }
   for (int events = 0; events < kMaxEvents; ++events) {
     // The UAV that is free first moves next (ties: the smaller id, as the rows are sorted).
     std::size_t next = uavs.size();
@@ -161,10 +167,12 @@ double rollout_cost(const RolloutProblem& problem, TargetId first) {
     if (next == uavs.size()) break;
     SimUav& u = uavs[next];
     if (u.destination < 0) {
-      // Base policy: the unclaimed target of the largest age on arrival per second of flight.
+      // Base policy: the unclaimed target of the own part (any, without a part) of the largest
+      // age on arrival per second of flight.
       double best = -std::numeric_limits<double>::infinity();
       for (std::size_t k = 0; k < m; ++k) {
         if (claimed(static_cast<int>(k), next)) continue;
+        if (has_part[next] && partition[k] != static_cast<int>(next)) continue;
         const Intercept x =
             intercept(u.position, u.heading, problem.targets[k].predict, u.time, limits);
         const double rank = (x.time - seen[k]) / (x.time - u.time + kFlightOffset);
@@ -363,7 +371,7 @@ TargetId select_rollout(const RolloutProblem& problem) {
   TargetId pick = kNoTarget;
   double best = std::numeric_limits<double>::infinity();
   for (const RolloutTarget* t : candidates) {
-    const double cost = rollout_cost(problem, t->id);
+    const double cost = rollout_cost(problem, t->id, partition);
     if (cost < best || (cost == best && t->id < pick)) {
       best = cost;
       pick = t->id;

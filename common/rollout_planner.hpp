@@ -6,7 +6,8 @@
 // is scored by playing the whole team forward: every UAV flies (unicycle with Vmax and Umax,
 // backing up as the guidance law does) to the intercept point of its target's predicted path,
 // teammates first finish the target they are committed to, then each UAV takes the target of
-// the largest age on arrival per second of flight, and targets flown over count as seen. The
+// its part of the largest age on arrival per second of flight, and targets flown over count as
+// seen. The
 // candidate whose played-out future leaves the smallest worst age wins, and the UAV steers at
 // its intercept point. Every UAV computes this from the shared states: no extra messages, and
 // deterministic (no clock, no randomness). Pure functions, as pursuit_selection.hpp.
@@ -65,8 +66,11 @@ Intercept intercept(const Vec2& position, const Vec2& heading,
 
 // The worst age (s) any target reaches in the played-out future when the self first pursues
 // `first` (an id of problem.targets), plus a small share of the mean age, which separates
-// candidates whose worst target nobody can help.
-double rollout_cost(const RolloutProblem& problem, TargetId first);
+// candidates whose worst target nobody can help. With a `partition` (rows of problem.uavs per
+// target, as balanced_partition), each played UAV that owns targets chooses among its own, as
+// the real teammates do; playing them free of their parts made team4 14 s worse.
+double rollout_cost(const RolloutProblem& problem, TargetId first,
+                    const std::vector<int>& partition = {});
 
 // Row of problem.uavs that owns each target: from the Voronoi cells (20), single moves of a
 // target to another UAV while they lower the largest per-UAV cost (then the total), the cost

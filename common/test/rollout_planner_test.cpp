@@ -202,6 +202,28 @@ TEST(RolloutCost, CountsATargetFlownOverOnTheWay) {
   EXPECT_GE(off_the_way, 110.0);
 }
 
+TEST(RolloutCost, PlaysTeammatesInsideTheirParts) {
+  // Target 1, 100 s old, is 24 m from UAV 2 but in UAV 1's part; UAV 2 owns only target 3,
+  // straight ahead of it. Played free, UAV 2 takes target 1 within about 6 s (worst age about
+  // 106 s). Played inside
+  // its part, as the real UAV 2 chooses, it leaves it, and UAV 1, busy with target 2 first,
+  // cannot reach it (some 70 s away) within the 30 s horizon: it ends 130 s old.
+  RolloutProblem p;
+  p.self = 1;
+  p.time = 100.0;
+  p.limits = paper_limits();
+  p.limits.horizon = 30.0;
+  p.uavs = {{1, Vec2(10.0, 10.0), Vec2(1.0, 0.0), kNoTarget},
+            {2, Vec2(90.0, 90.0), Vec2(0.0, -1.0), kNoTarget}};
+  p.targets = {target(1, 0.0, standing(Vec2(66.0, 90.0))),
+               target(2, 90.0, standing(Vec2(30.0, 10.0))),
+               target(3, 95.0, standing(Vec2(90.0, 60.0)))};
+  const double free = rollout_cost(p, 2);
+  const double in_parts = rollout_cost(p, 2, {0, 0, 1});
+  EXPECT_LT(free, 115.0);
+  EXPECT_GE(in_parts, 130.0);
+}
+
 TEST(RolloutPartition, GivesAFarCornerToTheIdleUavInsteadOfOneUavTakingAll) {
   // UAV 1 (at x = 10) is the nearest to all three targets, so its Voronoi cell holds them all
   // and UAV 2 (x = 90) would have nothing. Tours: all three cost about 98, the corners A and B
