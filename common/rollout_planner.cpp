@@ -73,7 +73,9 @@ Leg plan_leg(const Vec2& position, const Vec2& heading, const Vec2& q,
   const double angle = std::atan2(std::abs(cross(travel, a)), travel.dot(a));  // <= pi / 2
   leg.turn_time = angle / limits.umax;
   const double radius = limits.vmax / limits.umax;
-  leg.after_turn = position + 2.0 * radius * std::sin(0.5 * angle) * rotated(travel, side * 0.5 * angle);
+  // The chord of the Umax circle swept by the turn, at half the turn angle.
+  leg.after_turn =
+      position + 2.0 * radius * std::sin(0.5 * angle) * rotated(travel, side * 0.5 * angle);
   const Vec2 rest = q - leg.after_turn;
   const double rest_norm = rest.norm();
   if (rest_norm > 0.0) leg.direction = rest / rest_norm;

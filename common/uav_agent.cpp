@@ -171,7 +171,9 @@ UavState UavAgent::step(const CameraFrame& frame, const std::vector<UavState>& t
   } else if (state_.pursuit != kNoTarget) {
     const auto j = static_cast<std::size_t>(belief_.index_of(state_.pursuit));
     aim = belief_.predict_at(j, time);
-    if (s.algorithm == Algorithm::rollout) aim = rollout_aim(s, belief_, j, state_, time, vmax_, umax_);
+    if (s.algorithm == Algorithm::rollout) {
+      aim = rollout_aim(s, belief_, j, state_, time, vmax_, umax_);
+    }
     steering = true;
     mode = UavMode::pursuing;
   }

@@ -59,8 +59,9 @@ TEST(RolloutIntercept, WithinReachIsNow) {
 TEST(RolloutIntercept, TargetBehindIsReachedByBackingUpAsFastAsAhead) {
   // The guidance law flies backwards at Vmax towards a target behind (Remark 1): no U-turn.
   const RolloutLimits l = paper_limits();
-  const Intercept ahead = intercept(Vec2(50.0, 50.0), Vec2(1.0, 0.0), standing(Vec2(90.0, 50.0)), 0.0, l);
-  const Intercept behind = intercept(Vec2(50.0, 50.0), Vec2(1.0, 0.0), standing(Vec2(10.0, 50.0)), 0.0, l);
+  const Vec2 p(50.0, 50.0), h(1.0, 0.0);
+  const Intercept ahead = intercept(p, h, standing(Vec2(90.0, 50.0)), 0.0, l);
+  const Intercept behind = intercept(p, h, standing(Vec2(10.0, 50.0)), 0.0, l);
   EXPECT_NEAR(behind.time, ahead.time, 1e-9);
 }
 
@@ -68,8 +69,9 @@ TEST(RolloutIntercept, ASideTargetCostsTheTurn) {
   // A target square to the side: a quarter turn at Umax first, during which the UAV moves along
   // a circle of radius Vmax / Umax, so it gets there later than one at the same distance ahead.
   const RolloutLimits l = paper_limits();
-  const Intercept ahead = intercept(Vec2(50.0, 50.0), Vec2(1.0, 0.0), standing(Vec2(90.0, 50.0)), 0.0, l);
-  const Intercept side = intercept(Vec2(50.0, 50.0), Vec2(1.0, 0.0), standing(Vec2(50.0, 90.0)), 0.0, l);
+  const Vec2 p(50.0, 50.0), h(1.0, 0.0);
+  const Intercept ahead = intercept(p, h, standing(Vec2(90.0, 50.0)), 0.0, l);
+  const Intercept side = intercept(p, h, standing(Vec2(50.0, 90.0)), 0.0, l);
   EXPECT_GT(side.time, ahead.time);
   EXPECT_LT(side.time, ahead.time + (kPi / 2.0) / l.umax);
 }
