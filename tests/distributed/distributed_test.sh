@@ -42,6 +42,12 @@ case $case in
     same_files "$dir/sim" "$dir/first" visits.csv gaps.csv trajectories.csv
     same_files "$dir/first" "$dir/second" visits.csv gaps.csv trajectories.csv
     expect_complete_report "$dir/first"
+    # Our own planner (algorithm: rollout) too: it plays the team forward from the shared states.
+    "$bin/uavcov" sim "$fig9" --seed 3 --set algorithm=rollout --out "$dir/sim-rollout" -q >/dev/null ||
+      fail "uavcov sim (rollout) failed"
+    timeout 120 "$bin/uavcov" run "$fig9" --seed 3 --set algorithm=rollout --barrier-timeout 20 \
+      --out "$dir/rollout" -q >"$dir/rollout.log" 2>&1 || fail "uavcov run (rollout) exited with $?"
+    same_files "$dir/sim-rollout" "$dir/rollout" visits.csv gaps.csv trajectories.csv
     ;;
 
   unknown-paths)
@@ -99,7 +105,7 @@ case $case in
     # flying when the late UAV is up: lockstep fig9 runs at thousands of ticks per second.)
     start monitor "$bin/uavcov-monitor" --out "$dir/report"
     start uav1 "$bin/uavcov-uav" --id 1
-    start world "$bin/uavcov-world" "$fig9" --seed 3 --set duration=20000 --start-timeout 3 --barrier-timeout 20
+    start world "$bin/uavcov-world" "$fig9" --seed 3 --set duration=6000 --start-timeout 3 --barrier-timeout 20
     wait_line world "flying" 60 || fail "the world did not start flying with UAV 1"
     start uav2 "$bin/uavcov-uav" --id 2
     wait_line uav2 "joined a mission in flight" 60 || fail "UAV 2 did not see it joined late"
@@ -110,7 +116,7 @@ case $case in
       wait_exit "$pid" 180; rc=$?
       ((rc == 0)) || fail "$name exited with $rc"
     done
-    [[ $(json "$dir/report/report.json" "r['observed_to_s'] >= 19999") == True ]] ||
+    [[ $(json "$dir/report/report.json" "r['observed_to_s'] >= 5999") == True ]] ||
       fail "the report does not cover the mission"
     ;;
 
