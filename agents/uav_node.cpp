@@ -1,5 +1,6 @@
 #include "uav_node.hpp"
 
+#include "bus_options.hpp"
 #include "dds_time.hpp"
 #include "lost_writer_watch.hpp"
 #include "mission_runner.hpp"
@@ -341,7 +342,11 @@ struct UavNode::Impl {
         drop("clock sample", why);
         continue;
       }
-      if (tick->finished) finished = true;
+      if (tick->finished) {
+        // The last clock carries no frames: that is the end, not being left out of the team.
+        finished = true;
+        continue;
+      }
       last_clock = Clock::now();
       if (holding) {
         holding = false;
@@ -585,6 +590,7 @@ struct UavNode::Impl {
     }
     say("briefed on " + mission->scenario.name + " (mission " + runtime.mission_id + "), ready");
     const int code = fly();
+    if (finished) say(wire::kUavMissionEnded);
     state_writer->wait_for_acknowledgments(to_duration(2.0));
     return code;
   }
