@@ -131,8 +131,8 @@ expect_out "  report: runs/fig9-seed1/report.md"
 expect_file runs/fig9-seed1/report.json
 expect_args fastdds shm clean
 expect_args world --domain 0
-expect_args uav-1 --id 1 --domain 0
-expect_args uav-2 --id 2 --domain 0
+expect_args uav-1 --id 1 --id-check 0 --domain 0
+expect_args uav-2 --id 2 --id-check 0 --domain 0
 expect_args monitor --out runs/fig9-seed1 --domain 0
 expect_err "[world] world: flying"  # the world's stdout
 expect_err "[world] world: mission complete"
@@ -156,8 +156,8 @@ launch "$fig9" --seed 3 --set uav.vmax=0.8 --set duration=50 --mode realtime --r
 expect_rc 0
 expect_args world "$fig9" --seed 3 --set uav.vmax=0.8 --set duration=50 --mode realtime \
   --rate 2.5 "${bus[@]}"
-expect_args uav-1 --id 1 "${bus[@]}"
-expect_args uav-2 --id 2 "${bus[@]}"
+expect_args uav-1 --id 1 --id-check 0 "${bus[@]}"
+expect_args uav-2 --id 2 --id-check 0 "${bus[@]}"
 expect_args monitor --out "$dir/report" "${bus[@]}"
 [[ $(cd "$dir" && ls started.uav-* | wc -l) == 2 ]] || fail "not exactly 2 UAVs started"
 expect_out "  report: $dir/report/report.md"
@@ -168,7 +168,7 @@ sed 's/^  - {id: 2, position: \[80, 80\].*/&\n  - {id: 7, position: [50, 10], he
   "$fig9" > three.yaml
 launch three.yaml --out out
 expect_rc 0
-expect_args uav-7 --id 7 --domain 0
+expect_args uav-7 --id 7 --id-check 0 --domain 0
 expect_file started.uav-1 started.uav-2
 [[ $(ls started.uav-* | wc -l) == 3 ]] || fail "not exactly 3 UAVs started"
 expect_args world three.yaml --domain 0
@@ -186,6 +186,14 @@ expect_no_err_line "  uav 2: line 6"  # only the last 20 lines
 expect_no_err "[uav 1]"                 # quiet: children's output is not streamed
 expect_file term.monitor term.uav-1 term.world
 expect_no_file term.uav-2
+
+# (b2) A UAV that fails after it said it had the mission's last clock is a warning: the mission
+# and its report stand.
+new_case after_last_clock after_last_clock
+launch "$fig9" --out out
+expect_rc 0
+expect_err "uavcov run: warning: uav 2 ended badly after the mission (killed by signal 6 (Aborted))"
+expect_file out/report.json
 
 # (c) SIGINT or SIGTERM to the launcher: SIGTERM to every child, the report the monitor wrote on
 # its way out is summarised, exit 128 + signal.
