@@ -49,8 +49,8 @@ struct UavNode::Impl {
   // thread, as the bare barrier does; handing every tick to the main thread through the doorbell
   // cost two more context switches per UAV and tick, which is what bounds the rate of a large
   // team on two cores. `lock` guards everything the listener touches; the main thread then only
-  // keeps the writer alive and retires the belief reader. Declared before `bus`, so that they
-  // outlive the readers that call them.
+  // keeps the writer alive, briefs a late joiner and retires the belief reader. Declared before
+  // `bus`, so that they outlive the readers that call them.
   std::mutex lock;
   bool answering = false;  // lockstep and briefed: the listener steps the agent
   // A lockstep UAV whose first frame is not tick 0 joined late: before its first step it reads
@@ -164,13 +164,13 @@ struct UavNode::Impl {
                               wire::clock_reader_qos(runtime.mode), clock_listener_or_bell);
     // Lockstep: snapshots brief only a late joiner, and it makes its reader when it finds it is
     // one (fly_lockstep).
-    if (!lockstep) create_belief_reader();
+    if (!lockstep) belief_reader = make_belief_reader();
   }
 
-  void create_belief_reader() {
+  dds::DataReader* make_belief_reader() {
     const wire::QosSizing sizing{static_cast<std::int32_t>(mission->scenario.uavs.size()),
                                  static_cast<std::int32_t>(mission->scenario.targets.size())};
-    belief_reader = bus.reader(bus.topic<wire::BeliefSnapshotPubSubType>(wire::topics::kTeamBelief),
+    return bus.reader(bus.topic<wire::BeliefSnapshotPubSubType>(wire::topics::kTeamBelief),
                                wire::belief_reader_qos(sizing), &stop.doorbell());
   }
 
@@ -505,14 +505,14 @@ struct UavNode::Impl {
   int fly_lockstep() {
     for (;;) {
       dds::DataReader* retired = nullptr;
-      bool make_belief_reader = false;
+      bool brief = false;
       {
         std::lock_guard<std::mutex> guard(lock);
         if (stop.requested() || finished) {
           answering = false;
           break;
         }
-        make_belief_reader = briefing_wanted && !briefing_since;
+        brief = briefing_wanted && !briefing_since;
         if (briefing_since && !may_step) brief_late_joiner();
         if (belief_reader != nullptr && agent->state().tick > 0) {
           // The teammates' states in every clock carry all the team learns (merging snapshots
@@ -527,10 +527,11 @@ struct UavNode::Impl {
       // Outside `lock`: creating or deleting a reader waits for the receive thread, which may
       // be waiting for `lock` in on_clock.
       if (retired != nullptr) bus.subscriber()->delete_datareader(retired);
-      if (make_belief_reader) {
+      if (brief) {
         say("joined a mission in flight: reading the teammates' belief snapshots first");
-        create_belief_reader();
+        dds::DataReader* reader = make_belief_reader();
         std::lock_guard<std::mutex> guard(lock);
+        belief_reader = reader;
         briefing_since = Clock::now();
       }
       wait(briefing_wanted && !may_step ? 0.05 : 0.2);
