@@ -230,8 +230,9 @@ TEST(RolloutPartition, GivesAFarCornerToTheIdleUavInsteadOfOneUavTakingAll) {
   // UAV 1 (at x = 10) is the nearest to all three targets, so its Voronoi cell holds them all
   // and UAV 2 (x = 90) would have nothing. Tours: all three cost about 98, the corners A and B
   // together 112, one corner and C 42, a single target 0; UAV 2's way in is 32 m to C, 63 m to
-  // a corner. The most balanced split leaves C and one corner to UAV 1 and gives UAV 2 the
-  // other corner (largest cost about 48, against 58 when UAV 2 takes C and a corner).
+  // a corner, and counts 0.7. The most balanced split leaves C and one corner to UAV 1 (42 plus
+  // 0.7 x 12 m, about 50) and gives UAV 2 the other corner (0.7 x 63, about 44), against 64 when
+  // UAV 2 takes C and a corner. Standing targets: the look-ahead changes nothing here.
   RolloutProblem p;
   p.self = 1;
   p.time = 0.0;
