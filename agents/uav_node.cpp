@@ -234,20 +234,16 @@ struct UavNode::Impl {
     }
     if (!may_step) {
       if (pending.empty()) return;
-      if (pending.front().frame.tick == 0) {
-        may_step = true;  // flying from the start: there is nothing to be briefed on
-      } else if (!briefing_wanted) {
-        briefing_wanted = true;  // a late joiner: the main thread fetches the snapshots first
-        stop.doorbell().ring();
-        return;
-      } else {
+      if (pending.front().frame.tick != 0) {
+        // A late joiner: the main thread fetches the snapshots first (brief_late_joiner).
+        if (!briefing_wanted) stop.doorbell().ring();
+        briefing_wanted = true;
         return;
       }
+      may_step = true;  // flying from the start: there is nothing to be briefed on
     }
     drain_beliefs();
-    for (; !pending.empty() && !stop.requested(); pending.pop_front()) {
-      step(pending.front().frame, pending.front().teammates);
-    }
+    step_pending();
     if (finished || left_out_since) stop.doorbell().ring();
   }
 
@@ -549,6 +545,11 @@ struct UavNode::Impl {
     say("briefed by " + std::to_string(briefed_by.size()) + " of " + std::to_string(teammates) +
         " teammates' snapshots");
     may_step = true;
+    step_pending();
+  }
+
+  // Lockstep: answers every tick received, in order.
+  void step_pending() {
     for (; !pending.empty() && !stop.requested(); pending.pop_front()) {
       step(pending.front().frame, pending.front().teammates);
     }
