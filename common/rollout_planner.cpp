@@ -33,6 +33,13 @@ constexpr double kMeanWeight = 0.1;
 constexpr double kFootprintUse = 0.8;
 constexpr double kTurnAllowance = 5.0;  // s at 1 m/s
 constexpr double kWayInWeight = 0.5;
+// Larger teams count less of each footprint: a tour of five or more targets turns at most of them
+// and so flies further than a shuttle between two or three. With 0.8 the search gave two of
+// team4's UAVs two corner targets each, which they kept in view while the other two flew tours
+// of seven and nine targets that took 60-75 s, not the 45 s counted (seeds 1-10, median tau
+// 86.1 -> 70.7 s with 0.3; 0.25 gave 74.3 s, 0.4 81.7 s). With two UAVs 0.3 was worse
+// (figures 9 and 11: 56.2 -> 58.7 and 57.4 s).
+constexpr double kTeamFootprintUse = 0.3;
 // Two UAVs split the targets where they will be 10 s from now, as they drift while the UAVs get
 // there, and weigh the way in 0.7 (figures 9 and 11, medians over seeds 1-10: 59.1 -> 56.2 s and
 // 57.7 -> 56.2 s; 15-20 s ahead, or 0.9, was worse again). The same on team4 (4 UAVs) raised its
@@ -228,12 +235,12 @@ double rollout_cost(const RolloutProblem& problem, TargetId first,
 namespace {
 
 // The shortest closed tour through `points` (exact up to 7, else nearest neighbour and 2-opt),
-// each leg costing max(0, d - 2 r kFootprintUse) + kTurnAllowance.
-double tour_cost(const std::vector<Vec2>& points, double reach) {
+// each leg costing max(0, d - 2 r footprint_use) + kTurnAllowance.
+double tour_cost(const std::vector<Vec2>& points, double reach, double footprint_use) {
   const std::size_t n = points.size();
   if (n <= 1) return 0.0;
   const auto edge = [&](std::size_t a, std::size_t b) {
-    return std::max(0.0, (points[a] - points[b]).norm() - 2.0 * reach * kFootprintUse) +
+    return std::max(0.0, (points[a] - points[b]).norm() - 2.0 * reach * footprint_use) +
            kTurnAllowance;
   };
   const auto length = [&](const std::vector<std::size_t>& o) {
@@ -302,6 +309,7 @@ std::vector<int> balanced_partition(const RolloutProblem& problem) {
   const bool pair = n == 2;
   const double at = problem.time + (pair ? kPairLookAhead : 0.0);
   const double way_in_weight = pair ? kPairWayInWeight : kWayInWeight;
+  const double footprint_use = pair ? kFootprintUse : kTeamFootprintUse;
   for (std::size_t j = 0; j < m; ++j) q[j] = problem.targets[j].predict(at);
   // Start from the Voronoi cells (20) of Algorithm 3: nearest UAV, ties to the first row.
   std::vector<int> owner(m, n == 0 ? -1 : 0);
@@ -326,7 +334,9 @@ std::vector<int> balanced_partition(const RolloutProblem& problem) {
         points.push_back(q[j]);
         way_in = std::min(way_in, std::max(0.0, (q[j] - problem.uavs[i].position).norm() - reach));
       }
-      const double c = points.empty() ? 0.0 : tour_cost(points, reach) + way_in_weight * way_in;
+      const double c = points.empty()
+                           ? 0.0
+                           : tour_cost(points, reach, footprint_use) + way_in_weight * way_in;
       s.costs.push_back(c);
     }
     std::sort(s.costs.begin(), s.costs.end(), std::greater<>());

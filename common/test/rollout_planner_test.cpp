@@ -254,6 +254,39 @@ TEST(RolloutPartition, GivesAFarCornerToTheIdleUavInsteadOfOneUavTakingAll) {
   EXPECT_NE(owner[0], owner[1]);
 }
 
+TEST(RolloutPartition, ATeamDoesNotLeaveARingOfTargetsToOneUavWhileTheOthersWait) {
+  // Six targets on a 28 m circle around UAV 1, 28 m apart. UAV 2 (80 m east) and UAV 3 (far
+  // north) sit over targets of their own. Counting 0.8 of each footprint, as the two-UAV split
+  // does, a 28 m leg would cost only the turn and the ring 30 s, and UAV 1 would keep it all
+  // while its teammates wait. A UAV flying a tour of six turns at most of them and sees each
+  // target from fewer places; a team of three or more counts 0.3 of the footprint (the ring:
+  // 133 s), so UAV 2 takes ring targets too (team4: with 0.8, two UAVs kept corner targets in
+  // view while the other two flew tours of seven and nine targets).
+  RolloutProblem p;
+  p.self = 1;
+  p.time = 100.0;
+  p.limits = paper_limits();
+  p.uavs = {{1, Vec2(50.0, 50.0), Vec2(1.0, 0.0), kNoTarget},
+            {2, Vec2(130.0, 50.0), Vec2(-1.0, 0.0), kNoTarget},
+            {3, Vec2(50.0, 200.0), Vec2(1.0, 0.0), kNoTarget}};
+  for (int k = 0; k < 6; ++k) {
+    const double a = kPi / 3.0 * k;
+    p.targets.push_back(
+        target(k + 1, 90.0, standing(Vec2(50.0 + 28.0 * std::cos(a), 50.0 + 28.0 * std::sin(a)))));
+  }
+  p.targets.push_back(target(7, 100.0, standing(Vec2(130.0, 50.0))));
+  p.targets.push_back(target(8, 100.0, standing(Vec2(130.0, 58.0))));
+  p.targets.push_back(target(9, 100.0, standing(Vec2(50.0, 200.0))));
+  const std::vector<int> owner = balanced_partition(p);
+  ASSERT_EQ(owner.size(), 9u);
+  EXPECT_EQ(owner[6], 1);  // the teammates keep their own
+  EXPECT_EQ(owner[7], 1);
+  EXPECT_EQ(owner[8], 2);
+  const auto ring_of = [&](int row) { return std::count(owner.begin(), owner.begin() + 6, row); };
+  EXPECT_LT(ring_of(0), 6);
+  EXPECT_GE(ring_of(1), 1);
+}
+
 // Median of tau over seeds of the embedded figure 9 mission under an algorithm.
 double median_tau(Algorithm algorithm, int seeds) {
   std::vector<double> taus;
@@ -288,6 +321,29 @@ TEST(RolloutMission, LowersTheMedianTauOfFigure9BelowAlgorithm3) {
   const double voronoi = median_tau(Algorithm::voronoi, 5);
   const double rollout = median_tau(Algorithm::rollout, 5);
   EXPECT_LT(rollout, voronoi);
+}
+
+TEST(RolloutMission, CutsTheMedianTauOfTheFourUavTeamByAQuarter) {
+  // team4 over seeds 1-3 (docs/results.md has seeds 1-10): Algorithm 3 103.1 s; ours 68.2 s,
+  // and 88.9 s when the four-UAV split counted footprints as the two-UAV one does.
+  const auto median_over_seeds = [](Algorithm algorithm) {
+    std::vector<double> taus;
+    for (int seed = 1; seed <= 3; ++seed) {
+      Scenario s = load_scenario_file(std::string(UAVCOV_SCENARIO_DIR) + "/team4.yaml");
+      s.algorithm = algorithm;
+      s.seed = static_cast<std::uint64_t>(seed);
+      const MissionReport r = run_in_process(s, std::make_shared<FlatTerrain>());
+      for (const TargetReport& t : r.targets) {
+        EXPECT_GE(t.truth.visits, 3) << "target " << t.truth.id << ", seed " << seed;
+      }
+      taus.push_back(r.max_revisit);
+    }
+    std::sort(taus.begin(), taus.end());
+    return taus[1];
+  };
+  const double voronoi = median_over_seeds(Algorithm::voronoi);
+  const double rollout = median_over_seeds(Algorithm::rollout);
+  EXPECT_LT(rollout, 0.75 * voronoi) << "rollout " << rollout << " s, Algorithm 3 " << voronoi;
 }
 
 }  // namespace
