@@ -147,6 +147,7 @@ wire::Mission to_wire(const uavcov::Mission& mission, const MissionRuntime& runt
   m.trajectory_period_s(s.output.trajectory_period);
   m.terrain_kind(static_cast<std::uint8_t>(s.terrain.kind));
   m.z_safe_m(s.terrain.z_safe);
+  m.terrain_max_height_m(s.terrain.max_height);
   for (const UavSpec& u : s.uavs) {
     wire::UavBrief b;
     b.id(u.id);
@@ -216,6 +217,7 @@ std::optional<uavcov::Mission> from_wire(const wire::Mission& m, MissionRuntime*
   c.non_negative(m.trajectory_period_s(), "trajectory period is negative");
   enum_from_octet(c, m.terrain_kind(), 2, &s.terrain.kind, "terrain kind out of range");
   c.non_negative(m.z_safe_m(), "z_safe is negative");
+  c.non_negative(m.terrain_max_height_m(), "terrain max height is negative");
   c.that(!m.team().empty() && m.team().size() <= kMaxTeam, "team empty or too large");
   c.that(!m.targets().empty() && m.targets().size() <= kMaxTargets, "targets empty or too many");
   if (!c.ok()) return std::nullopt;
@@ -238,6 +240,7 @@ std::optional<uavcov::Mission> from_wire(const wire::Mission& m, MissionRuntime*
   s.coverage_path = {m.lane_spacing_m(), m.lane_margin_m()};
   s.output.trajectory_period = m.trajectory_period_s();
   s.terrain.z_safe = m.z_safe_m();
+  s.terrain.max_height = m.terrain_max_height_m();
 
   std::set<UavId> uav_ids;
   for (const wire::UavBrief& b : m.team()) {

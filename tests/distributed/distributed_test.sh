@@ -48,6 +48,16 @@ case $case in
     timeout 120 "$bin/uavcov" run "$fig9" --seed 3 --set algorithm=rollout --barrier-timeout 20 \
       --out "$dir/rollout" -q >"$dir/rollout.log" 2>&1 || fail "uavcov run (rollout) exited with $?"
     same_files "$dir/sim-rollout" "$dir/rollout" visits.csv gaps.csv trajectories.csv
+    # Over uneven ground the planner plans for half the highest point: the briefing must carry it
+    # (a UAV once planned for the default height over the bus, and flew another mission).
+    uneven=(--seed 3 --set algorithm=rollout --set terrain.kind=procedural --set terrain.max_height=3
+            --set duration=150)
+    "$bin/uavcov" sim "$fig9" "${uneven[@]}" --out "$dir/sim-rollout-uneven" -q >/dev/null ||
+      fail "uavcov sim (rollout, uneven) failed"
+    timeout 120 "$bin/uavcov" run "$fig9" "${uneven[@]}" --barrier-timeout 20 \
+      --out "$dir/rollout-uneven" -q >"$dir/rollout-uneven.log" 2>&1 ||
+      fail "uavcov run (rollout, uneven) exited with $?"
+    same_files "$dir/sim-rollout-uneven" "$dir/rollout-uneven" visits.csv gaps.csv trajectories.csv
     ;;
 
   unknown-paths)

@@ -125,6 +125,26 @@ TEST(WireConvert, MissionRoundTripsRosterAndPriors) {
   }
 }
 
+TEST(WireConvert, MissionCarriesTheTerrainTheUavsPlanFor) {
+  // The rollout planner plans for half the highest point of procedural ground: a UAV over the
+  // bus must get the height the in-process one reads from the scenario (it once got the
+  // default, 8 m, and flew another mission).
+  uavcov::Mission m = fig9();
+  m.scenario.terrain.kind = TerrainKind::procedural;
+  m.scenario.terrain.max_height = 3.5;
+  m.scenario.terrain.z_safe = 4.0;
+  std::string why;
+  const auto back = from_wire(to_wire(m, {"m-1", TimeMode::lockstep, 1.0}), nullptr, &why);
+  ASSERT_TRUE(back) << why;
+  EXPECT_EQ(back->scenario.terrain.kind, TerrainKind::procedural);
+  EXPECT_EQ(back->scenario.terrain.max_height, 3.5);
+  EXPECT_EQ(back->scenario.terrain.z_safe, 4.0);
+  wire::Mission w = to_wire(m, {"m-1", TimeMode::lockstep, 1.0});
+  w.terrain_max_height_m(-1.0);
+  EXPECT_FALSE(from_wire(w, nullptr, &why));
+  EXPECT_NE(why.find("terrain max height"), std::string::npos) << why;
+}
+
 // Each malformed state must be dropped with a reason.
 struct BadState {
   const char* name;
