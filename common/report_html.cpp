@@ -238,6 +238,36 @@ std::string run_report_html(const fs::path& folder) {
     b << "</table></details>\n";
   }
 
+  // Unknown paths: every loss, when it was found again and by whom (losses.csv).
+  if (const Json search = r.value("search", Json::object());
+      !search.empty() && !search.value("paths_known", true)) {
+    const int losses = search.value("losses", 0);
+    b << "<h2>Lost targets and search</h2>\n<table id=\"search\">\n"
+      << "<tr><th>quantity</th><th>value</th></tr>\n"
+      << "<tr><td>losses</td><td id=\"losses-count\">" << losses << "</td></tr>\n"
+      << "<tr><td>found again / never found</td><td>" << search.value("found_again", 0) << " / "
+      << search.value("never_found", 0) << "</td></tr>\n"
+      << "<tr><td>search time, median / max (found again)</td><td>"
+      << seconds(search, "median_search_s") << " / " << seconds(search, "max_search_s")
+      << " s</td></tr>\n</table>\n";
+    const auto rows = read_csv_rows(folder / "losses.csv");
+    if (!rows.empty()) {
+      b << "<table id=\"losses\">\n<tr><th>target</th><th>searcher</th><th>lost (s)</th>"
+           "<th>found (s)</th><th>found by</th><th>search (s)</th></tr>\n";
+      for (const auto& row : rows) {
+        if (row.size() < 6) continue;
+        const bool open = row[3].empty();
+        b << "<tr" << (open ? " class=\"worst\"" : "") << "><td>" << html_escape(row[0])
+          << "</td><td>" << html_escape(row[1]) << "</td><td>" << html_escape(row[2])
+          << "</td><td>" << (open ? std::string("never") : html_escape(row[3])) << "</td><td>"
+          << (open ? std::string("&ndash;") : html_escape(row[4])) << "</td><td>"
+          << html_escape(row[5]) << "</td></tr>\n";
+      }
+      b << "</table>\n<p class=\"note\">A loss runs from the searcher's first searching state to "
+           "the first sighting of the target after it; one never found counts until the end.</p>\n";
+    }
+  }
+
   b << "<h2>Team</h2>\n<table id=\"uavs\">\n<tr><th>UAV</th><th>distance (m)</th>"
        "<th>holding (s)</th><th>idle (s)</th><th>pursuit switches</th><th>states</th></tr>\n";
   for (const Json& u : r.value("uavs", Json::array())) {
@@ -280,7 +310,8 @@ std::string run_report_html(const fs::path& folder) {
       << html_escape(folder.string()) << "</code> draws them.</p>\n";
   }
   b << "<h2>Files</h2>\n<ul>\n";
-  for (const char* f : {"report.json", "report.md", "visits.csv", "gaps.csv", "trajectories.csv"}) {
+  for (const char* f :
+       {"report.json", "report.md", "visits.csv", "gaps.csv", "losses.csv", "trajectories.csv"}) {
     if (fs::exists(folder / f)) b << "<li><a href=\"" << f << "\">" << f << "</a></li>\n";
   }
   b << "</ul>\n";

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # GIVEN report folders from `uavcov sim` (before and after `uavcov report` draws the plots) and
 # from `uavcov figure` WHEN each report.html is loaded in headless Chromium without network THEN
-# there is no console error or failed load, the tau table is in the DOM and shows the run's tau;
+# there is no console error or failed load, the tau table is in the DOM and shows the run's tau,
+# and with unknown paths the table of losses is there with one row per loss;
 # and a page with a deliberate error is caught (the check is not blind).
 source "$(dirname "$0")/common.sh"
 
@@ -17,6 +18,17 @@ grep -q '<img' "$run/report.html" && fail "report.html links a plot that does no
 "$uavcov" report "$run" >/dev/null || fail "uavcov report failed"
 check_images "$run/snapshots.png" "$run/snapshots.svg"
 check_page "$run/report.html" --selector '#tau-table' --selector '#uavs' --selector 'img' --text "#tau=$tau"
+
+# Unknown paths: the page lists the losses of losses.csv (random_walk seed 3 has one, found again).
+walk=$work/walk
+"$uavcov" sim "$src/scenarios/random_walk.yaml" --seed 3 --out "$walk" -q >/dev/null || fail "random_walk failed"
+losses=$("$py" -c "import json,sys; print(json.load(open(sys.argv[1]))['search']['losses'])" "$walk/report.json")
+[[ $losses -ge 1 ]] || fail "random_walk seed 3 lost no target: pick a seed with a loss"
+check_page "$walk/report.html" --selector '#search' --selector '#losses' --text "#losses-count=$losses"
+rows=$(grep -c '^<tr><td>[0-9]' <(sed -n '/id="losses"/,/<\/table>/p' "$walk/report.html"))
+[[ $rows -eq $losses ]] || fail "report.html lists $rows losses, report.json counts $losses"
+# Known paths: no search section.
+grep -q 'id="search"' "$run/report.html" && fail "a run with known paths shows a search section"
 
 "$uavcov" figure 9 --seeds 2 --duration 60 --out "$work/fig9" -q >/dev/null || fail "figure 9 failed"
 check_page "$work/fig9/report.html" --selector '#tau-table' --selector 'img'
