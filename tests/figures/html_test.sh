@@ -25,7 +25,7 @@ walk=$work/walk
 losses=$("$py" -c "import json,sys; print(json.load(open(sys.argv[1]))['search']['losses'])" "$walk/report.json")
 [[ $losses -ge 1 ]] || fail "random_walk seed 3 lost no target: pick a seed with a loss"
 check_page "$walk/report.html" --selector '#search' --selector '#losses' --text "#losses-count=$losses"
-rows=$(grep -c '^<tr><td>[0-9]' <(sed -n '/id="losses"/,/<\/table>/p' "$walk/report.html"))
+rows=$(grep -c '^<tr[^>]*><td>[0-9]' <(sed -n '/id="losses"/,/<\/table>/p' "$walk/report.html"))
 [[ $rows -eq $losses ]] || fail "report.html lists $rows losses, report.json counts $losses"
 # Known paths: no search section.
 grep -q 'id="search"' "$run/report.html" && fail "a run with known paths shows a search section"
