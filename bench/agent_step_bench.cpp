@@ -3,6 +3,7 @@
 // step; the complexity fit below checks it.
 #include "mission.hpp"
 #include "pursuit_selection.hpp"
+#include "rollout_planner.hpp"
 #include "scenario_loader.hpp"
 #include "uav_agent.hpp"
 
@@ -101,5 +102,42 @@ BENCHMARK(VoronoiSelection)
     ->Args({8, 20})->Args({8, 320})->Args({8, 640})
     ->Args({2, 80})->Args({32, 80})->Args({64, 80})
     ->Complexity(benchmark::oN);
+
+}  // namespace
+
+namespace {
+
+// The rollout planner's choice alone (`algorithm: rollout`): the balanced partition, then one
+// played-out future of the whole team per own candidate. Targets on straight lines at figure 9
+// speeds, UAVs and targets spread as above. Far costlier than Algorithm 3's per choice, which is
+// why it is measured only up to 16 UAVs.
+void RolloutSelection(benchmark::State& state) {
+  const int uavs = static_cast<int>(state.range(0));
+  const int targets = static_cast<int>(state.range(1));
+  std::mt19937 rng(13);
+  const double side = 100.0 * std::sqrt(uavs / 2.0);
+  std::uniform_real_distribution<double> coordinate(0.0, side);
+  std::uniform_real_distribution<double> velocity(-0.2, 0.2);
+  uavcov::RolloutProblem problem;
+  problem.self = 1;
+  problem.time = 100.0;
+  for (int i = 1; i <= uavs; ++i) {
+    problem.uavs.push_back({i, {coordinate(rng), coordinate(rng)}, {1.0, 0.0}, uavcov::kNoTarget});
+  }
+  for (int j = 1; j <= targets; ++j) {
+    const uavcov::Vec2 start(coordinate(rng), coordinate(rng));
+    const uavcov::Vec2 v(velocity(rng), velocity(rng));
+    uavcov::RolloutTarget t;
+    t.id = j;
+    t.last_seen = 100.0 * j / targets;
+    t.predict = [start, v](double time) { return uavcov::Vec2(start + v * time); };
+    problem.targets.push_back(t);
+  }
+  for (auto _ : state) benchmark::DoNotOptimize(uavcov::select_rollout(problem));
+}
+
+BENCHMARK(RolloutSelection)
+    ->Args({2, 5})->Args({2, 20})->Args({4, 20})->Args({8, 40})->Args({16, 80})
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
