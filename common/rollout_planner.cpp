@@ -239,10 +239,16 @@ namespace {
 double tour_cost(const std::vector<Vec2>& points, double reach, double footprint_use) {
   const std::size_t n = points.size();
   if (n <= 1) return 0.0;
-  const auto edge = [&](std::size_t a, std::size_t b) {
-    return std::max(0.0, (points[a] - points[b]).norm() - 2.0 * reach * footprint_use) +
-           kTurnAllowance;
-  };
+  // Every leg once: the permutations below read them up to 720 times each.
+  std::vector<double> legs(n * n);
+  for (std::size_t a = 0; a < n; ++a) {
+    for (std::size_t b = 0; b < n; ++b) {
+      legs[a * n + b] =
+          std::max(0.0, (points[a] - points[b]).norm() - 2.0 * reach * footprint_use) +
+          kTurnAllowance;
+    }
+  }
+  const auto edge = [&](std::size_t a, std::size_t b) { return legs[a * n + b]; };
   const auto length = [&](const std::vector<std::size_t>& o) {
     double l = 0.0;
     for (std::size_t i = 0; i < o.size(); ++i) l += edge(o[i], o[(i + 1) % o.size()]);
@@ -324,36 +330,42 @@ std::vector<int> balanced_partition(const RolloutProblem& problem) {
       }
     }
   }
-  const auto score = [&](const std::vector<int>& own) {
-    PartitionScore s;
-    for (std::size_t i = 0; i < n; ++i) {
-      std::vector<Vec2> points;
-      double way_in = std::numeric_limits<double>::infinity();
-      for (std::size_t j = 0; j < m; ++j) {
-        if (own[j] != static_cast<int>(i)) continue;
-        points.push_back(q[j]);
-        way_in = std::min(way_in, std::max(0.0, (q[j] - problem.uavs[i].position).norm() - reach));
-      }
-      const double c = points.empty()
-                           ? 0.0
-                           : tour_cost(points, reach, footprint_use) + way_in_weight * way_in;
-      s.costs.push_back(c);
+  // One UAV's cost under an assignment; a move changes only the two UAVs it involves, so only
+  // those are recomputed (the tours dominate the planner's time).
+  const auto part_cost = [&](const std::vector<int>& own, std::size_t i) {
+    std::vector<Vec2> points;
+    double way_in = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < m; ++j) {
+      if (own[j] != static_cast<int>(i)) continue;
+      points.push_back(q[j]);
+      way_in = std::min(way_in, std::max(0.0, (q[j] - problem.uavs[i].position).norm() - reach));
     }
-    std::sort(s.costs.begin(), s.costs.end(), std::greater<>());
-    return s;
+    return points.empty() ? 0.0
+                          : tour_cost(points, reach, footprint_use) + way_in_weight * way_in;
   };
-  PartitionScore current = score(owner);
+  const auto score_of = [](std::vector<double> costs) {
+    std::sort(costs.begin(), costs.end(), std::greater<>());
+    return PartitionScore{std::move(costs)};
+  };
+  std::vector<double> costs(n);
+  for (std::size_t i = 0; i < n; ++i) costs[i] = part_cost(owner, i);
+  PartitionScore current = score_of(costs);
   for (int pass = 0; pass < kPartitionPasses; ++pass) {
     bool improved = false;
     for (std::size_t j = 0; j < m; ++j) {
       for (std::size_t i = 0; i < n; ++i) {
-        if (owner[j] == static_cast<int>(i)) continue;
+        const auto from = static_cast<std::size_t>(owner[j]);
+        if (from == i) continue;
         std::vector<int> trial = owner;
         trial[j] = static_cast<int>(i);
-        const PartitionScore s = score(trial);
+        std::vector<double> trial_costs = costs;
+        trial_costs[from] = part_cost(trial, from);
+        trial_costs[i] = part_cost(trial, i);
+        PartitionScore s = score_of(trial_costs);
         if (s.better_than(current)) {
           owner = std::move(trial);
-          current = s;
+          costs = std::move(trial_costs);
+          current = std::move(s);
           improved = true;
         }
       }
