@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -287,17 +288,36 @@ TEST(RolloutPartition, ATeamDoesNotLeaveARingOfTargetsToOneUavWhileTheOthersWait
   EXPECT_GE(ring_of(1), 1);
 }
 
-// Median of tau over seeds of the embedded figure 9 mission under an algorithm.
-double median_tau(Algorithm algorithm, int seeds) {
+// Over seeds 1..seeds of `base` under an algorithm: the median tau, and the fewest visits of
+// any target in any run (a target the planner lost would have few).
+struct SeedRuns {
+  double median_tau = 0.0;
+  int fewest_visits = 0;
+};
+
+SeedRuns run_seeds(Scenario base, Algorithm algorithm, int seeds) {
   std::vector<double> taus;
+  SeedRuns out;
+  out.fewest_visits = std::numeric_limits<int>::max();
+  base.algorithm = algorithm;
   for (int seed = 1; seed <= seeds; ++seed) {
-    Scenario s = load_scenario_text(default_mission_yaml(), kDefaultMissionName);
-    s.algorithm = algorithm;
-    s.seed = static_cast<std::uint64_t>(seed);
-    taus.push_back(run_in_process(s, std::make_shared<FlatTerrain>()).max_revisit);
+    base.seed = static_cast<std::uint64_t>(seed);
+    const MissionReport r = run_in_process(base, std::make_shared<FlatTerrain>());
+    taus.push_back(r.max_revisit);
+    for (const TargetReport& t : r.targets) {
+      out.fewest_visits = std::min(out.fewest_visits, t.truth.visits);
+    }
   }
   std::sort(taus.begin(), taus.end());
-  return taus[taus.size() / 2];
+  out.median_tau = taus[taus.size() / 2];
+  return out;
+}
+
+// Median of tau over seeds of the embedded figure 9 mission under an algorithm.
+double median_tau(Algorithm algorithm, int seeds) {
+  return run_seeds(load_scenario_text(default_mission_yaml(), kDefaultMissionName), algorithm,
+                   seeds)
+      .median_tau;
 }
 
 TEST(RolloutMission, IsDeterministic) {
@@ -326,23 +346,13 @@ TEST(RolloutMission, LowersTheMedianTauOfFigure9BelowAlgorithm3) {
 TEST(RolloutMission, CutsTheMedianTauOfTheFourUavTeamByAQuarter) {
   // team4 over seeds 1-3 (docs/results.md has seeds 1-10): Algorithm 3 103.1 s; ours 68.2 s,
   // and 88.9 s when the four-UAV split counted footprints as the two-UAV one does.
-  const auto median_over_seeds = [](Algorithm algorithm) {
-    std::vector<double> taus;
-    for (int seed = 1; seed <= 3; ++seed) {
-      Scenario s = load_scenario_file(std::string(UAVCOV_SCENARIO_DIR) + "/team4.yaml");
-      s.algorithm = algorithm;
-      s.seed = static_cast<std::uint64_t>(seed);
-      const MissionReport r = run_in_process(s, std::make_shared<FlatTerrain>());
-      for (const TargetReport& t : r.targets) {
-        EXPECT_GE(t.truth.visits, 3) << "target " << t.truth.id << ", seed " << seed;
-      }
-      taus.push_back(r.max_revisit);
-    }
-    std::sort(taus.begin(), taus.end());
-    return taus[1];
-  };
-  const double voronoi = median_over_seeds(Algorithm::voronoi);
-  const double rollout = median_over_seeds(Algorithm::rollout);
+  const Scenario team4 = load_scenario_file(std::string(UAVCOV_SCENARIO_DIR) + "/team4.yaml");
+  const SeedRuns voronoi_runs = run_seeds(team4, Algorithm::voronoi, 3);
+  const SeedRuns rollout_runs = run_seeds(team4, Algorithm::rollout, 3);
+  EXPECT_GE(voronoi_runs.fewest_visits, 3);
+  EXPECT_GE(rollout_runs.fewest_visits, 3);
+  const double voronoi = voronoi_runs.median_tau;
+  const double rollout = rollout_runs.median_tau;
   EXPECT_LT(rollout, 0.75 * voronoi) << "rollout " << rollout << " s, Algorithm 3 " << voronoi;
 }
 
