@@ -3,4 +3,4 @@ add_executable(uavcov-uav
   main.cpp
   uav_node.cpp
 )
-target_link_libraries(uavcov-uav PRIVATE uavcov_wire uavcov_warnings)
+target_link_libraries(uavcov-uav PRIVATE uavcov_shell uavcov_nodes uavcov_input uavcov_warnings)

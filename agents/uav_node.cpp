@@ -2,6 +2,7 @@
 
 #include "bus_options.hpp"
 #include "dds_time.hpp"
+#include "exit_status.hpp"
 #include "lost_writer_watch.hpp"
 #include "mission_runner.hpp"
 #include "qos.hpp"
@@ -592,7 +593,7 @@ struct UavNode::Impl {
     }
     say("briefed on " + mission->scenario.name + " (mission " + runtime.mission_id + "), ready");
     const int code = fly();
-    if (finished) say(wire::kUavMissionEnded);
+    if (finished) say(kUavMissionEnded);
     state_writer->wait_for_acknowledgments(to_duration(2.0));
     return code;
   }

@@ -3,4 +3,4 @@ add_executable(uavcov_kernels_bench
   agent_step_bench.cpp
   terrain_visibility_bench.cpp
 )
-target_link_libraries(uavcov_kernels_bench PRIVATE uavcov_common benchmark::benchmark uavcov_warnings)
+target_link_libraries(uavcov_kernels_bench PRIVATE uavcov_nodes uavcov_input benchmark::benchmark uavcov_warnings)

@@ -1,7 +1,7 @@
 // Cost of one UAV's step (belief update, Voronoi pursuit selection, guidance, kinematics)
 // against the team size N and the number of targets M. The paper says O(MN) for the Voronoi
 // step; the complexity fit below checks it.
-#include "mission.hpp"
+#include "briefing.hpp"
 #include "pursuit_selection.hpp"
 #include "rollout_planner.hpp"
 #include "scenario_loader.hpp"

@@ -1,6 +1,6 @@
 # The wire contract: types generated from uavcov.idl at build time (into the build tree, never
-# committed), topic names, QoS and participant set-up, and the validated conversions to and from
-# the domain types of common/.
+# committed), topic names, and the validated conversions to and from the domain types of common/.
+# The DDS runtime that carries them is in dds/.
 find_package(fastcdr REQUIRED)
 find_package(fastrtps 2.9 REQUIRED)
 find_program(FASTDDSGEN fastddsgen REQUIRED)
@@ -23,11 +23,6 @@ add_custom_command(
 add_library(uavcov_wire STATIC
   ${UAVCOV_GENERATED_DIR}/uavcov.cxx
   ${UAVCOV_GENERATED_DIR}/uavcovPubSubTypes.cxx
-  bus_options.cpp
-  participant.cpp
-  qos.cpp
-  security.cpp
-  stop_signal.cpp
   terrain_wire.cpp
   wire_convert.cpp
 )
@@ -38,5 +33,6 @@ set_source_files_properties(
 target_include_directories(uavcov_wire PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(uavcov_wire SYSTEM PUBLIC ${UAVCOV_GENERATED_DIR})
 target_link_libraries(uavcov_wire
-  PUBLIC uavcov_common fastrtps fastcdr Boost::program_options
+  PUBLIC uavcov_world fastrtps fastcdr
   PRIVATE uavcov_warnings)
+add_subdirectory(dds)

@@ -1,32 +1,16 @@
-# uavcov: the front door (sim, check, and the launcher of the distributed runtime).
-add_executable(uavcov
-  main.cpp
-  certificates.cpp
-  certs_command.cpp
-  check_command.cpp
-  child_output.cpp
-  child_process.cpp
-  console.cpp
-  run_command.cpp
-  run_summary.cpp
-  scenario_options.cpp
-  sim_command.cpp
-  batch_runner.cpp
-  figure_command.cpp
-  plot_script.cpp
-  report_command.cpp
-  sweep.cpp
-  sweep_command.cpp
-)
-target_link_libraries(uavcov PRIVATE
-  uavcov_common uavcov_wire uavcov_warnings Boost::program_options nlohmann_json::nlohmann_json)
-
-# Figures, sweeps and reports: the plotting script goes beside the binary (bin/plot/), and
-# `uavcov figure` finds the shipped scenarios in the source tree unless told otherwise.
-target_compile_definitions(uavcov PRIVATE UAVCOV_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
-set(UAVCOV_PLOT_SCRIPT ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/plot/uavcov_plot.py)
-add_custom_command(OUTPUT ${UAVCOV_PLOT_SCRIPT}
-  COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/plot/uavcov_plot.py ${UAVCOV_PLOT_SCRIPT}
-  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plot/uavcov_plot.py)
-add_custom_target(uavcov_plot_script DEPENDS ${UAVCOV_PLOT_SCRIPT})
-add_dependencies(uavcov uavcov_plot_script)
+# The front door and what it is built from, one folder a job:
+#   cli      `uavcov`: sim, run, check, figure, sweep, report, certs
+#   launch   the launcher of `uavcov run`: child processes, their output, the console
+#   sweep    many in-process missions at once, and the sweep grid
+#   plot     the plotting script and how it is called
+#   certs    DDS Security certificates for a team
+#   shell    the skeleton of the node executables' mains (bus options, signals)
+#   monitor  `uavcov-monitor`
+# setup.sh and isolated are scripts (README).
+add_subdirectory(shell)
+add_subdirectory(launch)
+add_subdirectory(sweep)
+add_subdirectory(plot)
+add_subdirectory(certs)
+add_subdirectory(cli)
+add_subdirectory(monitor)

@@ -3,4 +3,4 @@ add_executable(uavcov-world
   main.cpp
   world_node.cpp
 )
-target_link_libraries(uavcov-world PRIVATE uavcov_wire uavcov_warnings)
+target_link_libraries(uavcov-world PRIVATE uavcov_shell uavcov_nodes uavcov_input uavcov_warnings)

@@ -2,7 +2,7 @@
 
 #include "dds_time.hpp"
 #include "lost_writer_watch.hpp"
-#include "mission.hpp"
+#include "briefing.hpp"
 #include "qos.hpp"
 #include "terrain_factory.hpp"
 #include "terrain_wire.hpp"

@@ -2,7 +2,7 @@
 # writers and a loopback capture. Each case runs in its own network namespace (tools/isolated;
 # needs root, as CI has).
 add_executable(uavcov-intruder intruder.cpp)
-target_link_libraries(uavcov-intruder PRIVATE uavcov_wire uavcov_warnings Boost::program_options)
+target_link_libraries(uavcov-intruder PRIVATE uavcov_shell uavcov_input uavcov_warnings Boost::program_options)
 
 foreach(case certs same-report intruders refused-writer capture)
   add_test(NAME security_${case}

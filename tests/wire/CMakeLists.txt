@@ -3,13 +3,13 @@ add_executable(uavcov_wire_tests
   terrain_wire_test.cpp
   wire_convert_test.cpp
 )
-target_link_libraries(uavcov_wire_tests PRIVATE uavcov_wire GTest::gtest_main uavcov_warnings)
+target_link_libraries(uavcov_wire_tests PRIVATE uavcov_dds uavcov_input GTest::gtest_main uavcov_warnings)
 gtest_discover_tests(uavcov_wire_tests)
 
 # Malformed samples on every per-tick topic during a real mission (needs root: its own
 # network namespace).
 add_executable(uavcov-inject injector.cpp)
-target_link_libraries(uavcov-inject PRIVATE uavcov_wire uavcov_warnings Boost::program_options)
+target_link_libraries(uavcov-inject PRIVATE uavcov_shell uavcov_input uavcov_warnings Boost::program_options)
 add_test(NAME wire_injected_malformed_samples
   COMMAND ${PROJECT_SOURCE_DIR}/tools/isolated bash ${CMAKE_CURRENT_SOURCE_DIR}/inject_test.sh
           $<TARGET_FILE_DIR:uavcov> ${PROJECT_SOURCE_DIR})

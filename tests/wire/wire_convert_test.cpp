@@ -1,6 +1,6 @@
 // Round trips through the wire types, and the malformed samples every receiver must drop.
 #include "default_mission.hpp"
-#include "mission.hpp"
+#include "briefing.hpp"
 #include "scenario_loader.hpp"
 #include "wire_convert.hpp"
 

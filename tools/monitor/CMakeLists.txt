@@ -3,4 +3,4 @@ add_executable(uavcov-monitor
   main.cpp
   monitor_node.cpp
 )
-target_link_libraries(uavcov-monitor PRIVATE uavcov_wire uavcov_warnings)
+target_link_libraries(uavcov-monitor PRIVATE uavcov_shell uavcov_nodes uavcov_input uavcov_warnings)

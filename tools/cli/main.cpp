@@ -41,13 +41,13 @@ void usage(std::ostream& out) {
 int main(int argc, char** argv) {
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
     usage(argc < 2 ? std::cerr : std::cout);
-    return argc < 2 ? uavcov::tools::kExitUsage : uavcov::tools::kExitOk;
+    return argc < 2 ? uavcov::kExitUsage : uavcov::kExitOk;
   }
   const auto it = commands().find(argv[1]);
   if (it == commands().end()) {
     std::cerr << "uavcov: unknown command '" << argv[1] << "'\n";
     usage(std::cerr);
-    return uavcov::tools::kExitUsage;
+    return uavcov::kExitUsage;
   }
   return it->second.run(std::vector<std::string>(argv + 2, argv + argc));
 }

@@ -1,5 +1,5 @@
 // Unknown target paths at mission level: the UAVs lose targets, search, and find them again.
-#include "mission.hpp"
+#include "briefing.hpp"
 #include "mission_runner.hpp"
 #include "scenario_loader.hpp"
 #include "terrain_factory.hpp"

@@ -1,7 +1,7 @@
 // A UAV's belief: merging measurements and snapshots, and the believed visit record.
 #include "belief.hpp"
 
-#include "mission.hpp"
+#include "briefing.hpp"
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>

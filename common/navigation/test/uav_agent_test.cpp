@@ -1,6 +1,7 @@
 // One UAV's decision loop (Algorithms 1-3), driven with scenarios built in code.
 #include "uav_agent.hpp"
 
+#include "briefing.hpp"
 #include "pursuit_selection.hpp"
 #include "test_support.hpp"
 #include "uncertainty.hpp"

@@ -1,14 +1,12 @@
 #pragma once
 // The subcommands of the `uavcov` front door. Each returns the process exit code:
 // 0 success, 1 the run failed, 2 bad usage or bad input.
+#include "exit_status.hpp"
+
 #include <string>
 #include <vector>
 
 namespace uavcov::tools {
-
-inline constexpr int kExitOk = 0;
-inline constexpr int kExitFailure = 1;
-inline constexpr int kExitUsage = 2;
 
 int sim_command(const std::vector<std::string>& args);
 int check_command(const std::vector<std::string>& args);

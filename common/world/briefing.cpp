@@ -1,4 +1,4 @@
-#include "mission.hpp"
+#include "briefing.hpp"
 
 #include "target_motion.hpp"
 
@@ -11,8 +11,6 @@ Mission make_mission(const Scenario& scenario) {
   mission.scenario = scenario;
   for (const TargetSpec& t : scenario.targets) {
     const TargetMotion motion(t, scenario);
-    // The briefing knows the nominal speed, not the seeded fluctuation of the truth; off a
-    // fixed path it knows the first leg.
     const double s0 = motion.arc(0.0);
     Vec2 velocity = Vec2::Zero();
     if (motion.kind() == MotionKind::random_walk) {

@@ -22,9 +22,6 @@ struct BusCommandLine {
 // it then starts a server itself, and the option reads kStartDiscoveryServer.
 inline constexpr const char* kStartDiscoveryServer = "start";
 
-// What a UAV says once it has the mission's last clock: the launcher reads it in the UAV's output
-// (a UAV that fails after it did not fail the mission).
-inline constexpr const char* kUavMissionEnded = "the mission's last clock came";
 void add_bus_options(boost::program_options::options_description& options, BusCommandLine& cli,
                      bool launcher = false);
 

@@ -1,6 +1,7 @@
 #pragma once
 // The mission briefing the world gives every UAV: the scenario (limits, camera, roster,
-// algorithm, uncertainty) and each target's prior, its position and velocity at t = 0.
+// algorithm, uncertainty) and each target's prior, its position and velocity at t = 0. The world
+// makes it (world/briefing.hpp).
 #include "messages.hpp"
 #include "scenario.hpp"
 
@@ -18,9 +19,5 @@ struct Mission {
   Scenario scenario;  // target paths inside are usable only when estimation.paths_known
   std::vector<TargetPrior> priors;  // sorted by target id
 };
-
-// The briefing of a scenario: priors are the true states at t = 0 (the paper's "known at its
-// briefed position").
-Mission make_mission(const Scenario& scenario);
 
 }  // namespace uavcov

@@ -1,6 +1,6 @@
 #include "mission_runner.hpp"
 
-#include "mission.hpp"
+#include "briefing.hpp"
 #include "uav_agent.hpp"
 #include "world_sim.hpp"
 

@@ -1,0 +1,13 @@
+# What a run reports: revisit and loss statistics, the recorder that computes them from ground
+# truth, and the report folder's files.
+add_library(uavcov_report STATIC
+  loss_statistics.cpp
+  mission_report.cpp
+  report_files.cpp
+  report_html.cpp
+  revisit_statistics.cpp
+)
+target_include_directories(uavcov_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(uavcov_report
+  PUBLIC uavcov_world
+  PRIVATE uavcov_warnings nlohmann_json::nlohmann_json)

@@ -1,0 +1,9 @@
+# The DDS runtime: a process's participant (transports, discovery server, security), the QoS of
+# every topic, and what Fast DDS tells about writers' liveliness.
+add_library(uavcov_dds STATIC
+  participant.cpp
+  qos.cpp
+  security.cpp
+)
+target_include_directories(uavcov_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(uavcov_dds PUBLIC uavcov_wire PRIVATE uavcov_warnings)

@@ -1,0 +1,18 @@
+# uavcov: the front door (sim, check, run, figure, sweep, report, certs).
+add_executable(uavcov
+  certs_command.cpp
+  check_command.cpp
+  figure_command.cpp
+  main.cpp
+  report_command.cpp
+  run_command.cpp
+  run_summary.cpp
+  scenario_options.cpp
+  sim_command.cpp
+  sweep_command.cpp
+)
+target_link_libraries(uavcov PRIVATE
+  uavcov_nodes uavcov_input uavcov_sweep uavcov_plot uavcov_certs uavcov_launch uavcov_shell
+  uavcov_warnings Boost::program_options nlohmann_json::nlohmann_json)
+# `uavcov figure` finds the shipped scenarios in the source tree unless told otherwise.
+target_compile_definitions(uavcov PRIVATE UAVCOV_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
