@@ -2,6 +2,7 @@
 # uncertainty (13)-(16), pursuit selection (Algorithms 1-3), collision avoidance, the coverage
 # baseline, the lost-target search, the rollout planner, and one UAV's whole decision loop.
 add_library(uavcov_navigation STATIC
+  algorithm_registry.cpp
   collision_avoidance.cpp
   coverage_path.cpp
   guidance.cpp

@@ -1,10 +1,10 @@
 #include "uav_agent.hpp"
 
+#include "algorithm_registry.hpp"
 #include "collision_avoidance.hpp"
 #include "camera.hpp"
 #include "guidance.hpp"
 #include "kinematics.hpp"
-#include "rollout_planner.hpp"
 #include "uncertainty.hpp"
 
 #include <algorithm>
@@ -63,13 +63,6 @@ UavState UavAgent::initial_state() const {
   return s;
 }
 
-void UavAgent::reset_pose(const UavState& state) {
-  state_.tick = state.tick;
-  state_.time = state.time;
-  state_.position = state.position;
-  state_.heading = state.heading;
-}
-
 int UavAgent::merge_snapshot(const BeliefSnapshot& snapshot, double up_to_time) {
   if (snapshot.uav == id_) return 0;
   return belief_.merge(snapshot, up_to_time);
@@ -123,20 +116,9 @@ TargetId UavAgent::select(double time, const std::vector<UavState>& team) const 
     problem.targets.push_back(
         {belief_.id_at(j), belief_.predict_at(j, time), beta(s.uncertainty, since), !in_view});
   }
-  switch (s.algorithm) {
-    case Algorithm::single_uav:
-      return select_largest_gamma(problem);
-    case Algorithm::gamma_matrix:
-      return select_gamma_matrix(problem);
-    case Algorithm::voronoi:
-      return select_voronoi(problem);
-    case Algorithm::coverage_path:
-      return kNoTarget;
-    case Algorithm::rollout:
-      return select_rollout(
-          make_rollout_problem(s, belief_, state_, team, problem, time, vmax_, umax_));
-  }
-  return kNoTarget;
+  const AlgorithmEntry& algorithm = algorithm_entry(s.algorithm);
+  if (algorithm.select == nullptr) return kNoTarget;
+  return algorithm.select({s, belief_, state_, team, problem, time, vmax_, umax_});
 }
 
 void UavAgent::update_search(double time) {
@@ -206,10 +188,8 @@ UavState UavAgent::step(const CameraFrame& frame, const std::vector<UavState>& t
     mode = UavMode::coverage;
   } else if (state_.pursuit != kNoTarget) {
     const auto j = static_cast<std::size_t>(belief_.index_of(state_.pursuit));
-    aim = belief_.predict_at(j, time);
-    if (s.algorithm == Algorithm::rollout) {
-      aim = rollout_aim(s, belief_, j, state_, time, vmax_, umax_);
-    }
+    const AimFunction aim_for = algorithm_entry(s.algorithm).aim;
+    aim = aim_for ? aim_for(s, belief_, j, state_, time, vmax_, umax_) : belief_.predict_at(j, time);
     steering = true;
     mode = UavMode::pursuing;
   }

@@ -40,8 +40,6 @@ class UavAgent {
   const UavState& state() const { return state_; }
   // The search under way (mode searching), if any.
   const SearchFollower* search() const { return search_ ? &search_->follower : nullptr; }
-  // Replaces the current pose (a restarted UAV takes the pose it last published).
-  void reset_pose(const UavState& state);
 
  private:
   bool pursuit_surveyed() const;
