@@ -1,22 +1,26 @@
-// uavcov-uav: parses options, handles signals, runs one UAV.
-#include "bus_options.hpp"
-#include "stop_signal.hpp"
+// uavcov-uav: parses options, builds one UAV node (common/nodes/uav_node) and runs it over the
+// DDS bus.
+#include "exit_status.hpp"
+#include "node_shell.hpp"
 #include "uav_node.hpp"
 
 #include <boost/program_options.hpp>
 
+#include <cmath>
 #include <iostream>
 
 namespace po = boost::program_options;
 
 int main(int argc, char** argv) {
   uavcov::wire::StopSignal stop;  // first: before any thread exists
-  uavcov::agents::UavConfig config;
-  uavcov::wire::BusCommandLine bus;
+  uavcov::nodes::UavConfig config;
+  uavcov::shell::ShellOptions shell;
   po::options_description options(
       "uavcov-uav --id N [options]\n\n"
       "One UAV of the team. It needs only its id and the domain: the mission, its limits and\n"
       "the terrain come from uavcov-world over the bus. Start it before or after the world.\n\n"
+      "Exit status: 0 the mission flown to its end (or stopped by a signal), 1 a failure, 2 bad\n"
+      "usage, an id that is not in the roster, or one that another process already flies.\n\n"
       "Options");
   options.add_options()
       ("help,h", "show this help")
@@ -25,9 +29,9 @@ int main(int argc, char** argv) {
       ("umax", po::value<double>(), "override this UAV's maximum turn rate, rad/s")
       ("id-check", po::value(&config.identity_check)->default_value(1.0),
        "seconds spent looking for another process already flying this id before starting; "
-       "0 skips the check (uavcov run does: it gives every UAV its own id)")
-      ("quiet,q", po::bool_switch(&config.quiet), "print only errors");
-  uavcov::wire::add_bus_options(options, bus);
+       "0 skips the check (uavcov run does: it gives every UAV its own id)");
+  uavcov::shell::add_shell_options(options, shell);
+  uavcov::wire::BusOptions bus_options;
   try {
     po::variables_map vm;
     po::store(po::parse_command_line(argc, argv, options), vm);
@@ -37,24 +41,32 @@ int main(int argc, char** argv) {
     }
     po::notify(vm);
     if (config.id <= 0) throw po::error("--id must be a positive integer");
-    if (!(config.identity_check >= 0.0)) throw po::error("--id-check must be 0 or more seconds");
+    if (!(config.identity_check >= 0.0) || !std::isfinite(config.identity_check)) {
+      throw po::error("--id-check must be 0 or more seconds");
+    }
     if (vm.count("vmax")) config.agent.vmax = vm["vmax"].as<double>();
     if (vm.count("umax")) config.agent.umax = vm["umax"].as<double>();
-    if ((config.agent.vmax && !(*config.agent.vmax > 0.0)) ||
-        (config.agent.umax && !(*config.agent.umax > 0.0))) {
+    const auto positive = [](const std::optional<double>& v) {
+      return !v || (*v > 0.0 && std::isfinite(*v));
+    };
+    if (!positive(config.agent.vmax) || !positive(config.agent.umax)) {
       throw po::error("--vmax and --umax must be positive");
     }
-    config.bus = uavcov::wire::to_bus_options(bus, "uav" + std::to_string(config.id),
-                                              "uavcov-uav-" + std::to_string(config.id));
+    bus_options = uavcov::wire::to_bus_options(shell.bus, "uav" + std::to_string(config.id),
+                                               "uavcov-uav-" + std::to_string(config.id));
   } catch (const std::exception& e) {
     std::cerr << "uavcov-uav: " << e.what() << "\n";
-    return 2;
+    return uavcov::kExitUsage;
   }
   try {
-    uavcov::agents::UavNode node(std::move(config), stop);
-    return node.run();
+    config.session = uavcov::shell::random_session();
+    uavcov::shell::StderrLog log("uav " + std::to_string(config.id), shell.quiet);
+    uavcov::shell::SteadyTimebase time;
+    uavcov::wire::DdsBus bus(bus_options, stop.doorbell(), log);
+    uavcov::nodes::UavNode node(config, bus, time, log);
+    return uavcov::shell::run(node, bus, stop, time, shell);
   } catch (const std::exception& e) {
     std::cerr << "uavcov-uav: " << e.what() << "\n";
-    return 1;
+    return uavcov::kExitFailure;
   }
 }

@@ -8,11 +8,11 @@
 
 namespace uavcov::wire {
 
-TerrainGrid terrain_to_wire(const Terrain& terrain, const Scenario& scenario,
-                            const std::string& mission_id) {
+TerrainGrid to_wire(const TerrainSample& sample) {
+  const Terrain& terrain = *sample.terrain;
   TerrainGrid grid;
-  grid.mission_id(mission_id);
-  grid.kind(static_cast<std::uint8_t>(scenario.terrain.kind));
+  grid.mission_id(sample.mission_id);
+  grid.kind(static_cast<std::uint8_t>(sample.kind));
   // Any uneven terrain is a GridTerrain (terrain_factory.cpp); the floats go out as they are, so
   // every receiver rebuilds the very surface the world's camera uses.
   if (const auto* g = dynamic_cast<const GridTerrain*>(&terrain)) {
@@ -22,21 +22,20 @@ TerrainGrid terrain_to_wire(const Terrain& terrain, const Scenario& scenario,
     grid.origin_y_m(g->origin().y());
     grid.cell_m(g->cell());
     grid.heights_m(g->heights());
-  } else if (scenario.terrain.kind != TerrainKind::flat) {
-    throw std::logic_error(std::string("terrain_to_wire: a ") + to_string(scenario.terrain.kind) +
+  } else if (sample.kind != TerrainKind::flat) {
+    throw std::logic_error(std::string("to_wire: a ") + to_string(sample.kind) +
                            " terrain that is not a height grid");
   }
   return grid;
 }
 
-std::shared_ptr<const Terrain> terrain_from_wire(const TerrainGrid& grid, std::string* why) {
+namespace {
+
+std::shared_ptr<const Terrain> grid_from_wire(const TerrainGrid& grid, std::string* why) {
   const auto reject = [&](const std::string& reason) -> std::shared_ptr<const Terrain> {
     if (why != nullptr) *why = reason;
     return nullptr;
   };
-  if (grid.kind() > static_cast<std::uint8_t>(TerrainKind::grid_file)) {
-    return reject("terrain kind " + std::to_string(grid.kind()) + " is unknown");
-  }
   if (grid.kind() == static_cast<std::uint8_t>(TerrainKind::flat)) {
     if (!grid.heights_m().empty() || grid.columns() != 0 || grid.rows() != 0) {
       return reject("a flat terrain must carry no grid");
@@ -72,6 +71,19 @@ std::shared_ptr<const Terrain> terrain_from_wire(const TerrainGrid& grid, std::s
   } catch (const std::invalid_argument& e) {
     return reject(e.what());
   }
+}
+
+}  // namespace
+
+std::optional<TerrainSample> from_wire(const TerrainGrid& grid, std::string* why) {
+  const std::optional<TerrainKind> kind = enum_from_number<TerrainKind>(grid.kind());
+  if (!kind) {
+    if (why != nullptr) *why = "terrain kind " + std::to_string(grid.kind()) + " is unknown";
+    return std::nullopt;
+  }
+  auto terrain = grid_from_wire(grid, why);
+  if (!terrain) return std::nullopt;
+  return TerrainSample{grid.mission_id(), *kind, std::move(terrain)};
 }
 
 }  // namespace uavcov::wire

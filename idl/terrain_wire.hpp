@@ -2,7 +2,7 @@
 // The terrain on its durable topic: the world sends the grid it simulates with, and every
 // receiver rebuilds exactly that grid (same floats), so that a monitor's coverage count and a
 // UAV's prediction of what it will see agree with the world's camera.
-#include "scenario.hpp"
+#include "samples.hpp"
 #include "terrain.hpp"
 #include "uavcov.h"
 
@@ -12,11 +12,10 @@
 
 namespace uavcov::wire {
 
-TerrainGrid terrain_to_wire(const Terrain& terrain, const Scenario& scenario,
-                            const std::string& mission_id);
+TerrainGrid to_wire(const TerrainSample& sample);
 
 // Malformed grids (sizes that do not match, non-finite heights, absurd cells) give no terrain
 // and a reason.
-std::shared_ptr<const Terrain> terrain_from_wire(const TerrainGrid& grid, std::string* why);
+std::optional<TerrainSample> from_wire(const TerrainGrid& grid, std::string* why);
 
 }  // namespace uavcov::wire

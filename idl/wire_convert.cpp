@@ -107,23 +107,26 @@ bool observations_from_wire(const std::vector<wire::Observation>& in, const Expe
   return true;
 }
 
+// Enumerations travel as octets: the value's table (enum_table.hpp) says which are known.
 template <typename Enum>
-bool enum_from_octet(Check& c, std::uint8_t raw, std::uint8_t last, Enum* out, const char* what) {
-  if (!c.that(raw <= last, what)) return false;
-  *out = static_cast<Enum>(raw);
+bool enum_from_octet(Check& c, std::uint8_t raw, Enum* out, const char* what) {
+  const std::optional<Enum> value = enum_from_number<Enum>(raw);
+  if (!c.that(value.has_value(), what)) return false;
+  *out = *value;
   return true;
 }
 
 }  // namespace
 
-wire::Mission to_wire(const uavcov::Mission& mission, const MissionRuntime& runtime) {
+wire::Mission to_wire(const MissionSample& sample) {
+  const uavcov::Mission& mission = sample.mission;
   const Scenario& s = mission.scenario;
   wire::Mission m;
-  m.mission_id(runtime.mission_id);
+  m.mission_id(sample.mission_id);
   m.scenario_name(s.name);
   m.description(s.description);
-  m.time_mode(static_cast<std::uint8_t>(runtime.mode));
-  m.rate(runtime.rate);
+  m.time_mode(static_cast<std::uint8_t>(sample.mode));
+  m.rate(sample.rate);
   m.duration_s(s.duration);
   m.dt_s(s.dt);
   m.seed(s.seed);
@@ -183,21 +186,20 @@ wire::Mission to_wire(const uavcov::Mission& mission, const MissionRuntime& runt
   return m;
 }
 
-std::optional<uavcov::Mission> from_wire(const wire::Mission& m, MissionRuntime* runtime,
-                                         std::string* why) {
+std::optional<MissionSample> from_wire(const wire::Mission& m, std::string* why) {
   Check c(why);
-  uavcov::Mission mission;
+  MissionSample sample;
+  uavcov::Mission& mission = sample.mission;
   Scenario& s = mission.scenario;
   c.that(!m.mission_id().empty() && m.mission_id().size() <= kMaxText, "mission id empty or too long");
   c.that(m.scenario_name().size() <= kMaxText && m.description().size() <= kMaxText,
          "mission text too long");
-  TimeMode mode{};
-  enum_from_octet(c, m.time_mode(), 1, &mode, "time mode out of range");
+  enum_from_octet(c, m.time_mode(), &sample.mode, "time mode out of range");
   c.positive(m.rate(), "rate is not positive");
   c.positive(m.duration_s(), "duration is not positive");
   c.positive(m.dt_s(), "dt is not positive");
   c.that(c.ok() && m.duration_s() / m.dt_s() <= 1e9, "too many ticks");
-  enum_from_octet(c, m.algorithm(), 4, &s.algorithm, "algorithm out of range");
+  enum_from_octet(c, m.algorithm(), &s.algorithm, "algorithm out of range");
   c.positive(m.region_width_m(), "region width is not positive");
   c.positive(m.region_height_m(), "region height is not positive");
   c.positive(m.camera_altitude_m(), "camera altitude is not positive");
@@ -206,8 +208,8 @@ std::optional<uavcov::Mission> from_wire(const wire::Mission& m, MissionRuntime*
   c.positive(m.vmax_mps(), "vmax is not positive");
   c.positive(m.umax_radps(), "umax is not positive");
   c.non_negative(m.d_safe_m(), "d_safe is negative");
-  enum_from_octet(c, m.avoidance(), 1, &s.uav.avoidance, "avoidance mode out of range");
-  enum_from_octet(c, m.beta_shape(), 2, &s.uncertainty.shape, "beta shape out of range");
+  enum_from_octet(c, m.avoidance(), &s.uav.avoidance, "avoidance mode out of range");
+  enum_from_octet(c, m.beta_shape(), &s.uncertainty.shape, "beta shape out of range");
   c.non_negative(m.beta_hold_s(), "beta hold is negative");
   c.positive(m.beta_rate(), "beta rate is not positive");
   c.non_negative(m.speed_error_mps(), "speed error is negative");
@@ -215,14 +217,15 @@ std::optional<uavcov::Mission> from_wire(const wire::Mission& m, MissionRuntime*
   c.non_negative(m.lane_spacing_m(), "lane spacing is negative");
   c.non_negative(m.lane_margin_m(), "lane margin is negative");
   c.non_negative(m.trajectory_period_s(), "trajectory period is negative");
-  enum_from_octet(c, m.terrain_kind(), 2, &s.terrain.kind, "terrain kind out of range");
+  enum_from_octet(c, m.terrain_kind(), &s.terrain.kind, "terrain kind out of range");
   c.non_negative(m.z_safe_m(), "z_safe is negative");
   c.non_negative(m.terrain_max_height_m(), "terrain max height is negative");
   c.that(!m.team().empty() && m.team().size() <= kMaxTeam, "team empty or too large");
   c.that(!m.targets().empty() && m.targets().size() <= kMaxTargets, "targets empty or too many");
   if (!c.ok()) return std::nullopt;
 
-  if (runtime != nullptr) *runtime = {m.mission_id(), mode, m.rate()};
+  sample.mission_id = m.mission_id();
+  sample.rate = m.rate();
   s.name = m.scenario_name();
   s.description = m.description();
   s.source_path = "mission " + m.mission_id();
@@ -270,7 +273,7 @@ std::optional<uavcov::Mission> from_wire(const wire::Mission& m, MissionRuntime*
     if (m.paths_known()) {
       const wire::PathBrief& p = b.path();
       if (!c.that(b.path_known(), "paths are known but a target has none") ||
-          !enum_from_octet(c, p.kind(), 3, &t.path.kind, "path kind out of range") ||
+          !enum_from_octet(c, p.kind(), &t.path.kind, "path kind out of range") ||
           !c.that(p.points_m().size() <= kMaxPathPoints, "path has too many points") ||
           !valid_position(c, p.center_m(), "circle centre not finite") ||
           !c.non_negative(p.radius_m(), "circle radius not finite"))
@@ -295,7 +298,7 @@ std::optional<uavcov::Mission> from_wire(const wire::Mission& m, MissionRuntime*
   }
   std::sort(mission.priors.begin(), mission.priors.end(),
             [](const TargetPrior& a, const TargetPrior& b) { return a.target < b.target; });
-  return mission;
+  return sample;
 }
 
 wire::CameraFrame to_wire(const uavcov::CameraFrame& f) {
@@ -326,8 +329,10 @@ std::optional<uavcov::CameraFrame> from_wire(const wire::CameraFrame& w, const E
   return f;
 }
 
-wire::UavState to_wire(const uavcov::UavState& s, const std::string& mission_id,
-                       std::uint64_t session) {
+namespace {
+
+wire::UavState state_to_wire(const uavcov::UavState& s, const std::string& mission_id,
+                             std::uint64_t session) {
   wire::UavState w;
   w.uav_id(s.uav);
   w.session(session);
@@ -346,8 +351,8 @@ wire::UavState to_wire(const uavcov::UavState& s, const std::string& mission_id,
   return w;
 }
 
-std::optional<uavcov::UavState> from_wire(const wire::UavState& w, const Expectations& e,
-                                          std::string* why) {
+std::optional<uavcov::UavState> state_from_wire(const wire::UavState& w, const Expectations& e,
+                                                std::string* why) {
   Check c(why);
   const double heading_norm = std::hypot(w.heading().x(), w.heading().y());
   if (!c.that(e.mission == nullptr || known_uav(*e.mission, w.uav_id()), "unknown UAV id") ||
@@ -363,7 +368,7 @@ std::optional<uavcov::UavState> from_wire(const wire::UavState& w, const Expecta
                   known_target(*e.mission, w.pursuit_target()),
               "pursuit of an unknown target id") ||
       !c.non_negative(w.pursuit_since_s(), "pursuit time not finite") ||
-      !c.that(w.mode() <= static_cast<std::uint8_t>(UavMode::searching), "mode out of range"))
+      !c.that(enum_from_number<UavMode>(w.mode()).has_value(), "mode out of range"))
     return std::nullopt;
   uavcov::UavState s;
   s.uav = w.uav_id();
@@ -380,7 +385,22 @@ std::optional<uavcov::UavState> from_wire(const wire::UavState& w, const Expecta
   return s;
 }
 
-wire::BeliefSnapshot to_wire(const uavcov::BeliefSnapshot& b, const std::string& mission_id) {
+}  // namespace
+
+wire::UavState to_wire(const StateSample& s) {
+  return state_to_wire(s.state, s.mission_id, s.session);
+}
+
+std::optional<StateSample> from_wire(const wire::UavState& w, const Expectations& e,
+                                     std::string* why) {
+  auto s = state_from_wire(w, e, why);
+  if (!s) return std::nullopt;
+  return StateSample{w.mission_id(), w.session(), std::move(*s)};
+}
+
+wire::BeliefSnapshot to_wire(const BeliefSample& sample) {
+  const uavcov::BeliefSnapshot& b = sample.snapshot;
+  const std::string& mission_id = sample.mission_id;
   wire::BeliefSnapshot w;
   w.uav_id(b.uav);
   w.mission_id(mission_id);
@@ -397,8 +417,8 @@ wire::BeliefSnapshot to_wire(const uavcov::BeliefSnapshot& b, const std::string&
   return w;
 }
 
-std::optional<uavcov::BeliefSnapshot> from_wire(const wire::BeliefSnapshot& w,
-                                                const Expectations& e, std::string* why) {
+std::optional<BeliefSample> from_wire(const wire::BeliefSnapshot& w, const Expectations& e,
+                                      std::string* why) {
   Check c(why);
   if (!c.that(e.mission == nullptr || known_uav(*e.mission, w.uav_id()), "unknown UAV id") ||
       !c.non_negative(w.time_s(), "time not finite") ||
@@ -418,10 +438,11 @@ std::optional<uavcov::BeliefSnapshot> from_wire(const wire::BeliefSnapshot& w,
       return std::nullopt;
     b.targets.push_back({t.target_id(), t.last_seen_s(), *m, t.observer()});
   }
-  return b;
+  return BeliefSample{w.mission_id(), std::move(b)};
 }
 
-wire::Clock to_wire(const ClockTick& c, const std::string& mission_id) {
+wire::Clock to_wire(const ClockSample& c) {
+  const std::string& mission_id = c.mission_id;
   wire::Clock w;
   w.mission_id(mission_id);
   w.tick(static_cast<std::uint64_t>(c.tick));
@@ -429,26 +450,28 @@ wire::Clock to_wire(const ClockTick& c, const std::string& mission_id) {
   w.finished(c.finished);
   w.barrier_timeouts(c.barrier_timeouts);
   w.states().reserve(c.states.size());
-  for (const uavcov::UavState& s : c.states) w.states().push_back(to_wire(s, mission_id, 0));
+  for (const uavcov::UavState& s : c.states) w.states().push_back(state_to_wire(s, mission_id, 0));
   w.frames().reserve(c.frames.size());
   for (const uavcov::CameraFrame& f : c.frames) w.frames().push_back(to_wire(f));
   return w;
 }
 
-std::optional<ClockTick> from_wire(const wire::Clock& w, const Expectations& e, std::string* why) {
+std::optional<ClockSample> from_wire(const wire::Clock& w, const Expectations& e,
+                                     std::string* why) {
   Check c(why);
   if (!c.that(w.tick() <= (1ULL << 40), "tick out of range") ||
       !c.non_negative(w.time_s(), "time not finite") ||
       !c.that(w.states().size() <= kMaxTeam && w.frames().size() <= kMaxTeam, "too many UAVs"))
     return std::nullopt;
-  ClockTick tick;
+  ClockSample tick;
+  tick.mission_id = w.mission_id();
   tick.tick = static_cast<Tick>(w.tick());
   tick.time = w.time_s();
   tick.finished = w.finished();
   tick.barrier_timeouts = w.barrier_timeouts();
   std::set<UavId> with_state;
   for (const wire::UavState& ws : w.states()) {
-    auto s = from_wire(ws, e, why);
+    auto s = state_from_wire(ws, e, why);
     if (!s) return std::nullopt;
     if (!c.that(s->tick <= tick.tick, "a state from the future") ||
         !c.that(with_state.insert(s->uav).second, "two states of one UAV"))
@@ -467,12 +490,12 @@ std::optional<ClockTick> from_wire(const wire::Clock& w, const Expectations& e, 
   return tick;
 }
 
-wire::TruthFrame to_wire(Tick tick, double time, const std::vector<uavcov::TargetTruth>& truth,
-                         const std::string& mission_id) {
+wire::TruthFrame to_wire(const TruthSample& sample) {
+  const std::vector<uavcov::TargetTruth>& truth = sample.targets;
   wire::TruthFrame w;
-  w.mission_id(mission_id);
-  w.tick(static_cast<std::uint64_t>(tick));
-  w.time_s(time);
+  w.mission_id(sample.mission_id);
+  w.tick(static_cast<std::uint64_t>(sample.tick));
+  w.time_s(sample.time);
   w.targets().reserve(truth.size());
   for (const uavcov::TargetTruth& t : truth) {
     wire::TargetTruth row;
@@ -486,8 +509,8 @@ wire::TruthFrame to_wire(Tick tick, double time, const std::vector<uavcov::Targe
   return w;
 }
 
-std::optional<std::vector<uavcov::TargetTruth>> from_wire(const wire::TruthFrame& w,
-                                                          const Expectations& e, std::string* why) {
+std::optional<TruthSample> from_wire(const wire::TruthFrame& w, const Expectations& e,
+                                     std::string* why) {
   Check c(why);
   if (!c.that(w.tick() <= (1ULL << 40), "tick out of range") ||
       !c.non_negative(w.time_s(), "time not finite") ||
@@ -512,7 +535,7 @@ std::optional<std::vector<uavcov::TargetTruth>> from_wire(const wire::TruthFrame
   for (std::size_t i = 1; i < out.size(); ++i) {
     if (!c.that(out[i].target != out[i - 1].target, "two rows of one target")) return std::nullopt;
   }
-  return out;
+  return TruthSample{w.mission_id(), static_cast<Tick>(w.tick()), w.time_s(), std::move(out)};
 }
 
 }  // namespace uavcov::wire

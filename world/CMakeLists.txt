@@ -1,6 +1,5 @@
-# uavcov-world: the simulation clock, the targets, every UAV's camera, the mission briefing.
+# uavcov-world: the world node (common/nodes) over the DDS bus, in its own process.
 add_executable(uavcov-world
   main.cpp
-  world_node.cpp
 )
-target_link_libraries(uavcov-world PRIVATE uavcov_shell uavcov_nodes uavcov_input uavcov_warnings)
+target_link_libraries(uavcov-world PRIVATE uavcov_shell uavcov_input uavcov_warnings)

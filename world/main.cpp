@@ -1,23 +1,39 @@
-// uavcov-world: parses options, handles signals, runs the world node.
-#include "bus_options.hpp"
+// uavcov-world: parses options, builds the world node (common/nodes/world_node) and runs it over
+// the DDS bus.
 #include "default_mission.hpp"
+#include "exit_status.hpp"
+#include "node_shell.hpp"
 #include "scenario_loader.hpp"
-#include "stop_signal.hpp"
+#include "terrain_factory.hpp"
 #include "world_node.hpp"
 
 #include <boost/program_options.hpp>
 
+#include <cmath>
 #include <iostream>
+#include <random>
+#include <sstream>
 
 namespace po = boost::program_options;
+
+namespace {
+
+std::string make_mission_id(const std::string& name) {
+  std::random_device device;
+  std::ostringstream id;
+  id << name << '-' << std::hex << (static_cast<std::uint64_t>(device()) << 32 | device());
+  return id.str();
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   uavcov::wire::StopSignal stop;  // first: before any thread exists
   std::string scenario_file;
   std::vector<std::string> overrides;
   std::string mode = "lockstep";
-  uavcov::world::WorldConfig config;
-  uavcov::wire::BusCommandLine bus;
+  uavcov::nodes::WorldConfig config;
+  uavcov::shell::ShellOptions shell;
   po::options_description options(
       "uavcov-world [SCENARIO] [options]\n\n"
       "Loads a scenario (default: the embedded figure 9 mission), publishes the mission on the\n"
@@ -37,11 +53,11 @@ int main(int argc, char** argv) {
       ("monitor-wait", po::value(&config.monitor_wait)->default_value(30.0),
        "lockstep: seconds to wait for a monitor before tick 0 (0: do not wait)")
       ("barrier-timeout", po::value(&config.barrier_timeout)->default_value(1.0),
-       "lockstep: seconds a tick waits for a silent UAV before going on without it")
-      ("quiet,q", po::bool_switch(&config.quiet), "print only errors");
-  uavcov::wire::add_bus_options(options, bus);
+       "lockstep: seconds a tick waits for a silent UAV before going on without it");
+  uavcov::shell::add_shell_options(options, shell);
   po::positional_options_description positional;
   positional.add("scenario", 1);
+  uavcov::wire::BusOptions bus_options;
   try {
     po::variables_map vm;
     po::store(po::command_line_parser(argc, argv).options(options).positional(positional).run(), vm);
@@ -51,22 +67,22 @@ int main(int argc, char** argv) {
     }
     po::notify(vm);
     if (vm.count("seed")) overrides.push_back("seed=" + std::to_string(vm["seed"].as<std::uint64_t>()));
-    if (mode == "lockstep") {
-      config.mode = uavcov::wire::TimeMode::lockstep;
-    } else if (mode == "realtime") {
-      config.mode = uavcov::wire::TimeMode::realtime;
-    } else {
-      throw po::error("--mode must be lockstep or realtime, got '" + mode + "'");
+    const auto parsed = uavcov::parse_enum<uavcov::TimeMode>(mode);
+    if (!parsed) throw po::error("--mode must be lockstep or realtime, got '" + mode + "'");
+    config.mode = *parsed;
+    if (!(config.rate > 0.0) || !std::isfinite(config.rate)) {
+      throw po::error("--rate must be a positive number");
     }
-    if (!(config.rate > 0.0)) throw po::error("--rate must be positive");
-    if (config.barrier_timeout <= 0.0 || config.start_timeout < 0.0 || config.monitor_wait < 0.0) {
-      throw po::error("timeouts must be positive");
+    if (!(config.barrier_timeout > 0.0) || !std::isfinite(config.barrier_timeout) ||
+        !(config.start_timeout >= 0.0) || !std::isfinite(config.start_timeout) ||
+        !(config.monitor_wait >= 0.0) || !std::isfinite(config.monitor_wait)) {
+      throw po::error("timeouts must be finite numbers of seconds (the barrier's above 0)");
     }
-    config.bus = uavcov::wire::to_bus_options(bus, "world", "uavcov-world");
-    config.bus.shm_segment_bytes = 32u << 20;  // the terrain grid goes out in one message
+    bus_options = uavcov::wire::to_bus_options(shell.bus, "world", "uavcov-world");
+    bus_options.shm_segment_bytes = 32u << 20;  // the terrain grid goes out in one message
   } catch (const std::exception& e) {
     std::cerr << "uavcov-world: " << e.what() << "\n";
-    return 2;
+    return uavcov::kExitUsage;
   }
   try {
     config.scenario = scenario_file.empty()
@@ -75,13 +91,18 @@ int main(int argc, char** argv) {
                           : uavcov::load_scenario_file(scenario_file, overrides);
   } catch (const uavcov::ScenarioError& e) {
     std::cerr << e.what() << "\n";
-    return 2;
+    return uavcov::kExitUsage;
   }
   try {
-    uavcov::world::WorldNode node(std::move(config), stop);
-    return node.run();
+    config.terrain = uavcov::make_terrain(config.scenario);
+    config.mission_id = make_mission_id(config.scenario.name);
+    uavcov::shell::StderrLog log("world", shell.quiet);
+    uavcov::shell::SteadyTimebase time;
+    uavcov::wire::DdsBus bus(bus_options, stop.doorbell(), log);
+    uavcov::nodes::WorldNode node(std::move(config), bus, time, log);
+    return uavcov::shell::run(node, bus, stop, time, shell);
   } catch (const std::exception& e) {
     std::cerr << "uavcov-world: " << e.what() << "\n";
-    return 1;
+    return uavcov::kExitFailure;
   }
 }

@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cerrno>
 #include <charconv>
@@ -58,52 +59,15 @@ constexpr std::size_t kFoundMax = 60;
 
 // ---- reverse of the to_string functions ---------------------------------------------------
 
-template <typename E>
-std::optional<E> parse_enum(std::string_view s, std::initializer_list<E> all) {
-  for (E e : all) {
-    if (s == to_string(e)) return e;
-  }
-  return std::nullopt;
-}
+// A `motion:` map names only the motions off a fixed path (kind path is written as a `path:` map).
+constexpr std::array kMotionChoices = {MotionKind::random_walk, MotionKind::roads};
 
-template <typename E>
-std::string enum_choices(std::initializer_list<E> all) {
+std::string motion_choices() {
   std::string out = "one of ";
-  bool first = true;
-  for (E e : all) {
-    if (!first) out += " | ";
-    out += to_string(e);
-    first = false;
+  for (std::size_t i = 0; i < kMotionChoices.size(); ++i) {
+    out += (i > 0 ? " | " : "") + std::string(to_string(kMotionChoices[i]));
   }
   return out;
-}
-
-constexpr std::initializer_list<Algorithm> kAlgorithms = {
-    Algorithm::single_uav, Algorithm::gamma_matrix, Algorithm::voronoi, Algorithm::coverage_path,
-    Algorithm::rollout};
-constexpr std::initializer_list<BetaShape> kBetaShapes = {BetaShape::linear, BetaShape::quadratic,
-                                                          BetaShape::exponential};
-constexpr std::initializer_list<PathKind> kPathKinds = {PathKind::polyline, PathKind::loop,
-                                                        PathKind::back_and_forth, PathKind::circle};
-// The motions a `motion:` map may name (kind path is written as a `path:` map instead).
-constexpr std::initializer_list<MotionKind> kMotionKinds = {MotionKind::random_walk,
-                                                            MotionKind::roads};
-constexpr std::initializer_list<AvoidanceMode> kAvoidanceModes = {AvoidanceMode::hold,
-                                                                  AvoidanceMode::back_away};
-constexpr std::initializer_list<TerrainKind> kTerrainKinds = {
-    TerrainKind::flat, TerrainKind::procedural, TerrainKind::grid_file};
-
-std::optional<Algorithm> parse_algorithm(std::string_view s) { return parse_enum(s, kAlgorithms); }
-std::optional<BetaShape> parse_beta_shape(std::string_view s) { return parse_enum(s, kBetaShapes); }
-std::optional<PathKind> parse_path_kind(std::string_view s) { return parse_enum(s, kPathKinds); }
-std::optional<MotionKind> parse_motion_kind(std::string_view s) {
-  return parse_enum(s, kMotionKinds);
-}
-std::optional<AvoidanceMode> parse_avoidance(std::string_view s) {
-  return parse_enum(s, kAvoidanceModes);
-}
-std::optional<TerrainKind> parse_terrain_kind(std::string_view s) {
-  return parse_enum(s, kTerrainKinds);
 }
 
 // ---- scalar text ----------------------------------------------------------------------------
@@ -332,7 +296,7 @@ class Reader {
                   }},
                  {"seed", [&](const Entry& e) { s.seed = unsigned_integer(e); }},
                  {"algorithm",
-                  [&](const Entry& e) { s.algorithm = choice(e, parse_algorithm, kAlgorithms); }},
+                  [&](const Entry& e) { s.algorithm = choice<Algorithm>(e); }},
                  {"region", [&](const Entry& e) { s.region = read_region(e); }},
                  {"terrain", [&](const Entry& e) { s.terrain = read_terrain(e); }},
                  {"camera", [&](const Entry& e) { s.camera = read_camera(e); }},
@@ -453,12 +417,21 @@ class Reader {
     return e.value.Scalar();
   }
 
+  MotionKind motion_choice(const Entry& e) const {
+    const std::optional<MotionKind> v =
+        e.value.IsScalar() ? parse_enum<MotionKind>(e.value.Scalar()) : std::nullopt;
+    if (!v || std::find(kMotionChoices.begin(), kMotionChoices.end(), *v) == kMotionChoices.end()) {
+      fail(e.loc, motion_choices(), render(e.value));
+    }
+    return *v;
+  }
+
+  // One of an enumeration's names (its table in the model: enum_table.hpp).
   template <typename E>
-  E choice(const Entry& e, std::optional<E> (*parse)(std::string_view),
-           std::initializer_list<E> all) const {
+  E choice(const Entry& e) const {
     std::optional<E> v;
-    if (e.value.IsScalar()) v = parse(e.value.Scalar());
-    if (!v) fail(e.loc, enum_choices(all), render(e.value));
+    if (e.value.IsScalar()) v = parse_enum<E>(e.value.Scalar());
+    if (!v) fail(e.loc, enum_choices<E>(), render(e.value));
     return *v;
   }
 
@@ -503,7 +476,7 @@ class Reader {
 
   TerrainSpec read_terrain(const Entry& e) {
     TerrainSpec t;
-    if (const auto kind = find_kind(e)) t.kind = choice(*kind, parse_terrain_kind, kTerrainKinds);
+    if (const auto kind = find_kind(e)) t.kind = choice<TerrainKind>(*kind);
     std::vector<Field> fields = {
         {"kind", [](const Entry&) {}},
         {"z_safe", [&](const Entry& f) { t.z_safe = number(f, kNonNegative, "m"); }},
@@ -562,7 +535,7 @@ class Reader {
               {"umax", [&](const Entry& f) { u.umax = number(f, kPositive, "rad/s"); }},
               {"d_safe", [&](const Entry& f) { u.d_safe = number(f, kNonNegative, "m"); }},
               {"avoidance", [&](const Entry& f) {
-                 u.avoidance = choice(f, parse_avoidance, kAvoidanceModes);
+                 u.avoidance = choice<AvoidanceMode>(f);
                }}});
     return u;
   }
@@ -571,7 +544,7 @@ class Reader {
     UncertaintySpec u;
     read_map(
         e.value, e.loc,
-        {{"shape", [&](const Entry& f) { u.shape = choice(f, parse_beta_shape, kBetaShapes); }},
+        {{"shape", [&](const Entry& f) { u.shape = choice<BetaShape>(f); }},
          {"hold", [&](const Entry& f) { u.hold = number(f, kNonNegative, "s"); }},
          {"rate", [&](const Entry& f) { u.rate = number(f, kPositive, "1/s"); }}});
     return u;
@@ -714,8 +687,8 @@ class Reader {
            render(e.value));
     }
     const auto kind = find_kind(e);
-    if (!kind) fail(child(e.loc, "kind", e.loc.line), enum_choices(kMotionKinds) + " (required)", "");
-    m.kind = choice(*kind, parse_motion_kind, kMotionKinds);
+    if (!kind) fail(child(e.loc, "kind", e.loc.line), motion_choices() + " (required)", "");
+    m.kind = motion_choice(*kind);
     std::vector<Field> fields = {{"kind", [](const Entry&) {}, nullptr}};
     if (m.kind == MotionKind::random_walk) {
       fields.push_back({"start",
@@ -793,9 +766,9 @@ class Reader {
            render(e.value));
     }
     if (const auto kind = find_kind(e)) {
-      p.kind = choice(*kind, parse_path_kind, kPathKinds);
+      p.kind = choice<PathKind>(*kind);
     } else if (e.value.IsMap() || e.value.IsNull()) {
-      fail(child(e.loc, "kind", e.loc.line), enum_choices(kPathKinds) + " (required)", "");
+      fail(child(e.loc, "kind", e.loc.line), enum_choices<PathKind>() + " (required)", "");
     }
     if (p.kind == PathKind::circle) {
       fields.push_back({"center",

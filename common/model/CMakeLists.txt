@@ -1,6 +1,6 @@
 # The scenario model, the mission briefing and the messages the parts exchange: plain data.
 add_library(uavcov_model STATIC
-  messages.cpp
+  mission.cpp
   scenario.cpp
 )
 target_include_directories(uavcov_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

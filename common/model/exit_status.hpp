@@ -1,13 +1,15 @@
 #pragma once
-// The exit statuses of every uavcov executable: the launcher judges its children by them.
+// The exit statuses of every uavcov executable: the launcher judges its children by them, never
+// by what they print.
 namespace uavcov {
 
 inline constexpr int kExitOk = 0;       // done: the mission flown, the report written
 inline constexpr int kExitFailure = 1;  // the run failed
 inline constexpr int kExitUsage = 2;    // bad usage or bad input; nothing ran
 
-// What a UAV says once it has the mission's last clock: the launcher reads it in the UAV's output
-// (a UAV that fails after it did not fail the mission).
-inline constexpr const char* kUavMissionEnded = "the mission's last clock came";
+// The node was done and well, and the process then failed while leaving the bus: Fast DDS 2.9.1
+// can abort a process while the team's participants leave together (an assertion in
+// PDP::check_remote_participant_liveliness, seen with 32 and 64 UAVs). The mission stands.
+inline constexpr int kExitTeardown = 4;
 
 }  // namespace uavcov

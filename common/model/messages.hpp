@@ -1,6 +1,7 @@
 #pragma once
 // What the parts of a mission tell each other, as plain structs. The DDS executables convert
 // these to and from the wire types in idl/; the in-process runner passes them directly.
+#include "enum_table.hpp"
 #include "types.hpp"
 
 #include <cstdint>
@@ -14,6 +15,8 @@ struct Observation {
   double time = 0.0;             // s, sim time of the measurement
   Vec2 position = Vec2::Zero();  // measured, m
   Vec2 velocity = Vec2::Zero();  // measured (error up to epsilon), m/s
+
+  bool operator==(const Observation&) const = default;
 };
 
 // What one UAV's camera saw at one tick (world -> that UAV).
@@ -23,6 +26,8 @@ struct CameraFrame {
   double time = 0.0;
   std::vector<Observation> seen;
   std::int32_t occluded = 0;  // targets inside the footprint that the terrain hid
+
+  bool operator==(const CameraFrame&) const = default;
 };
 
 enum class UavMode : std::uint8_t {
@@ -32,6 +37,17 @@ enum class UavMode : std::uint8_t {
   coverage = 3,    // flying the boustrophedon baseline
   no_world = 4,    // the world (camera and clock) is silent: holding position
   searching = 5,   // looking for a target that was not where it was predicted
+};
+template <>
+struct EnumTable<UavMode> {
+  static constexpr std::array table = {
+      EnumName<UavMode>{UavMode::idle, "idle"},
+      EnumName<UavMode>{UavMode::pursuing, "pursuing"},
+      EnumName<UavMode>{UavMode::avoiding, "avoiding"},
+      EnumName<UavMode>{UavMode::coverage, "coverage"},
+      EnumName<UavMode>{UavMode::no_world, "no_world"},
+      EnumName<UavMode>{UavMode::searching, "searching"},
+  };
 };
 
 // A UAV's state (UAV -> world, monitor, team). Sent in answer to camera frame k: the pose is
@@ -49,6 +65,8 @@ struct UavState {
   double pursuit_since = 0.0;    // s, when the pursuit target was chosen
   UavMode mode = UavMode::idle;
   std::vector<Observation> observed;
+
+  bool operator==(const UavState&) const = default;
 };
 
 // One target in a UAV's belief: the freshest measurement the team has of it.
@@ -57,6 +75,8 @@ struct TargetBeliefEntry {
   double last_seen = 0.0;  // s: the last time any UAV of the team saw it (or the briefing)
   Observation measurement;  // the measurement that last_seen refers to
   UavId observer = 0;       // 0: the mission briefing
+
+  bool operator==(const TargetBeliefEntry&) const = default;
 };
 
 // A periodic snapshot of a UAV's whole belief (UAV -> team, monitor), so that a teammate that
@@ -65,6 +85,8 @@ struct BeliefSnapshot {
   UavId uav = 0;
   double time = 0.0;
   std::vector<TargetBeliefEntry> targets;
+
+  bool operator==(const BeliefSnapshot&) const = default;
 };
 
 // Ground truth of one target at one tick (world -> monitor).
@@ -74,8 +96,10 @@ struct TargetTruth {
   double time = 0.0;
   Vec3 position = Vec3::Zero();  // on the ground, m
   Vec2 velocity = Vec2::Zero();  // m/s
+
+  bool operator==(const TargetTruth&) const = default;
 };
 
-const char* to_string(UavMode mode);
+inline const char* to_string(UavMode mode) { return enum_name(mode); }
 
 }  // namespace uavcov

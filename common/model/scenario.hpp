@@ -1,6 +1,7 @@
 #pragma once
 // The scenario model: everything a mission needs, in SI units (metres, seconds, radians).
 // Loaded from YAML by scenario_loader.hpp; the schema is documented in docs/scenario.md.
+#include "enum_table.hpp"
 #include "types.hpp"
 
 #include <cstdint>
@@ -18,12 +19,32 @@ enum class Algorithm {
   coverage_path,  // the figure 7 baseline: a boustrophedon path, no target selection
   rollout,        // ours: each candidate scored by playing the team ahead (rollout_planner.hpp)
 };
+// Adding an algorithm: its enumerator and row here, its own file in navigation/, and its row in
+// navigation/algorithm_registry.cpp (docs/architecture.md walks through rollout's).
+template <>
+struct EnumTable<Algorithm> {
+  static constexpr std::array table = {
+      EnumName<Algorithm>{Algorithm::single_uav, "single"},
+      EnumName<Algorithm>{Algorithm::gamma_matrix, "gamma_matrix"},
+      EnumName<Algorithm>{Algorithm::voronoi, "voronoi"},
+      EnumName<Algorithm>{Algorithm::coverage_path, "coverage_path"},
+      EnumName<Algorithm>{Algorithm::rollout, "rollout"},
+  };
+};
 
 // Shape of the uncertainty beta after the hold time T (condition (13) holds for each).
 enum class BetaShape {
   linear,       // (14): t - t1 - T
   quadratic,    // rate (t - t1 - T)^2: slow at first, then fast
   exponential,  // exp(rate (t - t1 - T)) - 1
+};
+template <>
+struct EnumTable<BetaShape> {
+  static constexpr std::array table = {
+      EnumName<BetaShape>{BetaShape::linear, "linear"},
+      EnumName<BetaShape>{BetaShape::quadratic, "quadratic"},
+      EnumName<BetaShape>{BetaShape::exponential, "exponential"},
+  };
 };
 
 enum class PathKind {
@@ -32,15 +53,41 @@ enum class PathKind {
   back_and_forth,  // open polyline travelled forwards, then backwards, forever
   circle,          // centre and radius, counter-clockwise unless clockwise is set
 };
+template <>
+struct EnumTable<PathKind> {
+  static constexpr std::array table = {
+      EnumName<PathKind>{PathKind::polyline, "polyline"},
+      EnumName<PathKind>{PathKind::loop, "loop"},
+      EnumName<PathKind>{PathKind::back_and_forth, "back_and_forth"},
+      EnumName<PathKind>{PathKind::circle, "circle"},
+  };
+};
 
 // What a UAV that must yield to a teammate within d_safe does (the paper allows both).
 enum class AvoidanceMode { hold, back_away };
+template <>
+struct EnumTable<AvoidanceMode> {
+  static constexpr std::array table = {
+      EnumName<AvoidanceMode>{AvoidanceMode::hold, "hold"},
+      EnumName<AvoidanceMode>{AvoidanceMode::back_away, "back_away"},
+  };
+};
 
 enum class TerrainKind { flat, procedural, grid_file };
+template <>
+struct EnumTable<TerrainKind> {
+  static constexpr std::array table = {
+      EnumName<TerrainKind>{TerrainKind::flat, "flat"},
+      EnumName<TerrainKind>{TerrainKind::procedural, "procedural"},
+      EnumName<TerrainKind>{TerrainKind::grid_file, "grid"},
+  };
+};
 
 struct RegionSpec {
   double width = 100.0;   // x extent from 0, m
   double height = 100.0;  // y extent from 0, m
+
+  bool operator==(const RegionSpec&) const = default;
 };
 
 struct PathSpec {
@@ -49,6 +96,8 @@ struct PathSpec {
   Vec2 center = Vec2::Zero();  // circle
   double radius = 0.0;         // circle, m
   bool clockwise = false;      // circle
+
+  bool operator==(const PathSpec&) const = default;
 };
 
 // How a target moves: along a fixed path (the paper), or not on any fixed path.
@@ -56,6 +105,14 @@ enum class MotionKind {
   path,         // along `path` at about constant speed
   random_walk,  // straight legs of random heading and speed, reflected at the region's edges
   roads,        // along the edges of the scenario's road network, turning at random at nodes
+};
+template <>
+struct EnumTable<MotionKind> {
+  static constexpr std::array table = {
+      EnumName<MotionKind>{MotionKind::path, "path"},
+      EnumName<MotionKind>{MotionKind::random_walk, "random_walk"},
+      EnumName<MotionKind>{MotionKind::roads, "roads"},
+  };
 };
 
 struct MotionSpec {
@@ -67,12 +124,16 @@ struct MotionSpec {
   double leg_time = 5.0;      // s: duration of one straight leg
   // roads
   int start_node = 0;         // index into roads.nodes
+
+  bool operator==(const MotionSpec&) const = default;
 };
 
 // A road graph for `motion: {kind: roads}` targets: undirected edges between nodes.
 struct RoadNetwork {
   std::vector<Vec2> nodes;                  // m
   std::vector<std::pair<int, int>> edges;   // node indices
+
+  bool operator==(const RoadNetwork&) const = default;
 };
 
 struct TargetSpec {
@@ -82,12 +143,16 @@ struct TargetSpec {
   double speed = 0.2;            // nominal speed along the path, m/s
   double phase = 0.0;            // start position as a fraction [0, 1) of the path's period
   double speed_variation = 0.1;  // the speed is "about constant": +- this fraction, seeded
+
+  bool operator==(const TargetSpec&) const = default;
 };
 
 struct UavSpec {
   UavId id = 0;
   Vec2 position = Vec2::Zero();  // m
   double heading = 0.0;          // rad, from +x counter-clockwise
+
+  bool operator==(const UavSpec&) const = default;
 };
 
 struct UavLimits {
@@ -95,23 +160,31 @@ struct UavLimits {
   double umax = 0.2;     // rad/s, (3): |u| bounds the turn rate of the unit heading
   double d_safe = 5.0;   // m, collision-avoidance distance of Algorithm 2
   AvoidanceMode avoidance = AvoidanceMode::back_away;
+
+  bool operator==(const UavLimits&) const = default;
 };
 
 struct CameraSpec {
   double altitude = 20.0;        // Z, m above the datum z = 0
   double fov = kPi / 2.0;        // alpha, rad, in (0, pi)
+
+  bool operator==(const CameraSpec&) const = default;
 };
 
 struct UncertaintySpec {
   BetaShape shape = BetaShape::linear;
   double hold = 10.0;  // T, s
   double rate = 0.1;   // exponential: 1/s; quadratic: 1/s (beta = rate * s^2)
+
+  bool operator==(const UncertaintySpec&) const = default;
 };
 
 struct EstimationSpec {
   double speed_error = 0.1;     // epsilon, m/s: bound of the measured speed error
   double position_error = 0.0;  // m: bound of the measured position error
   bool paths_known = true;      // the paper's assumption
+
+  bool operator==(const EstimationSpec&) const = default;
 };
 
 struct TerrainSpec {
@@ -128,15 +201,21 @@ struct TerrainSpec {
   std::string file;
   double height_scale = 1.0;
   double height_offset = 0.0;
+
+  bool operator==(const TerrainSpec&) const = default;
 };
 
 struct CoveragePathSpec {
   double lane_spacing = 0.0;  // m; 0 means 2 R (footprints of adjacent lanes touch)
   double margin = 0.0;        // m; 0 means R (the first lane is R from the edge)
+
+  bool operator==(const CoveragePathSpec&) const = default;
 };
 
 struct OutputSpec {
   double trajectory_period = 0.0;  // s between trajectory rows; 0 means every tick
+
+  bool operator==(const OutputSpec&) const = default;
 };
 
 struct Scenario {
@@ -162,13 +241,16 @@ struct Scenario {
   // Number of ticks after tick 0; tick k is at time k * dt.
   Tick tick_count() const;
   double time_of(Tick k) const { return static_cast<double>(k) * dt; }
+
+  bool operator==(const Scenario&) const = default;
 };
 
-const char* to_string(Algorithm a);
-const char* to_string(BetaShape s);
-const char* to_string(PathKind k);
-const char* to_string(MotionKind k);
-const char* to_string(AvoidanceMode m);
-const char* to_string(TerrainKind k);
+// The names written in scenario files (the tables above).
+inline const char* to_string(Algorithm a) { return enum_name(a); }
+inline const char* to_string(BetaShape s) { return enum_name(s); }
+inline const char* to_string(PathKind k) { return enum_name(k); }
+inline const char* to_string(MotionKind k) { return enum_name(k); }
+inline const char* to_string(AvoidanceMode m) { return enum_name(m); }
+inline const char* to_string(TerrainKind k) { return enum_name(k); }
 
 }  // namespace uavcov

@@ -1,63 +1,98 @@
 #include "mission_runner.hpp"
 
-#include "briefing.hpp"
-#include "uav_agent.hpp"
-#include "world_sim.hpp"
+#include "monitor_node.hpp"
+#include "uav_node.hpp"
+#include "world_node.hpp"
 
 #include <algorithm>
-#include <cmath>
+#include <stdexcept>
 
 namespace uavcov {
 
-Tick snapshot_interval(const Scenario& scenario) {
-  return std::max<Tick>(1, std::llround(1.0 / scenario.dt));
-}
+namespace nodes {
 
-MissionReport run_in_process(const Scenario& scenario, std::shared_ptr<const Terrain> terrain,
-                             const RunOptions& options) {
-  const Mission mission = make_mission(scenario);
-  const WorldSim world(scenario, terrain);
-  MissionRecorder recorder(scenario, terrain);
-
-  std::vector<UavAgent> agents;
-  agents.reserve(scenario.uavs.size());
-  for (const UavSpec& u : scenario.uavs) agents.emplace_back(mission, u.id);
-  std::sort(agents.begin(), agents.end(),
-            [](const UavAgent& a, const UavAgent& b) { return a.id() < b.id(); });
-
-  std::vector<UavState> states;
-  for (const UavAgent& a : agents) states.push_back(a.initial_state());
-
-  const Tick last = scenario.tick_count();
-  const Tick snapshot_every = snapshot_interval(scenario);
-  std::vector<UavPosition> positions(states.size());
-  for (Tick k = 0; k <= last; ++k) {
-    const std::vector<TargetTruth> truth = world.truth(k);
-    recorder.record(k, truth, states);
-    if (k == last) break;
-    for (std::size_t i = 0; i < states.size(); ++i) positions[i] = {states[i].uav, states[i].position};
-    const TickCoverage coverage =
-        compute_coverage(scenario.camera, world.terrain(), truth, positions);
-    const std::vector<CameraFrame> frames = world.camera_frames(k, truth, positions, coverage);
-    // Periodic snapshots, applied as the lockstep UAV applies them: only what the state channel
-    // has already delivered (measurements up to the previous tick), so nothing changes here
-    // without loss; under loss, these are what resynchronise a UAV.
-    if (k > 0 && k % snapshot_every == 0) {
-      std::vector<BeliefSnapshot> snapshots;
-      for (const UavAgent& a : agents) snapshots.push_back(a.snapshot());
-      for (UavAgent& a : agents) {
-        for (const BeliefSnapshot& s : snapshots) a.merge_snapshot(s, scenario.time_of(k - 1));
+bool Stepper::run(const std::vector<Node*>& nodes, double deadline,
+                  const std::function<bool()>& until) {
+  const auto all_done = [&] {
+    return std::all_of(nodes.begin(), nodes.end(), [](const Node* n) { return n->done(); });
+  };
+  const bool one_by_one = until || seconds_per_sample_ > 0.0;
+  std::vector<double> due(nodes.size());
+  for (;;) {
+    std::size_t work = one_by_one ? bus_.deliver(1) : bus_.deliver();
+    if (work > 0 && seconds_per_sample_ > 0.0) {
+      time_.advance_to(time_.now() + seconds_per_sample_ * static_cast<double>(work));
+    }
+    for (Node* n : nodes) {
+      if (!n->done() && n->next_poll() <= time_.now()) {
+        n->poll();
+        ++work;
       }
     }
-    std::vector<UavState> next;
-    next.reserve(agents.size());
-    for (std::size_t i = 0; i < agents.size(); ++i) next.push_back(agents[i].step(frames[i], states));
-    states = std::move(next);
-    if (options.progress && options.progress_every > 0 && k % options.progress_every == 0) {
-      options.progress(k, last);
+    if ((until && until()) || all_done()) return true;
+    if (work > 0) continue;
+    // Nothing left to do now: on to the next deadline, and every node whose deadline it was is
+    // polled then, as its shell would wake it (a node may name a deadline relative to now).
+    double next = kNever;
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+      due[i] = nodes[i]->done() ? kNever : nodes[i]->next_poll();
+      next = std::min(next, due[i]);
+    }
+    if (!(next <= deadline)) return false;
+    time_.advance_to(next);
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+      if (due[i] <= next && !nodes[i]->done()) nodes[i]->poll();
     }
   }
-  return recorder.finish(last, "in-process");
+}
+
+}  // namespace nodes
+
+MissionReport run_in_process(const Scenario& scenario, std::shared_ptr<const Terrain> terrain) {
+  nodes::ManualTimebase time;
+  bus::MemoryBus bus(time);
+  nodes::NullLog log;
+
+  const auto monitor_bus = bus.join("monitor");
+  nodes::MonitorNode monitor({.runner = "in-process"}, *monitor_bus, time, log);
+
+  std::vector<UavId> ids;
+  for (const UavSpec& u : scenario.uavs) ids.push_back(u.id);
+  std::sort(ids.begin(), ids.end());
+  std::vector<std::unique_ptr<bus::Bus>> uav_buses;
+  std::vector<std::unique_ptr<nodes::UavNode>> uavs;
+  for (const UavId id : ids) {
+    uav_buses.push_back(bus.join("uav" + std::to_string(id)));
+    nodes::UavConfig config;
+    config.id = id;
+    config.identity_check = 0.0;  // the roster's ids are unique
+    config.session = static_cast<std::uint64_t>(id);
+    uavs.push_back(std::make_unique<nodes::UavNode>(config, *uav_buses.back(), time, log));
+  }
+
+  const auto world_bus = bus.join("world");
+  nodes::WorldConfig config;
+  config.scenario = scenario;
+  config.terrain = std::move(terrain);
+  config.mission_id = "in-process";
+  nodes::WorldNode world(std::move(config), *world_bus, time, log);
+
+  std::vector<nodes::Node*> all = {&monitor};
+  for (const auto& u : uavs) all.push_back(u.get());
+  all.push_back(&world);
+  for (nodes::Node* n : all) n->start();
+  // Every wait of the protocol is bounded (start-up, barrier): a mission that is not over long
+  // after its last deadline is a bug, not a slow machine.
+  const double bound = 10.0 * (scenario.duration + 120.0);
+  nodes::Stepper(bus, time).run(all, bound);
+  if (!world.done() || !monitor.done()) {
+    throw std::runtime_error("the in-process mission did not end (world " + world.state_name() +
+                             ", monitor " + monitor.state_name() + ")");
+  }
+  if (world.exit_status() != 0) throw std::runtime_error("the in-process world failed");
+  auto report = monitor.report(0.0);
+  if (!report) throw std::runtime_error("the in-process monitor recorded no tick");
+  return std::move(*report);
 }
 
 }  // namespace uavcov

@@ -1,9 +1,11 @@
-# The DDS runtime: a process's participant (transports, discovery server, security), the QoS of
-# every topic, and what Fast DDS tells about writers' liveliness.
+# The DDS runtime: the bus seam over Fast DDS (dds_bus), a process's participant (transports,
+# discovery server, security), the QoS of every topic, and what Fast DDS tells about writers'
+# liveliness.
 add_library(uavcov_dds STATIC
+  dds_bus.cpp
   participant.cpp
   qos.cpp
   security.cpp
 )
 target_include_directories(uavcov_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(uavcov_dds PUBLIC uavcov_wire PRIVATE uavcov_warnings)
+target_link_libraries(uavcov_dds PUBLIC uavcov_wire uavcov_nodes PRIVATE uavcov_warnings)

@@ -115,7 +115,7 @@ std::pair<std::string, std::uint16_t> parse_host_port(const std::string& text) {
   return {text.substr(0, colon), static_cast<std::uint16_t>(port)};
 }
 
-Bus::Bus(const BusOptions& options) {
+Participant::Participant(const BusOptions& options) {
   auto* factory = dds::DomainParticipantFactory::get_instance();
   std::lock_guard<std::mutex> lock(factory_mutex());
   if (!options.profile_file.empty()) {
@@ -162,14 +162,14 @@ Bus::Bus(const BusOptions& options) {
   }
 }
 
-Bus::~Bus() {
+Participant::~Participant() {
   if (participant_ == nullptr) return;
   participant_->delete_contained_entities();
   std::lock_guard<std::mutex> lock(factory_mutex());
   dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
 }
 
-dds::Topic* Bus::topic_with(const char* name, dds::TopicDataType* (*make)()) {
+dds::Topic* Participant::topic_with(const char* name, dds::TopicDataType* (*make)()) {
   const auto it = topics_.find(name);
   if (it != topics_.end()) return it->second;
   dds::TypeSupport type(make());
@@ -184,7 +184,7 @@ dds::Topic* Bus::topic_with(const char* name, dds::TopicDataType* (*make)()) {
   return topic;
 }
 
-dds::DataWriter* Bus::writer(dds::Topic* topic, const dds::DataWriterQos& qos,
+dds::DataWriter* Participant::writer(dds::Topic* topic, const dds::DataWriterQos& qos,
                              dds::DataWriterListener* listener) {
   dds::DataWriter* w = publisher_->create_datawriter(topic, qos, listener);
   if (w == nullptr) {
@@ -194,7 +194,7 @@ dds::DataWriter* Bus::writer(dds::Topic* topic, const dds::DataWriterQos& qos,
   return w;
 }
 
-dds::DataReader* Bus::reader(dds::Topic* topic, const dds::DataReaderQos& qos,
+dds::DataReader* Participant::reader(dds::Topic* topic, const dds::DataReaderQos& qos,
                              dds::DataReaderListener* listener) {
   dds::DataReader* r = subscriber_->create_datareader(topic, qos, listener);
   if (r == nullptr) {

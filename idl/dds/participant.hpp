@@ -39,14 +39,14 @@ struct BusOptions {
 // Parses "HOST:PORT" (HOST an IPv4 address or a name). @throws std::invalid_argument
 std::pair<std::string, std::uint16_t> parse_host_port(const std::string& text);
 
-class Bus {
+class Participant {
  public:
   // @throws std::runtime_error when the participant cannot be created (bad profile file,
   // unreadable certificates, ...), with what went wrong.
-  explicit Bus(const BusOptions& options);
-  ~Bus();
-  Bus(const Bus&) = delete;
-  Bus& operator=(const Bus&) = delete;
+  explicit Participant(const BusOptions& options);
+  ~Participant();
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
 
   eprosima::fastdds::dds::DomainParticipant* participant() { return participant_; }
   eprosima::fastdds::dds::Publisher* publisher() { return publisher_; }

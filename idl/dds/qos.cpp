@@ -9,7 +9,7 @@ namespace {
 
 // Depth of the UAV state history: more than the ticks a lockstep reader can fall behind
 // (the truth topic's window bounds that), so no state is overwritten before it is read.
-constexpr std::int32_t kStateDepth = 2 * kLockstepWindow;
+constexpr std::int32_t kStateDepth = 2 * bus::kLockstepWindow;
 
 // Every topic is reliable and TRANSIENT_LOCAL. Durability is what late joiners need on the
 // mission, terrain, state and belief topics; on the per-tick topics it covers the asymmetry of
@@ -71,12 +71,12 @@ void durable_single(dds::DataWriterQos& q) {
 // 46 lockstep ticks/s against 67 without them.
 void liveliness(dds::DataWriterQos& q) {
   q.liveliness().kind = dds::MANUAL_BY_TOPIC_LIVELINESS_QOS;
-  q.liveliness().lease_duration = Duration_t(kUavLivelinessLease);
+  q.liveliness().lease_duration = Duration_t(bus::kLivelinessLease);
 }
 
 void liveliness(dds::DataReaderQos& q) {
   q.liveliness().kind = dds::MANUAL_BY_TOPIC_LIVELINESS_QOS;
-  q.liveliness().lease_duration = Duration_t(kUavLivelinessLease);
+  q.liveliness().lease_duration = Duration_t(bus::kLivelinessLease);
 }
 
 }  // namespace
@@ -108,7 +108,7 @@ dds::DataWriterQos clock_writer_qos(TimeMode mode) {
   dds::DataWriterQos q = dds::DATAWRITER_QOS_DEFAULT;
   base(q);
   if (mode == TimeMode::lockstep) {
-    keep_all(q, kLockstepWindow, 1);
+    keep_all(q, bus::kLockstepWindow, 1);
     blocking(q);
     repair_quickly(q);
   } else {
@@ -123,7 +123,7 @@ dds::DataReaderQos clock_reader_qos(TimeMode mode) {
   if (mode == TimeMode::lockstep) {
     // Keep all: a full reader stops acknowledging, so a starved monitor throttles the world.
     // With keep-last it silently lost ticks (measured: 320 of 5000 under a load of 15).
-    keep_all(q, 4 * kLockstepWindow, 1);
+    keep_all(q, 4 * bus::kLockstepWindow, 1);
   } else {
     keep_last(q, 256, 1);  // real time: over a second of ticks for a monitor that is starved
   }

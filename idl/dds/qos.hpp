@@ -2,7 +2,7 @@
 // The QoS of every topic (DESIGN.md "Topics"), in one place. Lockstep writers keep all samples
 // in bounded histories, so that a slow reader (the monitor) throttles the world instead of
 // losing ticks; real-time topics keep the last few (late data is just late).
-#include "wire_convert.hpp"
+#include "bus.hpp"
 
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
@@ -13,10 +13,6 @@ struct QosSizing {
   std::int32_t uavs = 64;     // instances of the keyed UAV topics
   std::int32_t targets = 64;  // instances of the keyed target topic
 };
-
-// How long a UAV's state may go unannounced before its liveliness is lost (DESIGN.md: death
-// noticed in about a second).
-inline constexpr double kUavLivelinessLease = 1.0;
 
 eprosima::fastdds::dds::DataWriterQos mission_writer_qos();
 eprosima::fastdds::dds::DataReaderQos mission_reader_qos();
@@ -32,8 +28,5 @@ eprosima::fastdds::dds::DataWriterQos belief_writer_qos();
 eprosima::fastdds::dds::DataReaderQos belief_reader_qos(const QosSizing& s);
 eprosima::fastdds::dds::DataWriterQos truth_writer_qos(TimeMode mode);
 eprosima::fastdds::dds::DataReaderQos truth_reader_qos(TimeMode mode);
-
-// Ticks the world may run ahead of the slowest lockstep reader before its writes block.
-inline constexpr std::int32_t kLockstepWindow = 32;
 
 }  // namespace uavcov::wire

@@ -187,12 +187,12 @@ expect_no_err "[uav 1]"                 # quiet: children's output is not stream
 expect_file term.monitor term.uav-1 term.world
 expect_no_file term.uav-2
 
-# (b2) A UAV that fails after it said it had the mission's last clock is a warning: the mission
-# and its report stand.
+# (b2) A UAV that flew the mission and then failed while leaving the bus (exit status 4) is a
+# warning: the mission and its report stand.
 new_case after_last_clock after_last_clock
 launch "$fig9" --out out
 expect_rc 0
-expect_err "uavcov run: warning: uav 2 ended badly after the mission (killed by signal 6 (Aborted))"
+expect_err "uavcov run: warning: uav 2 ended badly after the mission (exit 4)"
 expect_file out/report.json
 
 # (c) SIGINT or SIGTERM to the launcher: SIGTERM to every child, the report the monitor wrote on

@@ -79,7 +79,7 @@ int take_all(fdds::DataReader* reader, Sample& sample, const RemoteCounter& coun
 }
 
 // A reader, or null when the permissions refuse it (a foreign `world` may not read missions).
-fdds::DataReader* try_reader(uavcov::wire::Bus& bus, fdds::Topic* topic,
+fdds::DataReader* try_reader(uavcov::wire::Participant& bus, fdds::Topic* topic,
                              const fdds::DataReaderQos& qos, fdds::DataReaderListener* listener) {
   try {
     return bus.reader(topic, qos, listener);
@@ -90,8 +90,8 @@ fdds::DataReader* try_reader(uavcov::wire::Bus& bus, fdds::Topic* topic,
 }
 
 // --write TOPIC: create the writer the permissions may refuse.
-int try_writer(wire::Bus& bus, const std::string& topic) {
-  const auto mode = wire::TimeMode::lockstep;
+int try_writer(wire::Participant& bus, const std::string& topic) {
+  const auto mode = uavcov::TimeMode::lockstep;
   try {
     if (topic == "mission") {
       bus.writer(bus.topic<wire::MissionPubSubType>(topics::kMission), wire::mission_writer_qos());
@@ -150,10 +150,10 @@ int main(int argc, char** argv) {
   }
   try {
     RemoteCounter counter(stop.doorbell());  // before the bus: it outlives every entity
-    wire::Bus bus(bus_options);
+    wire::Participant bus(bus_options);
     if (!write_topic.empty()) return try_writer(bus, write_topic);
 
-    const auto mode = wire::TimeMode::lockstep;
+    const auto mode = uavcov::TimeMode::lockstep;
     const wire::QosSizing sizing;
     counter.set_own(bus.participant()->guid().guidPrefix);
     auto* mission = try_reader(bus, bus.topic<wire::MissionPubSubType>(topics::kMission),

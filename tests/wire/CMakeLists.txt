@@ -4,6 +4,9 @@ add_executable(uavcov_wire_tests
   wire_convert_test.cpp
 )
 target_link_libraries(uavcov_wire_tests PRIVATE uavcov_dds uavcov_input GTest::gtest_main uavcov_warnings)
+# Every shipped scenario's briefing makes the round trip.
+target_compile_definitions(uavcov_wire_tests PRIVATE
+  UAVCOV_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 gtest_discover_tests(uavcov_wire_tests)
 
 # Malformed samples on every per-tick topic during a real mission (needs root: its own

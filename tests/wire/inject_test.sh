@@ -37,7 +37,7 @@ for uav in 1 2; do
   grep -q "\[uav $uav\] uav $uav: dropped a malformed clock sample" "$dir/run.log" ||
     fail "UAV $uav dropped no malformed clock sample"
 done
-grep -q "\[uav 1\] uav 1: dropped a malformed teammate state" "$dir/run.log" ||
+grep -q "\[uav 1\] uav 1: dropped a malformed UAV state" "$dir/run.log" ||
   fail "UAV 1 dropped no malformed teammate state"
 [[ $(json "$report" "all(t['visits'] > 0 for t in r['targets']) and 0 < r['max_revisit_s'] < 60") == True ]] ||
   fail "the report is not sane: tau $(json "$report" "r['max_revisit_s']")"

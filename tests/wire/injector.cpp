@@ -137,7 +137,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   wire::StopSignal stop;
-  wire::Bus bus(wire::to_bus_options(bus_cli, "injector", "uavcov-inject"));
+  wire::Participant bus(wire::to_bus_options(bus_cli, "injector", "uavcov-inject"));
   using namespace wire::topics;
   auto* mission_reader = bus.reader(bus.topic<wire::MissionPubSubType>(kMission),
                                     wire::mission_reader_qos(), &stop.doorbell());
@@ -158,16 +158,16 @@ int main(int argc, char** argv) {
     return 1;
   }
   auto* clock = bus.writer(bus.topic<wire::ClockPubSubType>(kClock),
-                           wire::clock_writer_qos(wire::TimeMode::realtime));
+                           wire::clock_writer_qos(uavcov::TimeMode::realtime));
   auto* states = bus.writer(bus.topic<wire::UavStatePubSubType>(kUavState),
-                            wire::state_writer_qos(wire::TimeMode::realtime));
+                            wire::state_writer_qos(uavcov::TimeMode::realtime));
   // A UAV's belief writer holds one instance, its own; this one writes several ids.
   fdds::DataWriterQos belief_qos = wire::belief_writer_qos();
   belief_qos.resource_limits().max_instances = 16;
   belief_qos.resource_limits().max_samples = 16;
   auto* beliefs = bus.writer(bus.topic<wire::BeliefSnapshotPubSubType>(kTeamBelief), belief_qos);
   auto* truth = bus.writer(bus.topic<wire::TruthFramePubSubType>(kTargetTruth),
-                           wire::truth_writer_qos(wire::TimeMode::realtime));
+                           wire::truth_writer_qos(uavcov::TimeMode::realtime));
   std::cerr << "uavcov-inject: injecting into mission " << mission << " for " << seconds << " s\n";
   long written = 0;
   const auto began = std::chrono::steady_clock::now();

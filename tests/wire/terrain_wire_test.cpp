@@ -8,9 +8,16 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <string>
 
 namespace uavcov {
 namespace {
+
+// The sample the world sends for a terrain it holds.
+TerrainSample sample_of(const Terrain& terrain, TerrainKind kind, const std::string& mission) {
+  return {mission, kind, std::shared_ptr<const Terrain>(&terrain, [](const Terrain*) {})};
+}
 
 Scenario procedural(double resolution) {
   Scenario s;
@@ -26,15 +33,17 @@ Scenario procedural(double resolution) {
 TEST(TerrainWire, GridRoundTripsExactly) {
   const Scenario s = procedural(0.5);
   const GridTerrain sent = generate_procedural_terrain(s.terrain, s.region);
-  const wire::TerrainGrid grid = wire::terrain_to_wire(sent, s, "mission-1");
+  const wire::TerrainGrid grid = wire::to_wire(sample_of(sent, s.terrain.kind, "mission-1"));
   EXPECT_EQ(grid.mission_id(), "mission-1");
   EXPECT_EQ(grid.kind(), static_cast<std::uint8_t>(TerrainKind::procedural));
   EXPECT_EQ(grid.columns(), 201u);
   EXPECT_EQ(grid.rows(), 201u);
   std::string why;
-  const auto received = wire::terrain_from_wire(grid, &why);
+  const auto received = wire::from_wire(grid, &why);
   ASSERT_TRUE(received) << why;
-  const auto* g = dynamic_cast<const GridTerrain*>(received.get());
+  EXPECT_EQ(received->mission_id, "mission-1");
+  EXPECT_EQ(received->kind, TerrainKind::procedural);
+  const auto* g = dynamic_cast<const GridTerrain*>(received->terrain.get());
   ASSERT_NE(g, nullptr);
   EXPECT_EQ(g->columns(), sent.columns());
   EXPECT_EQ(g->rows(), sent.rows());
@@ -56,29 +65,29 @@ TEST(TerrainWire, LargeGridFitsTheTopic) {
   // fig11.yaml's 1001 x 1001 grid: 4 MB of floats, under the 8 MB message limit.
   const Scenario s = procedural(0.1);
   const GridTerrain sent = generate_procedural_terrain(s.terrain, s.region);
-  const wire::TerrainGrid grid = wire::terrain_to_wire(sent, s, "m");
+  const wire::TerrainGrid grid = wire::to_wire(sample_of(sent, s.terrain.kind, "m"));
   EXPECT_EQ(grid.heights_m().size(), 1001u * 1001u);
   std::string why;
-  const auto received = wire::terrain_from_wire(grid, &why);
+  const auto received = wire::from_wire(grid, &why);
   ASSERT_TRUE(received) << why;
-  EXPECT_EQ(dynamic_cast<const GridTerrain&>(*received).heights(), sent.heights());
+  EXPECT_EQ(dynamic_cast<const GridTerrain&>(*received->terrain).heights(), sent.heights());
 }
 
 TEST(TerrainWire, FlatTravelsWithoutAGrid) {
   Scenario s;
-  const wire::TerrainGrid grid = wire::terrain_to_wire(FlatTerrain(), s, "m");
+  const wire::TerrainGrid grid = wire::to_wire(sample_of(FlatTerrain(), s.terrain.kind, "m"));
   EXPECT_TRUE(grid.heights_m().empty());
   std::string why;
-  const auto received = wire::terrain_from_wire(grid, &why);
+  const auto received = wire::from_wire(grid, &why);
   ASSERT_TRUE(received) << why;
-  EXPECT_EQ(received->max_height(), 0.0);
-  EXPECT_TRUE(received->line_of_sight(Vec3(0, 0, 20), Vec3(10, 0, 0)));
+  EXPECT_EQ(received->terrain->max_height(), 0.0);
+  EXPECT_TRUE(received->terrain->line_of_sight(Vec3(0, 0, 20), Vec3(10, 0, 0)));
 }
 
 TEST(TerrainWire, MalformedGridsAreRefusedWithAReason) {
   const Scenario s = procedural(5.0);
   const GridTerrain sent = generate_procedural_terrain(s.terrain, s.region);
-  const wire::TerrainGrid good = wire::terrain_to_wire(sent, s, "m");
+  const wire::TerrainGrid good = wire::to_wire(sample_of(sent, s.terrain.kind, "m"));
   struct Case {
     const char* name;
     void (*spoil)(wire::TerrainGrid&);
@@ -101,7 +110,7 @@ TEST(TerrainWire, MalformedGridsAreRefusedWithAReason) {
     wire::TerrainGrid bad = good;
     c.spoil(bad);
     std::string why;
-    EXPECT_EQ(wire::terrain_from_wire(bad, &why), nullptr) << c.name;
+    EXPECT_FALSE(wire::from_wire(bad, &why)) << c.name;
     EXPECT_NE(why.find(c.reason), std::string::npos) << c.name << ": " << why;
   }
 }

@@ -1,4 +1,5 @@
-// Round trips through the wire types, and the malformed samples every receiver must drop.
+// Round trips through the wire types, whole structures compared with their defaulted ==, and
+// the malformed samples every receiver must drop.
 #include "default_mission.hpp"
 #include "briefing.hpp"
 #include "scenario_loader.hpp"
@@ -6,7 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 
 namespace uavcov::wire {
@@ -46,102 +49,109 @@ uavcov::CameraFrame frame(UavId uav, Tick tick) {
   return {uav, tick, 0.1 * static_cast<double>(tick), {observation(1, 0.1 * static_cast<double>(tick))}, 2};
 }
 
-void expect_same(const uavcov::UavState& a, const uavcov::UavState& b) {
-  EXPECT_EQ(a.uav, b.uav);
-  EXPECT_EQ(a.tick, b.tick);
-  EXPECT_EQ(a.time, b.time);
-  EXPECT_EQ(a.position, b.position);
-  EXPECT_EQ(a.heading, b.heading);
-  EXPECT_EQ(a.speed, b.speed);
-  EXPECT_EQ(a.turn_rate, b.turn_rate);
-  EXPECT_EQ(a.pursuit, b.pursuit);
-  EXPECT_EQ(a.pursuit_since, b.pursuit_since);
-  EXPECT_EQ(a.mode, b.mode);
-  ASSERT_EQ(a.observed.size(), b.observed.size());
-  for (std::size_t i = 0; i < a.observed.size(); ++i) {
-    EXPECT_EQ(a.observed[i].target, b.observed[i].target);
-    EXPECT_EQ(a.observed[i].position, b.observed[i].position);
-    EXPECT_EQ(a.observed[i].velocity, b.observed[i].velocity);
-  }
+TEST(WireConvert, UavStateRoundTripsWhole) {
+  const StateSample sent{"m", 42, state(2, 17)};
+  std::string why;
+  const auto back = from_wire(to_wire(sent), kExpect, &why);
+  ASSERT_TRUE(back) << why;
+  EXPECT_EQ(*back, sent);
 }
 
-TEST(WireConvert, UavStateRoundTripsExactly) {
-  const uavcov::UavState s = state(2, 17);
+TEST(WireConvert, ClockRoundTripsWholeWithStatesAndFramesOfItsTick) {
+  ClockSample sent;
+  sent.mission_id = "m";
+  sent.tick = 17;
+  sent.time = 1.7;
+  sent.barrier_timeouts = 3;
+  sent.states = {state(1, 17), state(2, 16)};
+  sent.frames = {frame(1, 17), frame(2, 17)};
   std::string why;
-  const auto back = from_wire(to_wire(s, "m", 42), kExpect, &why);
+  const auto back = from_wire(to_wire(sent), kExpect, &why);
   ASSERT_TRUE(back) << why;
-  expect_same(s, *back);
-}
-
-TEST(WireConvert, ClockCarriesStatesAndFramesOfItsTick) {
-  ClockTick tick;
-  tick.tick = 17;
-  tick.time = 1.7;
-  tick.barrier_timeouts = 3;
-  tick.states = {state(1, 17), state(2, 16)};
-  tick.frames = {frame(1, 17), frame(2, 17)};
-  std::string why;
-  const auto back = from_wire(to_wire(tick, "m"), kExpect, &why);
-  ASSERT_TRUE(back) << why;
-  EXPECT_EQ(back->tick, 17);
-  EXPECT_EQ(back->barrier_timeouts, 3u);
-  ASSERT_EQ(back->states.size(), 2u);
-  expect_same(tick.states[1], back->states[1]);
-  ASSERT_EQ(back->frames.size(), 2u);
-  EXPECT_EQ(back->frames[1].uav, 2);
-  EXPECT_EQ(back->frames[1].occluded, 2);
-  ASSERT_EQ(back->frames[1].seen.size(), 1u);
-  EXPECT_EQ(back->frames[1].seen[0].position, tick.frames[1].seen[0].position);
+  EXPECT_EQ(*back, sent);
 }
 
 TEST(WireConvert, TruthFrameRoundTripsSortedByTarget) {
-  std::vector<uavcov::TargetTruth> truth;
-  for (TargetId id : {5, 1, 3, 2, 4}) truth.push_back({id, 9, 0.9, {1.0 * id, 2.0, 0.5}, {0.1, 0.0}});
-  std::string why;
-  const auto back = from_wire(to_wire(9, 0.9, truth, "m"), kExpect, &why);
-  ASSERT_TRUE(back) << why;
-  ASSERT_EQ(back->size(), 5u);
-  for (std::size_t i = 0; i < 5; ++i) {
-    EXPECT_EQ((*back)[i].target, static_cast<TargetId>(i + 1));
-    EXPECT_EQ((*back)[i].tick, 9);
-    EXPECT_EQ((*back)[i].position.x(), 1.0 * static_cast<double>(i + 1));
+  TruthSample sent{"m", 9, 0.9, {}};
+  for (TargetId id : {5, 1, 3, 2, 4}) {
+    sent.targets.push_back({id, 9, 0.9, {1.0 * id, 2.0, 0.5}, {0.1, 0.0}});
   }
+  std::string why;
+  const auto back = from_wire(to_wire(sent), kExpect, &why);
+  ASSERT_TRUE(back) << why;
+  std::sort(sent.targets.begin(), sent.targets.end(),
+            [](const auto& a, const auto& b) { return a.target < b.target; });
+  EXPECT_EQ(*back, sent);
 }
 
-TEST(WireConvert, MissionRoundTripsRosterAndPriors) {
-  MissionRuntime runtime{"fig9-1", TimeMode::realtime, 4.0};
-  MissionRuntime received;
+TEST(WireConvert, BeliefSnapshotRoundTripsWhole) {
+  const BeliefSample sent{"m", {1, 3.0, {{2, 2.5, observation(2, 2.5), 2}, {4, 0.0, observation(4, 0.0), 0}}}};
   std::string why;
-  const auto back = from_wire(to_wire(fig9(), runtime), &received, &why);
+  const auto back = from_wire(to_wire(sent), kExpect, &why);
   ASSERT_TRUE(back) << why;
-  EXPECT_EQ(received.mission_id, "fig9-1");
-  EXPECT_EQ(received.mode, TimeMode::realtime);
-  EXPECT_EQ(received.rate, 4.0);
-  ASSERT_EQ(back->scenario.uavs.size(), fig9().scenario.uavs.size());
-  ASSERT_EQ(back->priors.size(), fig9().priors.size());
-  for (std::size_t i = 0; i < back->priors.size(); ++i) {
-    EXPECT_EQ(back->priors[i].target, fig9().priors[i].target);
-    EXPECT_EQ(back->priors[i].position, fig9().priors[i].position);
+  EXPECT_EQ(*back, sent);
+}
+
+// The whole briefing of every shipped scenario arrives as the world meant it (as_briefed),
+// field for field: a field added to the scenario and forgotten on the wire fails here.
+TEST(WireConvert, EveryShippedBriefingRoundTripsWhole) {
+  int scenarios = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(UAVCOV_SCENARIO_DIR)) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++scenarios;
+    const Scenario scenario = load_scenario_file(entry.path().string());
+    for (const TimeMode mode : {TimeMode::lockstep, TimeMode::realtime}) {
+      const MissionSample sent{"mission-7", mode, 2.5,
+                               as_briefed(make_mission(scenario), "mission-7")};
+      std::string why;
+      const auto back = from_wire(to_wire(sent), &why);
+      ASSERT_TRUE(back) << entry.path() << ": " << why;
+      EXPECT_EQ(*back, sent) << entry.path();
+    }
   }
+  EXPECT_GE(scenarios, 10);
+}
+
+TEST(WireConvert, TheBriefingLeavesOutOnlyWhatTheTeamMustNotOrNeedNotKnow) {
+  Scenario s = load_scenario_file(std::string(UAVCOV_SCENARIO_DIR) + "/random_walk.yaml");
+  s.terrain.kind = TerrainKind::procedural;
+  s.terrain.seed = 9;
+  s.terrain.hills = 3;
+  s.terrain.max_height = 4.0;
+  const uavcov::Mission full = make_mission(s);
+  const uavcov::Mission briefed = as_briefed(full, "m");
+  // Deliberately not sent: how the ground and the off-path targets are made, where the file was.
+  EXPECT_EQ(briefed.scenario.source_path, "mission m");
+  EXPECT_EQ(briefed.scenario.terrain.seed, TerrainSpec{}.seed);
+  EXPECT_EQ(briefed.scenario.terrain.hills, TerrainSpec{}.hills);
+  EXPECT_EQ(briefed.scenario.targets[0].motion, MotionSpec{});
+  EXPECT_NE(full.scenario.targets[0].motion, MotionSpec{});
+  // Sent: what the UAVs plan with.
+  EXPECT_EQ(briefed.scenario.terrain.kind, TerrainKind::procedural);
+  EXPECT_EQ(briefed.scenario.terrain.max_height, 4.0);
+  EXPECT_EQ(briefed.priors, full.priors);
+  EXPECT_EQ(briefed.scenario.uavs, full.scenario.uavs);
+  EXPECT_EQ(briefed.scenario.uav, full.scenario.uav);
+  EXPECT_EQ(briefed.scenario.estimation, full.scenario.estimation);
 }
 
 TEST(WireConvert, MissionCarriesTheTerrainTheUavsPlanFor) {
   // The rollout planner plans for half the highest point of procedural ground: a UAV over the
   // bus must get the height the in-process one reads from the scenario (it once got the
   // default, 8 m, and flew another mission).
-  uavcov::Mission m = fig9();
-  m.scenario.terrain.kind = TerrainKind::procedural;
-  m.scenario.terrain.max_height = 3.5;
-  m.scenario.terrain.z_safe = 4.0;
+  MissionSample m{"m-1", TimeMode::lockstep, 1.0, fig9()};
+  m.mission.scenario.terrain.kind = TerrainKind::procedural;
+  m.mission.scenario.terrain.max_height = 3.5;
+  m.mission.scenario.terrain.z_safe = 4.0;
   std::string why;
-  const auto back = from_wire(to_wire(m, {"m-1", TimeMode::lockstep, 1.0}), nullptr, &why);
+  const auto back = from_wire(to_wire(m), &why);
   ASSERT_TRUE(back) << why;
-  EXPECT_EQ(back->scenario.terrain.kind, TerrainKind::procedural);
-  EXPECT_EQ(back->scenario.terrain.max_height, 3.5);
-  EXPECT_EQ(back->scenario.terrain.z_safe, 4.0);
-  wire::Mission w = to_wire(m, {"m-1", TimeMode::lockstep, 1.0});
+  EXPECT_EQ(back->mission.scenario.terrain.kind, TerrainKind::procedural);
+  EXPECT_EQ(back->mission.scenario.terrain.max_height, 3.5);
+  EXPECT_EQ(back->mission.scenario.terrain.z_safe, 4.0);
+  wire::Mission w = to_wire(m);
   w.terrain_max_height_m(-1.0);
-  EXPECT_FALSE(from_wire(w, nullptr, &why));
+  EXPECT_FALSE(from_wire(w, &why));
   EXPECT_NE(why.find("terrain max height"), std::string::npos) << why;
 }
 
@@ -154,7 +164,7 @@ struct BadState {
 class MalformedState : public ::testing::TestWithParam<BadState> {};
 
 TEST_P(MalformedState, IsDroppedWithAReason) {
-  wire::UavState w = to_wire(state(1, 4), "m", 1);
+  wire::UavState w = to_wire(StateSample{"m", 1, state(1, 4)});
   GetParam().spoil(w);
   std::string why;
   EXPECT_FALSE(from_wire(w, kExpect, &why));
@@ -183,71 +193,74 @@ INSTANTIATE_TEST_SUITE_P(
     [](const ::testing::TestParamInfo<BadState>& p) { return std::string(p.param.name); });
 
 TEST(WireConvert, ClockWithAFrameOfAnotherTickIsDropped) {
-  ClockTick tick;
+  ClockSample tick;
   tick.tick = 5;
   tick.frames = {frame(1, 4)};
   std::string why;
-  EXPECT_FALSE(from_wire(to_wire(tick, "m"), kExpect, &why));
+  EXPECT_FALSE(from_wire(to_wire(tick), kExpect, &why));
   EXPECT_EQ(why, "a camera frame of another tick");
 }
 
 TEST(WireConvert, ClockWithTwoStatesOfOneUavIsDropped) {
-  ClockTick tick;
+  ClockSample tick;
   tick.tick = 5;
   tick.states = {state(1, 5), state(1, 4)};
   std::string why;
-  EXPECT_FALSE(from_wire(to_wire(tick, "m"), kExpect, &why));
+  EXPECT_FALSE(from_wire(to_wire(tick), kExpect, &why));
   EXPECT_EQ(why, "two states of one UAV");
 }
 
 TEST(WireConvert, ClockWithAStateFromTheFutureIsDropped) {
-  ClockTick tick;
+  ClockSample tick;
   tick.tick = 5;
   tick.states = {state(2, 6)};
   std::string why;
-  EXPECT_FALSE(from_wire(to_wire(tick, "m"), kExpect, &why));
+  EXPECT_FALSE(from_wire(to_wire(tick), kExpect, &why));
   EXPECT_EQ(why, "a state from the future");
 }
 
 TEST(WireConvert, ClockWithAMalformedStateIsDropped) {
-  ClockTick tick;
+  ClockSample tick;
   tick.tick = 5;
   tick.states = {state(2, 5)};
-  wire::Clock w = to_wire(tick, "m");
+  wire::Clock w = to_wire(tick);
   w.states()[0].position_m().x(kNaN);
   std::string why;
   EXPECT_FALSE(from_wire(w, kExpect, &why));
 }
 
 TEST(WireConvert, TruthFrameMissingATargetIsDropped) {
-  std::vector<uavcov::TargetTruth> truth;
+  TruthSample frame_of{"m", 0, 0.0, {}};
+  std::vector<uavcov::TargetTruth>& truth = frame_of.targets;
   for (TargetId id : {1, 2, 3, 4}) truth.push_back({id, 0, 0.0, {1.0, 2.0, 0.0}, {0.0, 0.0}});
   std::string why;
-  EXPECT_FALSE(from_wire(to_wire(0, 0.0, truth, "m"), kExpect, &why));
+  EXPECT_FALSE(from_wire(to_wire(frame_of), kExpect, &why));
   EXPECT_EQ(why, "not one row per target of the mission");
 }
 
 TEST(WireConvert, TruthFrameWithADuplicateTargetIsDropped) {
-  std::vector<uavcov::TargetTruth> truth;
+  TruthSample frame_of{"m", 0, 0.0, {}};
+  std::vector<uavcov::TargetTruth>& truth = frame_of.targets;
   for (TargetId id : {1, 2, 3, 4, 4}) truth.push_back({id, 0, 0.0, {1.0, 2.0, 0.0}, {0.0, 0.0}});
   std::string why;
-  EXPECT_FALSE(from_wire(to_wire(0, 0.0, truth, "m"), kExpect, &why));
+  EXPECT_FALSE(from_wire(to_wire(frame_of), kExpect, &why));
   EXPECT_EQ(why, "two rows of one target");
 }
 
 TEST(WireConvert, TruthFrameWithNonFiniteHeightIsDropped) {
-  std::vector<uavcov::TargetTruth> truth;
+  TruthSample frame_of{"m", 0, 0.0, {}};
+  std::vector<uavcov::TargetTruth>& truth = frame_of.targets;
   for (TargetId id : {1, 2, 3, 4, 5}) truth.push_back({id, 0, 0.0, {1.0, 2.0, 0.0}, {0.0, 0.0}});
   truth[2].position.z() = kInf;
   std::string why;
-  EXPECT_FALSE(from_wire(to_wire(0, 0.0, truth, "m"), kExpect, &why));
+  EXPECT_FALSE(from_wire(to_wire(frame_of), kExpect, &why));
   EXPECT_EQ(why, "z not finite");
 }
 
 TEST(WireConvert, BeliefOfAnUnknownObserverIsDropped) {
-  uavcov::BeliefSnapshot b{1, 3.0, {{2, 2.5, observation(2, 2.5), 9}}};
+  const BeliefSample b{"m", {1, 3.0, {{2, 2.5, observation(2, 2.5), 9}}}};
   std::string why;
-  EXPECT_FALSE(from_wire(to_wire(b, "m"), kExpect, &why));
+  EXPECT_FALSE(from_wire(to_wire(b), kExpect, &why));
   EXPECT_EQ(why, "unknown observer id");
 }
 

@@ -10,8 +10,6 @@
 #include <chrono>
 #include <iostream>
 
-#include <unistd.h>
-
 namespace po = boost::program_options;
 
 namespace uavcov::tools {
@@ -37,19 +35,10 @@ int sim_command(const std::vector<std::string>& args) {
     const Scenario scenario = load_with_options(scenario_options);
     const auto terrain = make_terrain(scenario);
     if (out.empty()) out = "runs/" + scenario.name + "-seed" + std::to_string(scenario.seed);
-    RunOptions run;
-    // In-process runs take milliseconds; a progress line only helps a person watching long ones.
-    const bool tty = isatty(STDERR_FILENO) != 0;
-    if (!quiet && tty) {
-      run.progress = [](Tick k, Tick last) {
-        std::cerr << "\r  tick " << k << " / " << last << std::flush;
-      };
-    }
     const auto start = std::chrono::steady_clock::now();
-    MissionReport report = run_in_process(scenario, terrain, run);
+    MissionReport report = run_in_process(scenario, terrain);
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (!quiet && tty) std::cerr << "\r\033[K";
     report.counters["wall_time_s"] = wall;
     write_report_folder(out, report);
     print_summary(std::cout, report);

@@ -60,7 +60,6 @@ struct Child {
   LineTail tail{kTailLines};    // its stderr, for the error report
   std::optional<Clock::time_point> terminated_at;  // we sent SIGTERM
   std::optional<Clock::time_point> killed_at;      // we sent SIGKILL
-  bool flew_mission = false;  // a UAV that said it received the mission's last clock
 
   std::string prefix() const { return "[" + spec.label + "]"; }
   bool stopped_by_us() const { return terminated_at || killed_at; }
@@ -144,9 +143,6 @@ void Launcher::on_output(Child& c, ChildProcess::Stream s, std::string_view byte
 }
 
 void Launcher::show(Child& c, ChildProcess::Stream s, const OutputSplitter::Piece& piece) {
-  if (c.spec.role == Role::uav && piece.text.find(kUavMissionEnded) != std::string::npos) {
-    c.flew_mission = true;
-  }
   if (c.spec.role == Role::tool || c.spec.role == Role::server) {
     c.tail.push(piece.text);  // shown only if it fails
     return;
@@ -164,10 +160,11 @@ void Launcher::on_exit(Child& c) {
   if (c.spec.role == Role::tool) return;
   if (c.spec.role == Role::world && status.ok()) world_ended_ = Clock::now();
   if (status.ok() || c.stopped_by_us() || stopping_) return;
-  // Fast DDS 2.9.1 can abort a process while the team's participants leave together
-  // (assertion in PDP::check_remote_participant_liveliness, seen with 32 and 64 UAVs): after the
-  // mission's last clock that is a warning, not a failed run.
-  if (c.spec.role == Role::uav && (world_ended_ || c.flew_mission)) {
+  // A UAV that flew the mission and then failed while leaving the bus (kExitTeardown), or any UAV
+  // once the world has ended, leaves a report that does not depend on it any more: a warning.
+  const bool after_the_mission =
+      world_ended_ || (status.signal == 0 && status.code == kExitTeardown);
+  if (c.spec.role == Role::uav && after_the_mission) {
     // The mission is over and its report does not depend on this UAV any more.
     console_.note("uavcov run: warning: " + c.spec.label + " ended badly after the mission (" +
                   status.describe() + ")" + tail_text(c));

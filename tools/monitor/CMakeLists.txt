@@ -1,6 +1,5 @@
-# uavcov-monitor: listens to the bus, computes the revisit statistics, writes the report.
+# uavcov-monitor: the monitor node (common/nodes) over the DDS bus, in its own process.
 add_executable(uavcov-monitor
   main.cpp
-  monitor_node.cpp
 )
-target_link_libraries(uavcov-monitor PRIVATE uavcov_shell uavcov_nodes uavcov_input uavcov_warnings)
+target_link_libraries(uavcov-monitor PRIVATE uavcov_shell uavcov_warnings)

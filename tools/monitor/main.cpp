@@ -1,9 +1,13 @@
-// uavcov-monitor: parses options, handles signals, runs the monitor.
-#include "bus_options.hpp"
+// uavcov-monitor: parses options, builds the monitor node (common/nodes/monitor_node), runs it
+// over the DDS bus, and writes its report folder.
+#include "exit_status.hpp"
 #include "monitor_node.hpp"
-#include "stop_signal.hpp"
+#include "node_shell.hpp"
+#include "report_files.hpp"
 
 #include <boost/program_options.hpp>
+
+#include <unistd.h>
 
 #include <iostream>
 
@@ -11,9 +15,9 @@ namespace po = boost::program_options;
 
 int main(int argc, char** argv) {
   uavcov::wire::StopSignal stop;  // first: before any thread exists
-  uavcov::monitor::MonitorConfig config;
+  uavcov::nodes::MonitorConfig config;
   std::string out;
-  uavcov::wire::BusCommandLine bus;
+  uavcov::shell::ShellOptions shell;
   po::options_description options(
       "uavcov-monitor [options]\n\n"
       "Listens to the bus, computes coverage and revisit statistics from ground truth, prints\n"
@@ -21,9 +25,9 @@ int main(int argc, char** argv) {
       "Options");
   options.add_options()
       ("help,h", "show this help")
-      ("out", po::value(&out), "report folder (default: runs/<mission id>)")
-      ("quiet,q", po::bool_switch(&config.quiet), "print only errors");
-  uavcov::wire::add_bus_options(options, bus);
+      ("out", po::value(&out), "report folder (default: runs/<mission id>)");
+  uavcov::shell::add_shell_options(options, shell);
+  uavcov::wire::BusOptions bus_options;
   try {
     po::variables_map vm;
     po::store(po::parse_command_line(argc, argv, options), vm);
@@ -32,17 +36,35 @@ int main(int argc, char** argv) {
       return 0;
     }
     po::notify(vm);
-    config.out = out;
-    config.bus = uavcov::wire::to_bus_options(bus, "monitor", "uavcov-monitor");
+    bus_options = uavcov::wire::to_bus_options(shell.bus, "monitor", "uavcov-monitor");
   } catch (const std::exception& e) {
     std::cerr << "uavcov-monitor: " << e.what() << "\n";
-    return 2;
+    return uavcov::kExitUsage;
   }
   try {
-    uavcov::monitor::MonitorNode node(std::move(config), stop);
-    return node.run();
+    uavcov::shell::StderrLog log("monitor", shell.quiet);
+    uavcov::shell::SteadyTimebase time;
+    config.progress_period = isatty(STDERR_FILENO) != 0 ? 0.5 : 5.0;
+    uavcov::wire::DdsBus bus(bus_options, stop.doorbell(), log);
+    uavcov::nodes::MonitorNode node(config, bus, time, log);
+    // Batches of about 8 ticks (a clock and a truth sample each), well inside the world's 32-tick
+    // window: with one wake-up per sample the monitor took more CPU than a UAV and halved the
+    // lockstep rate on 2 cores (measured 1400 against 2670 ticks/s without it).
+    uavcov::shell::run(node, bus, stop, time, shell, {16, 0.02});
+    auto report = node.report(time.now());
+    if (!report) {
+      log.error("no complete tick was received: nothing to report");
+      return uavcov::kExitFailure;
+    }
+    const std::filesystem::path folder =
+        out.empty() ? std::filesystem::path("runs") / node.mission()->mission_id
+                    : std::filesystem::path(out);
+    uavcov::write_report_folder(folder, *report);
+    log.info("report written to " + folder.string() + " (tau = " +
+             std::to_string(report->max_revisit) + " s)");
+    return uavcov::kExitOk;
   } catch (const std::exception& e) {
     std::cerr << "uavcov-monitor: " << e.what() << "\n";
-    return 1;
+    return uavcov::kExitFailure;
   }
 }

@@ -1,7 +1,8 @@
-# The skeleton every node executable's main shares: the bus options of the command line and the
-# stop signals.
+# The skeleton every node executable's main shares: the bus options of the command line, the
+# stop signals, the log, and the loop that drives a node over the DDS bus.
 add_library(uavcov_shell STATIC
   bus_options.cpp
+  node_shell.cpp
   stop_signal.cpp
 )
 target_include_directories(uavcov_shell PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,6 +1,8 @@
 # Unit tests of uavcov_nodes. Every source listed, no globbing.
 add_executable(uavcov_nodes_tests
+  memory_bus_test.cpp
   mission_runner_test.cpp
+  protocol_test.cpp
   rollout_mission_test.cpp
   terrain_mission_test.cpp
   unknown_paths_test.cpp

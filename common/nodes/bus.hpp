@@ -1,0 +1,100 @@
+#pragma once
+// The bus seam (DESIGN.md "The bus seam"): how the world, UAV and monitor nodes reach each
+// other, topic by topic, with the guarantees the protocol builds on:
+// - a reader made late still gets, on the durable topics (mission, terrain, uav_state,
+//   team_belief, and a short history of clock and target_truth), the latest samples of every
+//   writer and instance;
+// - a state writer that neither writes nor asserts its liveliness for longer than its lease
+//   (kLivelinessLease), or that goes away, is reported lost to every state reader;
+// - handlers never run concurrently with each other or with the node's other entry points.
+// Implementations: MemoryBus (memory_bus.hpp) for nodes in one process, DdsBus (idl/dds) between
+// processes over Fast DDS.
+#include "samples.hpp"
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+
+namespace uavcov::bus {
+
+// How long a UAV's state writer may go unannounced before it is lost (DESIGN.md: death noticed
+// in about a second). A UAV asserts its liveliness a few times per lease while it has nothing to
+// write.
+inline constexpr double kLivelinessLease = 1.0;
+
+// Ticks the world may run ahead of the slowest lockstep reader before its writes wait.
+inline constexpr std::int32_t kLockstepWindow = 32;
+
+// One writer on the bus as its readers see it; 0 is no writer.
+using WriterId = std::uint64_t;
+
+template <typename Sample>
+using Handler = std::function<void(const std::shared_ptr<const Sample>&, WriterId)>;
+using LostHandler = std::function<void(WriterId)>;
+
+// What a reader is for; each bus turns it into its own means (DDS: the QoS of idl/dds/qos.cpp).
+struct ReaderOptions {
+  TimeMode mode = TimeMode::lockstep;
+  std::int32_t uavs = 64;     // instances of the keyed UAV topics
+  std::int32_t targets = 64;  // instances of the keyed target topics
+  // Samples are checked against this mission's roster and targets when it is set (DdsBus drops
+  // and counts those that name unknown ids). It must outlive the reader.
+  const Mission* mission = nullptr;
+  // Handle each sample on the transport's own thread as it arrives (DdsBus), instead of waking
+  // the node's main thread: how a lockstep UAV answers a tick without a context switch. Such a
+  // handler may write only to writers that never block (state, belief), and may not make or
+  // destroy readers and writers or flush: both buses refuse it.
+  bool on_arrival = false;
+  // Keep every sample, not only the latest of each instance (the monitor counts them).
+  bool every_sample = false;
+};
+
+template <typename Sample>
+class Writer {
+ public:
+  virtual ~Writer() = default;
+  virtual void write(const Sample& sample) = 0;
+  virtual void write(Sample&& sample) { write(static_cast<const Sample&>(sample)); }
+  virtual std::int32_t matched_readers() const = 0;
+  // Liveliness (state writers): every write asserts it; this asserts it without a sample.
+  virtual void assert_alive() = 0;
+  // Waits at most `seconds` until every matched reader has acknowledged what was written.
+  virtual void flush(double seconds) = 0;
+};
+
+class Reader {
+ public:
+  virtual ~Reader() = default;
+  virtual std::int32_t matched_writers() const = 0;
+  // Samples dropped as malformed, by reason (never handed to the node).
+  virtual std::map<std::string, std::int64_t> dropped() const = 0;
+};
+
+class Bus {
+ public:
+  virtual ~Bus() = default;
+
+  virtual std::unique_ptr<Writer<MissionSample>> mission_writer() = 0;
+  virtual std::unique_ptr<Writer<TerrainSample>> terrain_writer() = 0;
+  virtual std::unique_ptr<Writer<ClockSample>> clock_writer(TimeMode mode) = 0;
+  virtual std::unique_ptr<Writer<TruthSample>> truth_writer(TimeMode mode) = 0;
+  virtual std::unique_ptr<Writer<StateSample>> state_writer(TimeMode mode) = 0;
+  virtual std::unique_ptr<Writer<BeliefSample>> belief_writer() = 0;
+
+  virtual std::unique_ptr<Reader> read_missions(Handler<MissionSample> on_sample) = 0;
+  virtual std::unique_ptr<Reader> read_terrain(Handler<TerrainSample> on_sample) = 0;
+  virtual std::unique_ptr<Reader> read_clock(const ReaderOptions& options,
+                                             Handler<ClockSample> on_sample) = 0;
+  virtual std::unique_ptr<Reader> read_truth(const ReaderOptions& options,
+                                             Handler<TruthSample> on_sample) = 0;
+  // `on_lost`: a state writer lost its liveliness or went away.
+  virtual std::unique_ptr<Reader> read_states(const ReaderOptions& options,
+                                              Handler<StateSample> on_sample,
+                                              LostHandler on_lost) = 0;
+  virtual std::unique_ptr<Reader> read_beliefs(const ReaderOptions& options,
+                                               Handler<BeliefSample> on_sample) = 0;
+};
+
+}  // namespace uavcov::bus

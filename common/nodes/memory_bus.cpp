@@ -1,0 +1,366 @@
+#include "memory_bus.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <utility>
+
+namespace uavcov::bus {
+
+namespace {
+
+enum class Topic : std::size_t { mission, terrain, clock, truth, state, belief, count };
+
+// How many samples of each writer and instance a late reader still gets: the durable topics'
+// latest, and about the history a DDS writer of the per-tick topics keeps.
+constexpr std::size_t durable_depth(Topic t) {
+  return (t == Topic::clock || t == Topic::truth) ? static_cast<std::size_t>(kLockstepWindow) : 1;
+}
+
+// The instance a sample belongs to: the UAV on the keyed topics.
+std::int64_t key_of(const MissionSample&) { return 0; }
+std::int64_t key_of(const TerrainSample&) { return 0; }
+std::int64_t key_of(const ClockSample&) { return 0; }
+std::int64_t key_of(const TruthSample&) { return 0; }
+std::int64_t key_of(const StateSample& s) { return s.state.uav; }
+std::int64_t key_of(const BeliefSample& s) { return s.snapshot.uav; }
+
+struct Participant {
+  std::string name;
+  bool connected = true;
+};
+
+struct ReaderRecord {
+  virtual ~ReaderRecord() = default;
+  virtual void deliver(const std::shared_ptr<const void>& sample, WriterId writer) = 0;
+  Participant* participant = nullptr;
+  Topic topic{};
+  bool on_arrival = false;
+  bool alive = true;
+  LostHandler on_lost;
+};
+
+template <typename Sample>
+struct TypedReader final : ReaderRecord {
+  Handler<Sample> handler;
+  void deliver(const std::shared_ptr<const void>& sample, WriterId writer) override {
+    handler(std::static_pointer_cast<const Sample>(sample), writer);
+  }
+};
+
+struct Kept {
+  std::int64_t key = 0;
+  std::shared_ptr<const void> sample;
+};
+
+struct WriterRecord {
+  WriterId id = 0;
+  Participant* participant = nullptr;
+  Topic topic{};
+  bool liveliness = false;  // the state topic: lost when its lease lapses
+  bool lost = false;
+  double last_alive = 0.0;
+  std::deque<Kept> kept;    // for late readers, oldest first
+};
+
+struct Delivery {
+  std::shared_ptr<ReaderRecord> reader;
+  std::shared_ptr<const void> sample;  // null: the writer was lost
+  WriterId writer = 0;
+};
+
+}  // namespace
+
+struct MemoryBus::Detail {
+  Detail(const nodes::Timebase& t, double l) : time(t), lease(l) {}
+
+  const nodes::Timebase& time;
+  double lease;
+  std::vector<std::unique_ptr<Participant>> participants;
+  std::array<std::vector<std::shared_ptr<ReaderRecord>>, static_cast<std::size_t>(Topic::count)> readers;
+  std::array<std::vector<WriterRecord*>, static_cast<std::size_t>(Topic::count)> writers;
+  std::deque<Delivery> queue;
+  WriterId next_writer = 1;
+  bool in_arrival_handler = false;
+  std::string violation;  // what an on-arrival handler did that it may not
+
+  std::vector<std::shared_ptr<ReaderRecord>>& readers_of(Topic t) {
+    return readers[static_cast<std::size_t>(t)];
+  }
+  std::vector<WriterRecord*>& writers_of(Topic t) { return writers[static_cast<std::size_t>(t)]; }
+
+  void refuse_in_arrival_handler(const char* what) {
+    if (in_arrival_handler) {
+      throw std::logic_error(std::string(what) + " inside an on-arrival handler (bus.hpp)");
+    }
+  }
+
+  // A participant always reaches itself (DDS delivers inside a process without a network).
+  static bool reaches(const Participant* from, const Participant* to) {
+    return from == to || (from->connected && to->connected);
+  }
+
+  void enqueue(const std::shared_ptr<ReaderRecord>& reader, std::shared_ptr<const void> sample,
+               WriterId writer) {
+    queue.push_back({reader, std::move(sample), writer});
+  }
+
+  void publish(WriterRecord& w, std::int64_t key, std::shared_ptr<const void> sample) {
+    const std::size_t depth = durable_depth(w.topic);
+    if (depth == 1) {
+      const auto it = std::find_if(w.kept.begin(), w.kept.end(),
+                                   [key](const Kept& k) { return k.key == key; });
+      if (it != w.kept.end()) w.kept.erase(it);
+    } else if (w.kept.size() >= depth) {
+      w.kept.pop_front();
+    }
+    w.kept.push_back({key, sample});
+    alive(w);
+    for (const auto& r : readers_of(w.topic)) {
+      if (r->alive && reaches(w.participant, r->participant)) enqueue(r, sample, w.id);
+    }
+  }
+
+  void alive(WriterRecord& w) {
+    if (!w.liveliness || !w.participant->connected) return;
+    w.last_alive = time.now();
+    w.lost = false;
+  }
+
+  // Every reader notices a lapsed lease on its own, cut off from the writer or not.
+  void lose(WriterRecord& w) {
+    if (!w.liveliness || w.lost) return;
+    w.lost = true;
+    for (const auto& r : readers_of(w.topic)) {
+      if (r->alive && r->on_lost) enqueue(r, nullptr, w.id);
+    }
+  }
+
+  void check_leases() {
+    const double now = time.now();
+    for (WriterRecord* w : writers_of(Topic::state)) {
+      if (!w->lost && now >= w->last_alive + lease) lose(*w);
+    }
+  }
+
+  // A reader made late, or reconnected, gets what each writer kept.
+  void replay(const std::shared_ptr<ReaderRecord>& r, const WriterRecord& w) {
+    if (!reaches(w.participant, r->participant)) return;
+    for (const Kept& k : w.kept) enqueue(r, k.sample, w.id);
+  }
+
+  void add_reader(const std::shared_ptr<ReaderRecord>& r) {
+    refuse_in_arrival_handler("making a reader");
+    for (const WriterRecord* w : writers_of(r->topic)) replay(r, *w);
+    readers_of(r->topic).push_back(r);
+  }
+
+  void remove_reader(const std::shared_ptr<ReaderRecord>& r) {
+    if (in_arrival_handler && violation.empty()) {
+      violation = "destroying a reader inside an on-arrival handler (bus.hpp)";
+    }
+    r->alive = false;
+    auto& list = readers_of(r->topic);
+    list.erase(std::remove(list.begin(), list.end(), r), list.end());
+  }
+
+  void add_writer(WriterRecord* w) {
+    refuse_in_arrival_handler("making a writer");
+    w->id = next_writer++;
+    w->last_alive = time.now();
+    writers_of(w->topic).push_back(w);
+  }
+
+  void remove_writer(WriterRecord* w) {
+    if (in_arrival_handler && violation.empty()) {
+      violation = "destroying a writer inside an on-arrival handler (bus.hpp)";
+    }
+    lose(*w);
+    auto& list = writers_of(w->topic);
+    list.erase(std::remove(list.begin(), list.end(), w), list.end());
+  }
+
+  std::int32_t matched_readers(const WriterRecord& w) {
+    std::int32_t n = 0;
+    for (const auto& r : readers_of(w.topic)) n += reaches(w.participant, r->participant) ? 1 : 0;
+    return n;
+  }
+
+  std::int32_t matched_writers(const ReaderRecord& r) {
+    std::int32_t n = 0;
+    for (const WriterRecord* w : writers_of(r.topic)) {
+      n += reaches(w->participant, r.participant) ? 1 : 0;
+    }
+    return n;
+  }
+};
+
+namespace {
+
+using Detail = MemoryBus::Detail;
+
+template <typename Sample>
+class MemoryWriter final : public Writer<Sample> {
+ public:
+  MemoryWriter(Detail& d, Participant* p, Topic topic, bool liveliness) : d_(d) {
+    record_.participant = p;
+    record_.topic = topic;
+    record_.liveliness = liveliness;
+    d_.add_writer(&record_);
+  }
+  ~MemoryWriter() override { d_.remove_writer(&record_); }
+
+  void write(const Sample& sample) override {
+    d_.publish(record_, key_of(sample), std::make_shared<const Sample>(sample));
+  }
+  void write(Sample&& sample) override {
+    const std::int64_t key = key_of(sample);
+    d_.publish(record_, key, std::make_shared<const Sample>(std::move(sample)));
+  }
+  std::int32_t matched_readers() const override { return d_.matched_readers(record_); }
+  void assert_alive() override { d_.alive(record_); }
+  void flush(double) override { d_.refuse_in_arrival_handler("flushing a writer"); }
+
+ private:
+  Detail& d_;
+  WriterRecord record_;
+};
+
+class MemoryReader final : public Reader {
+ public:
+  MemoryReader(Detail& d, std::shared_ptr<ReaderRecord> r) : d_(d), record_(std::move(r)) {
+    d_.add_reader(record_);
+  }
+  ~MemoryReader() override { d_.remove_reader(record_); }
+  std::int32_t matched_writers() const override { return d_.matched_writers(*record_); }
+  std::map<std::string, std::int64_t> dropped() const override { return {}; }
+
+ private:
+  Detail& d_;
+  std::shared_ptr<ReaderRecord> record_;
+};
+
+class MemoryParticipant final : public Bus {
+ public:
+  MemoryParticipant(Detail& d, Participant* p) : d_(d), participant_(p) {}
+
+  Participant* participant() const { return participant_; }
+
+  std::unique_ptr<Writer<MissionSample>> mission_writer() override {
+    return writer<MissionSample>(Topic::mission);
+  }
+  std::unique_ptr<Writer<TerrainSample>> terrain_writer() override {
+    return writer<TerrainSample>(Topic::terrain);
+  }
+  std::unique_ptr<Writer<ClockSample>> clock_writer(TimeMode) override {
+    return writer<ClockSample>(Topic::clock);
+  }
+  std::unique_ptr<Writer<TruthSample>> truth_writer(TimeMode) override {
+    return writer<TruthSample>(Topic::truth);
+  }
+  std::unique_ptr<Writer<StateSample>> state_writer(TimeMode) override {
+    return writer<StateSample>(Topic::state, true);
+  }
+  std::unique_ptr<Writer<BeliefSample>> belief_writer() override {
+    return writer<BeliefSample>(Topic::belief);
+  }
+
+  std::unique_ptr<Reader> read_missions(Handler<MissionSample> h) override {
+    return reader(Topic::mission, {}, std::move(h), {});
+  }
+  std::unique_ptr<Reader> read_terrain(Handler<TerrainSample> h) override {
+    return reader(Topic::terrain, {}, std::move(h), {});
+  }
+  std::unique_ptr<Reader> read_clock(const ReaderOptions& o, Handler<ClockSample> h) override {
+    return reader(Topic::clock, o, std::move(h), {});
+  }
+  std::unique_ptr<Reader> read_truth(const ReaderOptions& o, Handler<TruthSample> h) override {
+    return reader(Topic::truth, o, std::move(h), {});
+  }
+  std::unique_ptr<Reader> read_states(const ReaderOptions& o, Handler<StateSample> h,
+                                      LostHandler lost) override {
+    return reader(Topic::state, o, std::move(h), std::move(lost));
+  }
+  std::unique_ptr<Reader> read_beliefs(const ReaderOptions& o, Handler<BeliefSample> h) override {
+    return reader(Topic::belief, o, std::move(h), {});
+  }
+
+ private:
+  template <typename Sample>
+  std::unique_ptr<Writer<Sample>> writer(Topic t, bool liveliness = false) {
+    return std::make_unique<MemoryWriter<Sample>>(d_, participant_, t, liveliness);
+  }
+
+  template <typename Sample>
+  std::unique_ptr<Reader> reader(Topic t, const ReaderOptions& o, Handler<Sample> h,
+                                 LostHandler lost) {
+    auto r = std::make_shared<TypedReader<Sample>>();
+    r->handler = std::move(h);
+    r->participant = participant_;
+    r->topic = t;
+    r->on_arrival = o.on_arrival;
+    r->on_lost = std::move(lost);
+    return std::make_unique<MemoryReader>(d_, std::move(r));
+  }
+
+  Detail& d_;
+  Participant* participant_;
+};
+
+}  // namespace
+
+MemoryBus::MemoryBus(const nodes::Timebase& time, double lease)
+    : detail_(std::make_unique<Detail>(time, lease)) {}
+
+MemoryBus::~MemoryBus() = default;
+
+std::unique_ptr<Bus> MemoryBus::join(const std::string& name) {
+  detail_->participants.push_back(std::make_unique<Participant>(Participant{name, true}));
+  return std::make_unique<MemoryParticipant>(*detail_, detail_->participants.back().get());
+}
+
+std::size_t MemoryBus::deliver(std::size_t most) {
+  Detail& d = *detail_;
+  std::size_t delivered = 0;
+  for (;;) {
+    while (!d.queue.empty()) {
+      if (delivered == most) return delivered;
+      Delivery next = std::move(d.queue.front());
+      d.queue.pop_front();
+      ReaderRecord& r = *next.reader;
+      if (!r.alive) continue;
+      ++delivered;
+      d.in_arrival_handler = r.on_arrival;
+      if (next.sample) {
+        r.deliver(next.sample, next.writer);
+      } else {
+        r.on_lost(next.writer);
+      }
+      d.in_arrival_handler = false;
+      if (!d.violation.empty()) throw std::logic_error(std::exchange(d.violation, {}));
+    }
+    d.check_leases();
+    if (d.queue.empty()) return delivered;
+  }
+}
+
+void MemoryBus::set_connected(const Bus& participant, bool connected) {
+  Detail& d = *detail_;
+  Participant* p = static_cast<const MemoryParticipant&>(participant).participant();
+  if (p->connected == connected) return;
+  p->connected = connected;
+  if (!connected) return;
+  // Both directions resume: the reconnected participant's readers get everyone's history, and
+  // everyone's readers get the reconnected participant's.
+  for (std::size_t t = 0; t < static_cast<std::size_t>(Topic::count); ++t) {
+    for (const auto& r : d.readers[t]) {
+      for (WriterRecord* w : d.writers[t]) {
+        if ((r->participant == p) != (w->participant == p)) d.replay(r, *w);
+      }
+    }
+  }
+  for (WriterRecord* w : d.writers_of(Topic::state)) {
+    if (w->participant == p) d.alive(*w);
+  }
+}
+
+}  // namespace uavcov::bus

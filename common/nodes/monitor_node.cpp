@@ -1,0 +1,248 @@
+#include "monitor_node.hpp"
+
+#include "exit_status.hpp"
+#include "uav_node.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace uavcov::nodes {
+
+namespace {
+
+// A tick still incomplete when this many later ticks are complete, and after this long, is given
+// up as missed. Both are needed: at start-up a late-matched writer's history (a UAV's tick-0
+// state) can arrive after many later ticks from the other writers.
+constexpr Tick kGiveUpAfter = 2 * bus::kLockstepWindow;
+constexpr double kGiveUpSeconds = 1.0;
+
+std::string uav_topic(UavId id) { return "uav_state/uav" + std::to_string(id); }
+
+}  // namespace
+
+MonitorNode::MonitorNode(MonitorConfig config, bus::Bus& bus, const Timebase& time, Log& log)
+    : config_(std::move(config)), bus_(bus), time_(time), log_(log) {}
+
+void MonitorNode::start() {
+  log_.info("waiting for the mission");
+  mission_reader_ = bus_.read_missions([this](const auto& m, bus::WriterId) { on_mission(m); });
+  terrain_reader_ = bus_.read_terrain([this](const auto& t, bus::WriterId) { on_terrain(t); });
+  last_progress_ = time_.now();
+}
+
+std::string MonitorNode::state_name() const {
+  switch (state_) {
+    case State::waiting: return "waiting";
+    case State::recording: return "flying";
+    case State::finished: return "finished";
+  }
+  return "?";
+}
+
+void MonitorNode::on_mission(const std::shared_ptr<const MissionSample>& sample) {
+  if (state_ != State::waiting) return;
+  offered_mission_ = sample;
+  begin_recording();
+}
+
+void MonitorNode::on_terrain(const std::shared_ptr<const TerrainSample>& sample) {
+  if (state_ != State::waiting) return;
+  offered_terrain_ = sample;
+  begin_recording();
+}
+
+// The mission and its terrain, once both of the same mission have come.
+void MonitorNode::begin_recording() {
+  if (!offered_mission_ || !offered_terrain_ ||
+      offered_mission_->mission_id != offered_terrain_->mission_id) {
+    return;
+  }
+  mission_ = offered_mission_;
+  terrain_ = offered_terrain_;
+  state_ = State::recording;
+  log_.info("mission " + mission_->mission_id + " (" + mission_->mission.scenario.name + ", " +
+            (mission_->mode == TimeMode::lockstep ? "lockstep" : "real time") + ")");
+  bus::ReaderOptions options;
+  options.mode = mission_->mode;
+  options.uavs = static_cast<std::int32_t>(mission_->mission.scenario.uavs.size());
+  options.targets = static_cast<std::int32_t>(mission_->mission.scenario.targets.size());
+  options.mission = &mission_->mission;
+  clock_reader_ = bus_.read_clock(options, [this](const auto& c, bus::WriterId) { on_clock(c); });
+  belief_reader_ =
+      bus_.read_beliefs(options, [this](const auto& b, bus::WriterId) { on_belief(b); });
+  if (mission_->mode == TimeMode::realtime) {
+    // Only to count what the UAVs publish: the states the world used come inside the clock.
+    bus::ReaderOptions every = options;
+    every.every_sample = true;
+    state_reader_ = bus_.read_states(
+        every, [this](const auto& s, bus::WriterId) { on_state(s); }, {});
+  }
+  // Last: a lockstep world starts flying when it sees this reader.
+  truth_reader_ = bus_.read_truth(options, [this](const auto& t, bus::WriterId) { on_truth(t); });
+}
+
+void MonitorNode::on_clock(const std::shared_ptr<const ClockSample>& clock) {
+  if (clock->mission_id != mission_->mission_id || state_ != State::recording) return;
+  clocks_[clock->tick] = {clock, time_.now()};
+  barrier_timeouts_ = std::max(barrier_timeouts_, clock->barrier_timeouts);
+  if (clock->finished && !finished_at_) {
+    finished_at_ = clock->tick;
+    finished_seen_ = time_.now();
+  }
+  ++topics_["clock"].received;
+  advance();
+}
+
+void MonitorNode::on_truth(const std::shared_ptr<const TruthSample>& truth) {
+  if (truth->mission_id != mission_->mission_id || state_ != State::recording) return;
+  truth_[truth->tick] = truth;
+  ++topics_["target_truth"].received;
+  advance();
+}
+
+void MonitorNode::on_state(const std::shared_ptr<const StateSample>& sample) {
+  if (sample->mission_id != mission_->mission_id) return;
+  ++topics_["uav_state"].received;
+  ++topics_[uav_topic(sample->state.uav)].received;
+}
+
+void MonitorNode::on_belief(const std::shared_ptr<const BeliefSample>& sample) {
+  if (sample->mission_id != mission_->mission_id) return;
+  ++topics_["team_belief"].received;
+}
+
+// The tick's data, when complete: the clock (with the states the world used) and the truth.
+bool MonitorNode::complete(Tick k) const {
+  return clocks_.find(k) != clocks_.end() && truth_.find(k) != truth_.end();
+}
+
+void MonitorNode::record(Tick k) {
+  const Scenario& s = mission_->mission.scenario;
+  const ClockSample& clock = *clocks_.at(k).clock;
+  if (!recorder_) {
+    recorder_.emplace(s, terrain_->terrain, k);
+    if (k > 0) {
+      log_.info("joined late: statistics cover t >= " + std::to_string(s.time_of(k)) + " s");
+    }
+  }
+  recorder_->record(k, truth_.at(k)->targets, clock.states);
+  for (const UavState& st : clock.states) {
+    worst_state_age_ = std::max(worst_state_age_, s.time_of(k) - st.time);
+  }
+  topics_["clock"].expected += 1;
+  topics_["target_truth"].expected += 1;
+  // In real time the world may use a UAV's state for two ticks (the next one was late): a state
+  // is expected once. In lockstep the monitor does not read the state topic.
+  if (state_reader_) {
+    for (const UavState& st : clock.states) {
+      const auto [last, fresh] = last_counted_state_.try_emplace(st.uav, st.tick);
+      if (!fresh && last->second == st.tick) continue;
+      last->second = st.tick;
+      topics_["uav_state"].expected += 1;
+      topics_[uav_topic(st.uav)].expected += 1;
+    }
+  }
+  last_recorded_ = k;
+  uavs_alive_ = clock.states.size();
+}
+
+void MonitorNode::advance() {
+  if (!next_tick_) {
+    if (clocks_.empty()) return;
+    next_tick_ = clocks_.begin()->first;
+  }
+  for (;;) {
+    const Tick k = *next_tick_;
+    if (finished_at_ && k > *finished_at_) break;
+    if (complete(k)) {
+      record(k);
+    } else {
+      // Given up only when much later ticks are complete, or the world finished long ago.
+      const auto clock = clocks_.find(k);
+      const bool waited =
+          clock == clocks_.end() || time_.now() >= clock->second.seen + kGiveUpSeconds;
+      const bool later_complete = waited && complete(k + kGiveUpAfter);
+      const bool grace_over =
+          finished_at_ && time_.now() >= finished_seen_ + config_.finish_grace;
+      // A skipped tick is reported as missed by the recorder when the next one is recorded.
+      if (!later_complete && !grace_over) break;
+    }
+    *next_tick_ = k + 1;
+    clocks_.erase(clocks_.begin(), clocks_.lower_bound(k + 1));
+    truth_.erase(truth_.begin(), truth_.lower_bound(k + 1));
+  }
+  check_end();
+}
+
+void MonitorNode::check_end() {
+  if (!finished_at_ || state_ != State::recording) return;
+  if (last_recorded_ >= *finished_at_ || time_.now() >= finished_seen_ + config_.finish_grace) {
+    state_ = State::finished;
+  }
+}
+
+void MonitorNode::progress() {
+  const double now = time_.now();
+  if (!recorder_ || now < last_progress_ + config_.progress_period) return;
+  const Scenario& s = mission_->mission.scenario;
+  const double wall = now - last_progress_;
+  const double sim = s.time_of(last_recorded_ - progress_tick_);
+  last_progress_ = now;
+  progress_tick_ = last_recorded_;
+  char line[200];
+  std::snprintf(line, sizeof line,
+                "t = %7.1f s   x%.1f real time   tau so far %.1f s   UAVs alive %zu/%zu",
+                s.time_of(last_recorded_), wall > 0 ? sim / wall : 0.0,
+                recorder_->tau_so_far(last_recorded_), uavs_alive_, s.uavs.size());
+  log_.write(Level::progress, line);
+}
+
+void MonitorNode::poll() {
+  if (state_ != State::recording) return;
+  advance();
+  progress();
+}
+
+double MonitorNode::next_poll() const {
+  if (state_ != State::recording) return kNever;
+  double next = last_progress_ + config_.progress_period;
+  if (finished_at_) next = std::min(next, finished_seen_ + config_.finish_grace);
+  // An incomplete tick is given up after kGiveUpSeconds.
+  if (!clocks_.empty()) next = std::min(next, clocks_.begin()->second.seen + kGiveUpSeconds);
+  return next;
+}
+
+void MonitorNode::stop() {
+  if (state_ == State::recording) advance();
+  state_ = State::finished;
+}
+
+int MonitorNode::exit_status() const { return recorder_ ? kExitOk : kExitFailure; }
+
+std::optional<MissionReport> MonitorNode::report(double wall_seconds) {
+  if (!recorder_) return std::nullopt;
+  MissionReport report = recorder_->finish(last_recorded_, config_.runner);
+  for (const auto& [name, account] : topics_) report.topics[name] = account;
+  const Scenario& s = mission_->mission.scenario;
+  const double period = report.observed_to - report.observed_from;
+  // Each UAV publishes a snapshot every snapshot_interval ticks.
+  const double snapshot_period = static_cast<double>(snapshot_interval(s)) * s.dt;
+  report.topics["team_belief"].expected =
+      static_cast<std::int64_t>(s.uavs.size()) *
+      static_cast<std::int64_t>(std::floor(period / snapshot_period));
+  const auto count_dropped = [&](const char* topic, const std::unique_ptr<bus::Reader>& r) {
+    if (!r) return;
+    for (const auto& [why, n] : r->dropped()) report.topics[topic].dropped_malformed += n;
+  };
+  count_dropped("clock", clock_reader_);
+  count_dropped("target_truth", truth_reader_);
+  count_dropped("uav_state", state_reader_);
+  count_dropped("team_belief", belief_reader_);
+  report.counters["barrier_timeouts"] = static_cast<double>(barrier_timeouts_);
+  report.counters["worst_state_age_s"] = worst_state_age_;
+  report.counters["wall_time_s"] = wall_seconds;
+  return report;
+}
+
+}  // namespace uavcov::nodes

@@ -1,0 +1,137 @@
+// The in-memory bus keeps the guarantees of bus.hpp that the protocol builds on: order, durable
+// samples for late readers, lost state writers, partitions, and what an on-arrival handler may
+// not do.
+#include "memory_bus.hpp"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace uavcov::bus {
+namespace {
+
+StateSample state(UavId uav, Tick tick) {
+  UavState s;
+  s.uav = uav;
+  s.tick = tick;
+  return {std::string(1, 'm'), 0, s};
+}
+
+class MemoryBusTest : public ::testing::Test {
+ protected:
+  nodes::ManualTimebase time;
+  MemoryBus bus{time};
+  std::unique_ptr<Bus> a = bus.join("a");
+  std::unique_ptr<Bus> b = bus.join("b");
+  std::vector<std::pair<UavId, Tick>> heard;
+  std::vector<WriterId> lost;
+
+  std::unique_ptr<Reader> read_states_on(Bus& on, ReaderOptions options = {}) {
+    return on.read_states(
+        options,
+        [this](const std::shared_ptr<const StateSample>& s, WriterId) {
+          heard.emplace_back(s->state.uav, s->state.tick);
+        },
+        [this](WriterId w) { lost.push_back(w); });
+  }
+};
+
+TEST_F(MemoryBusTest, DeliversInTheOrderWrittenOnlyWhenAsked) {
+  const auto reader = read_states_on(*b);
+  const auto w1 = a->state_writer(TimeMode::lockstep);
+  const auto w2 = b->state_writer(TimeMode::lockstep);
+  w1->write(state(1, 0));
+  w2->write(state(2, 0));
+  w1->write(state(1, 1));
+  EXPECT_TRUE(heard.empty());
+  EXPECT_EQ(bus.deliver(), 3u);
+  EXPECT_EQ(heard, (std::vector<std::pair<UavId, Tick>>{{1, 0}, {2, 0}, {1, 1}}));
+}
+
+TEST_F(MemoryBusTest, ALateReaderGetsTheLatestSampleOfEachWriterAndInstance) {
+  const auto w1 = a->state_writer(TimeMode::lockstep);
+  const auto w2 = a->state_writer(TimeMode::lockstep);
+  w1->write(state(1, 0));
+  w1->write(state(1, 1));
+  w2->write(state(2, 5));
+  bus.deliver();
+  const auto reader = read_states_on(*b);
+  bus.deliver();
+  EXPECT_EQ(heard, (std::vector<std::pair<UavId, Tick>>{{1, 1}, {2, 5}}));
+  EXPECT_EQ(reader->matched_writers(), 2);
+  EXPECT_EQ(w1->matched_readers(), 1);
+}
+
+TEST_F(MemoryBusTest, AStateWriterThatGoesAwayIsLostAtOnce) {
+  const auto reader = read_states_on(*b);
+  auto writer = a->state_writer(TimeMode::lockstep);
+  writer->write(state(1, 0));
+  bus.deliver();
+  writer.reset();
+  bus.deliver();
+  EXPECT_EQ(lost.size(), 1u);
+}
+
+TEST_F(MemoryBusTest, AStateWriterSilentForALeaseIsLostAndAssertingKeepsItAlive) {
+  const auto reader = read_states_on(*b);
+  const auto writer = a->state_writer(TimeMode::lockstep);
+  writer->write(state(1, 0));
+  time.advance_to(0.9 * kLivelinessLease);
+  writer->assert_alive();
+  time.advance_to(1.8 * kLivelinessLease);
+  bus.deliver();
+  EXPECT_TRUE(lost.empty());
+  time.advance_to(1.9 * kLivelinessLease);
+  bus.deliver();
+  EXPECT_EQ(lost.size(), 1u);
+}
+
+TEST_F(MemoryBusTest, APartitionCutsBothWaysAndHealingResendsTheDurableSamples) {
+  const auto on_b = read_states_on(*b);
+  const auto writer = a->state_writer(TimeMode::lockstep);
+  bus.set_connected(*a, false);
+  writer->write(state(1, 7));
+  bus.deliver();
+  EXPECT_TRUE(heard.empty());
+  EXPECT_EQ(writer->matched_readers(), 0);
+  // The cut-off participant still hears itself.
+  const auto on_a = read_states_on(*a);
+  bus.deliver();
+  EXPECT_EQ(heard, (std::vector<std::pair<UavId, Tick>>{{1, 7}}));
+  heard.clear();
+  bus.set_connected(*a, true);
+  bus.deliver();
+  EXPECT_EQ(heard, (std::vector<std::pair<UavId, Tick>>{{1, 7}}));
+}
+
+TEST_F(MemoryBusTest, AnOnArrivalHandlerMayNotMakeAReader) {
+  ReaderOptions options;
+  options.on_arrival = true;
+  std::unique_ptr<Reader> made;
+  const auto reader = b->read_clock(options, [&](const auto&, WriterId) {
+    made = b->read_missions([](const auto&, WriterId) {});
+  });
+  const auto writer = a->clock_writer(TimeMode::lockstep);
+  writer->write(ClockSample{});
+  EXPECT_THROW(bus.deliver(), std::logic_error);
+  EXPECT_EQ(made, nullptr);
+}
+
+TEST_F(MemoryBusTest, AnOrdinaryHandlerMayMakeReadersAndWriters) {
+  std::unique_ptr<Reader> made;
+  std::unique_ptr<Writer<StateSample>> writer_made;
+  const auto reader = b->read_missions([&](const auto&, WriterId) {
+    made = read_states_on(*b);
+    writer_made = b->state_writer(TimeMode::lockstep);
+    writer_made->write(state(2, 0));
+  });
+  const auto writer = a->mission_writer();
+  writer->write(MissionSample{});
+  bus.deliver();
+  EXPECT_EQ(heard, (std::vector<std::pair<UavId, Tick>>{{2, 0}}));
+}
+
+}  // namespace
+}  // namespace uavcov::bus

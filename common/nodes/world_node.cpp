@@ -1,0 +1,330 @@
+#include "world_node.hpp"
+
+#include "briefing.hpp"
+#include "exit_status.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace uavcov::nodes {
+
+namespace {
+
+// How often the start-up conditions (readers matched) are looked at; matching is no sample.
+constexpr double kStartPollPeriod = 0.05;
+// Recent states kept per UAV: a barrier timeout relays the sightings of those it skipped.
+constexpr std::size_t kStatesKept = 16;
+// The end: how long the last clock may take to reach its readers.
+constexpr double kFlushSeconds = 3.0;
+
+}  // namespace
+
+WorldNode::WorldNode(WorldConfig config, bus::Bus& bus, const Timebase& time, Log& log)
+    : config_(std::move(config)),
+      bus_(bus),
+      time_(time),
+      log_(log),
+      sim_(config_.scenario, config_.terrain) {
+  briefing_.mission_id = config_.mission_id;
+  briefing_.mode = config_.mode;
+  briefing_.rate = config_.rate;
+  briefing_.mission = as_briefed(make_mission(config_.scenario), config_.mission_id);
+  last_tick_ = config_.scenario.tick_count();
+  for (const UavSpec& u : config_.scenario.uavs) uavs_[u.id];
+}
+
+void WorldNode::start() {
+  mission_writer_ = bus_.mission_writer();
+  terrain_writer_ = bus_.terrain_writer();
+  clock_writer_ = bus_.clock_writer(config_.mode);
+  truth_writer_ = bus_.truth_writer(config_.mode);
+  mission_writer_->write(briefing_);
+  terrain_writer_->write(
+      TerrainSample{config_.mission_id, config_.scenario.terrain.kind, config_.terrain});
+  bus::ReaderOptions options;
+  options.mode = config_.mode;
+  options.uavs = static_cast<std::int32_t>(config_.scenario.uavs.size());
+  options.targets = static_cast<std::int32_t>(config_.scenario.targets.size());
+  options.mission = &briefing_.mission;
+  state_reader_ = bus_.read_states(
+      options, [this](const auto& s, bus::WriterId w) { on_state(s, w); },
+      [this](bus::WriterId w) { on_lost(w); });
+  std::string roster;
+  for (const auto& [id, slot] : uavs_) roster += (roster.empty() ? "" : ", ") + std::to_string(id);
+  log_.info("mission " + config_.mission_id + ": waiting for UAVs " + roster + " (up to " +
+            std::to_string(static_cast<int>(config_.start_timeout)) + " s)");
+  phase_since_ = time_.now();
+  check_start();
+}
+
+std::size_t WorldNode::live_count() const {
+  return static_cast<std::size_t>(std::count_if(
+      uavs_.begin(), uavs_.end(), [](const auto& entry) { return entry.second.live; }));
+}
+
+std::vector<UavId> WorldNode::live_uavs() const {
+  std::vector<UavId> ids;
+  for (const auto& [id, slot] : uavs_) {
+    if (slot.live) ids.push_back(id);
+  }
+  return ids;
+}
+
+void WorldNode::on_state(const std::shared_ptr<const StateSample>& sample, bus::WriterId writer) {
+  if (sample->mission_id != config_.mission_id) {
+    ++other_mission_;
+    return;
+  }
+  const auto it = uavs_.find(sample->state.uav);
+  if (it == uavs_.end()) {
+    ++unknown_uav_;
+    return;
+  }
+  UavSlot& slot = it->second;
+  slot.writer = writer;
+  if (!slot.live) {
+    slot.live = true;
+    log_.info("UAV " + std::to_string(it->first) + " joined");
+  }
+  // States come in tick order from one process; one from a restarted process starts again.
+  const Tick tick = sample->state.tick;
+  while (!slot.states.empty() && slot.states.back()->state.tick >= tick) slot.states.pop_back();
+  slot.states.push_back(sample);
+  while (slot.states.size() > kStatesKept) slot.states.pop_front();
+  if (state_ == State::flying && config_.mode == TimeMode::lockstep) {
+    advance_lockstep();
+  } else if (state_ == State::waiting_for_team) {
+    check_start();
+  }
+}
+
+void WorldNode::on_lost(bus::WriterId writer) {
+  for (auto& [id, slot] : uavs_) {
+    if (!slot.live || slot.writer != writer) continue;
+    slot.live = false;
+    // A restarted process starts again from its tick-0 state: its old states must not be taken
+    // for newer ones.
+    slot.states.clear();
+    slot.last_relayed.reset();
+    log_.info("UAV " + std::to_string(id) + " lost (liveliness): it leaves the team");
+  }
+  if (state_ == State::flying && config_.mode == TimeMode::lockstep) advance_lockstep();
+}
+
+void WorldNode::check_start() {
+  if (state_ == State::waiting_for_team) {
+    const std::size_t live = live_count();
+    if (live == uavs_.size() &&
+        static_cast<std::size_t>(clock_writer_->matched_readers()) >= live) {
+      state_ = State::waiting_for_monitor;
+      phase_since_ = time_.now();
+    } else if (time_.now() >= phase_since_ + config_.start_timeout) {
+      if (live == 0) {
+        log_.error("no UAV joined within " + std::to_string(config_.start_timeout) +
+                   " s (start uavcov-uav --id N for the roster's ids)");
+        state_ = State::failed;
+        return;
+      }
+      log_.info("start timeout: flying with " + std::to_string(live) + " of " +
+                std::to_string(uavs_.size()) + " UAVs");
+      state_ = State::waiting_for_monitor;
+      phase_since_ = time_.now();
+    }
+  }
+  if (state_ == State::waiting_for_monitor) {
+    const bool wait = config_.mode == TimeMode::lockstep && config_.monitor_wait > 0.0;
+    if (!wait || truth_writer_->matched_readers() > 0) {
+      fly();
+    } else if (time_.now() >= phase_since_ + config_.monitor_wait) {
+      fly();
+    } else if (!monitor_wait_told_) {
+      monitor_wait_told_ = true;
+      log_.info("waiting for a monitor (up to " +
+                std::to_string(static_cast<int>(config_.monitor_wait)) +
+                " s; --monitor-wait 0 starts without one)");
+    }
+  }
+}
+
+void WorldNode::fly() {
+  state_ = State::flying;
+  flying_since_ = phase_since_ = time_.now();
+  log_.info("flying " + std::to_string(last_tick_) + " ticks (" +
+            (config_.mode == TimeMode::lockstep ? std::string("lockstep")
+                                                : "real time x" + std::to_string(config_.rate)) +
+            ")");
+  publish_tick(0, last_tick_ == 0);
+  if (last_tick_ == 0) end();
+}
+
+bool WorldNode::owes_answer(const UavSlot& slot, Tick tick) const {
+  return slot.live && slot.framed == tick - 1 &&
+         (slot.states.empty() || slot.states.back()->state.tick < tick);
+}
+
+void WorldNode::advance_lockstep() {
+  while (state_ == State::flying) {
+    const Tick next = tick_ + 1;
+    const bool answered = std::none_of(uavs_.begin(), uavs_.end(), [&](const auto& entry) {
+      return owes_answer(entry.second, next);
+    });
+    if (!answered) return;
+    publish_tick(next, next == last_tick_);
+    phase_since_ = time_.now();
+    if (next == last_tick_) end();
+  }
+}
+
+// The latest state of each live UAV with a pose at or before `tick`, as the clock relays it.
+// When a barrier timeout made the world skip one of a UAV's states, the observations of the
+// skipped ones ride along with the newer state, so the team loses no sighting.
+std::vector<UavState> WorldNode::states_for(Tick tick) {
+  std::vector<UavState> out;
+  out.reserve(uavs_.size());
+  for (auto& [id, slot] : uavs_) {
+    if (!slot.live) continue;
+    auto it = std::upper_bound(slot.states.begin(), slot.states.end(), tick,
+                               [](Tick t, const auto& s) { return t < s->state.tick; });
+    if (it == slot.states.begin()) continue;
+    const UavState& latest = (*std::prev(it))->state;
+    UavState relayed = latest;
+    if (slot.last_relayed && *slot.last_relayed < latest.tick) {
+      relayed.observed.clear();
+      for (auto s = slot.states.begin(); s != it; ++s) {
+        if ((*s)->state.tick <= *slot.last_relayed) continue;
+        relayed.observed.insert(relayed.observed.end(), (*s)->state.observed.begin(),
+                                (*s)->state.observed.end());
+      }
+    } else if (slot.last_relayed && *slot.last_relayed == latest.tick) {
+      relayed.observed.clear();  // relayed already: its sightings are not news
+    }
+    slot.last_relayed = latest.tick;
+    out.push_back(std::move(relayed));
+  }
+  return out;
+}
+
+void WorldNode::publish_tick(Tick k, bool finished) {
+  tick_ = k;
+  const double t = config_.scenario.time_of(k);
+  std::vector<TargetTruth> truth = sim_.truth(k);
+  ClockSample clock;
+  clock.mission_id = config_.mission_id;
+  clock.tick = k;
+  clock.time = t;
+  clock.finished = finished;
+  clock.barrier_timeouts = static_cast<std::uint64_t>(barrier_timeouts_);
+  clock.states = states_for(k);
+  if (!finished) {
+    std::vector<UavPosition> positions;
+    positions.reserve(clock.states.size());
+    for (const UavState& s : clock.states) positions.push_back({s.uav, s.position});
+    const TickCoverage coverage =
+        compute_coverage(config_.scenario.camera, *config_.terrain, truth, positions);
+    clock.frames = sim_.camera_frames(k, truth, positions, coverage);
+    for (const CameraFrame& f : clock.frames) uavs_[f.uav].framed = k;
+  }
+  truth_writer_->write(TruthSample{config_.mission_id, k, t, std::move(truth)});
+  clock_writer_->write(std::move(clock));
+}
+
+void WorldNode::end() { state_ = State::ending; }
+
+void WorldNode::poll() {
+  const double now = time_.now();
+  switch (state_) {
+    case State::waiting_for_team:
+    case State::waiting_for_monitor:
+      check_start();
+      break;
+    case State::flying:
+      if (config_.mode == TimeMode::lockstep) {
+        if (now < phase_since_ + config_.barrier_timeout) break;
+        // The barrier timed out: the tick goes on with the latest state of each UAV that owes it.
+        for (auto& [id, slot] : uavs_) {
+          if (owes_answer(slot, tick_ + 1)) ++barrier_timeouts_;
+        }
+        publish_tick(tick_ + 1, tick_ + 1 == last_tick_);
+        phase_since_ = now;
+        if (tick_ == last_tick_) {
+          end();
+        } else {
+          advance_lockstep();
+        }
+      } else {
+        while (state_ == State::flying &&
+               now >= flying_since_ + config_.scenario.time_of(tick_ + 1) / config_.rate) {
+          publish_tick(tick_ + 1, tick_ + 1 == last_tick_);
+          if (tick_ == last_tick_) end();
+        }
+      }
+      break;
+    case State::ending: {
+      // Let the last samples reach the readers before the participant goes away.
+      clock_writer_->flush(kFlushSeconds);
+      truth_writer_->flush(kFlushSeconds);
+      const double wall = now - flying_since_;
+      char line[200];
+      std::snprintf(line, sizeof line,
+                    "%lld ticks in %.2f s (%.0f ticks/s), %lld barrier timeouts, %lld malformed "
+                    "states dropped",
+                    static_cast<long long>(tick_), wall,
+                    wall > 0 ? static_cast<double>(tick_) / wall : 0.0,
+                    static_cast<long long>(barrier_timeouts_),
+                    static_cast<long long>([this] {
+                      std::int64_t n = 0;
+                      for (const auto& [why, count] : state_reader_->dropped()) n += count;
+                      return n;
+                    }()));
+      log_.info(line);
+      state_ = State::finished;
+      break;
+    }
+    case State::finished:
+    case State::failed:
+      break;
+  }
+}
+
+double WorldNode::next_poll() const {
+  switch (state_) {
+    case State::waiting_for_team:
+    case State::waiting_for_monitor:
+      return time_.now() + kStartPollPeriod;
+    case State::flying:
+      if (config_.mode == TimeMode::lockstep) return phase_since_ + config_.barrier_timeout;
+      return flying_since_ + config_.scenario.time_of(tick_ + 1) / config_.rate;
+    case State::ending:
+      return time_.now();
+    case State::finished:
+    case State::failed:
+      break;
+  }
+  return kNever;
+}
+
+void WorldNode::stop() {
+  if (state_ == State::flying) {
+    // Tell everyone the mission ends here, so that the monitor writes its report now.
+    publish_tick(std::min(tick_ + 1, last_tick_), true);
+    end();
+  } else if (state_ == State::waiting_for_team || state_ == State::waiting_for_monitor) {
+    state_ = State::finished;
+  }
+}
+
+int WorldNode::exit_status() const { return state_ == State::failed ? kExitFailure : kExitOk; }
+
+std::string WorldNode::state_name() const {
+  switch (state_) {
+    case State::waiting_for_team: return "waiting";
+    case State::waiting_for_monitor: return "waiting";
+    case State::flying: return "flying";
+    case State::ending: return "ending";
+    case State::finished: return "finished";
+    case State::failed: return "failed";
+  }
+  return "?";
+}
+
+}  // namespace uavcov::nodes

@@ -1,0 +1,327 @@
+#include "dds_bus.hpp"
+
+#include "dds_time.hpp"
+#include "lost_writer_watch.hpp"
+#include "qos.hpp"
+#include "terrain_wire.hpp"
+#include "topics.hpp"
+#include "uavcovPubSubTypes.h"
+#include "wire_convert.hpp"
+
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <map>
+#include <stdexcept>
+#include <string>
+
+namespace uavcov::wire {
+
+namespace dds = eprosima::fastdds::dds;
+
+namespace {
+
+// Set while handlers run on a middleware receive thread (on-arrival readers): what they may not
+// do there (make or destroy entities, flush) is refused.
+thread_local bool t_on_receive_thread = false;
+
+// The first few drops of each reader are told; one kind flooding must not hide another.
+constexpr int kDropsTold = 5;
+
+bus::WriterId writer_id(const dds::InstanceHandle_t& handle) {
+  std::uint64_t x = 1469598103934665603ULL;  // FNV-1a over the writer's GUID
+  for (std::size_t i = 0; i < 16; ++i) {
+    x ^= handle.value[i];
+    x *= 1099511628211ULL;
+  }
+  return x == 0 ? 1 : x;
+}
+
+std::optional<MissionSample> convert(const wire::Mission& w, const Expectations&, std::string* why) {
+  return from_wire(w, why);
+}
+std::optional<TerrainSample> convert(const wire::TerrainGrid& w, const Expectations&,
+                                     std::string* why) {
+  return from_wire(w, why);
+}
+template <typename Wire>
+auto convert(const Wire& w, const Expectations& e, std::string* why) {
+  return from_wire(w, e, why);
+}
+
+}  // namespace
+
+struct DdsBus::Core : dds::DataReaderListener {
+  Core(DdsBus& b, std::string w, bool arrival) : bus(b), what(std::move(w)), on_arrival(arrival) {}
+
+  // Takes every pending sample and hands it over; under the bus's lock.
+  virtual void drain() = 0;
+
+  void on_data_available(dds::DataReader*) override {
+    if (detached.load()) return;
+    if (on_arrival) {
+      std::unique_lock<std::mutex> guard(bus.lock_, std::try_to_lock);
+      if (guard.owns_lock()) {
+        if (detached.load()) return;
+        t_on_receive_thread = true;
+        drain();
+        if (bus.after_arrival_) bus.after_arrival_();
+        t_on_receive_thread = false;
+        return;
+      }
+    }
+    bus.doorbell_.ring();  // the main thread takes them in spin()
+  }
+  void on_liveliness_changed(dds::DataReader*, const dds::LivelinessChangedStatus&) override {
+    bus.doorbell_.ring();
+  }
+  void on_subscription_matched(dds::DataReader*, const dds::SubscriptionMatchedStatus&) override {
+    bus.doorbell_.ring();
+  }
+
+  void drop(const std::string& why) {
+    ++dropped[why];
+    if (told++ < kDropsTold) bus.log_.warning("dropped a malformed " + what + ": " + why);
+  }
+
+  DdsBus& bus;
+  std::string what;  // "clock sample", "UAV state": in messages
+  bool on_arrival;
+  std::atomic<bool> detached{false};
+  dds::DataReader* reader = nullptr;
+  std::map<std::string, std::int64_t> dropped;
+  int told = 0;
+};
+
+namespace {
+
+template <typename Wire, typename Sample>
+struct TypedCore final : DdsBus::Core {
+  using Core::Core;
+
+  void drain() override {
+    Wire w;
+    dds::SampleInfo info;
+    while (!detached.load() && reader->take_next_sample(&w, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) {
+        // A keyed instance without writers, or disposed: its writer is gone.
+        if (on_lost && info.instance_state != dds::ALIVE_INSTANCE_STATE) {
+          const auto it = writers.find(info.instance_handle);
+          if (it != writers.end()) on_lost(it->second);
+        }
+        continue;
+      }
+      // A UAV state whose writer is gone already (a dead process's last pose) is no news.
+      if (on_lost && info.instance_state != dds::ALIVE_INSTANCE_STATE) continue;
+      std::string why;
+      auto sample = convert(w, expect, &why);
+      if (!sample) {
+        drop(why);
+        continue;
+      }
+      const bus::WriterId writer = writer_id(info.publication_handle);
+      if (on_lost) writers[info.instance_handle] = writer;
+      on_sample(std::make_shared<const Sample>(std::move(*sample)), writer);
+    }
+    if (on_lost && !detached.load()) {
+      if (const auto lost = watch.poll(*reader)) on_lost(writer_id(*lost));
+    }
+  }
+
+  bus::Handler<Sample> on_sample;
+  bus::LostHandler on_lost;  // the state topic only
+  Expectations expect;
+  LostWriterWatch watch;
+  std::map<dds::InstanceHandle_t, bus::WriterId> writers;  // of each instance, when last heard
+};
+
+class DdsReader final : public bus::Reader {
+ public:
+  DdsReader(std::shared_ptr<DdsBus::Core> core, std::function<void()> retire)
+      : core_(std::move(core)), retire_(std::move(retire)) {}
+  ~DdsReader() override { retire_(); }
+
+  std::int32_t matched_writers() const override {
+    dds::SubscriptionMatchedStatus status;
+    core_->reader->get_subscription_matched_status(status);
+    return status.current_count;
+  }
+  std::map<std::string, std::int64_t> dropped() const override { return core_->dropped; }
+
+ private:
+  std::shared_ptr<DdsBus::Core> core_;
+  std::function<void()> retire_;
+};
+
+template <typename Wire, typename Sample>
+class DdsWriter final : public bus::Writer<Sample> {
+ public:
+  DdsWriter(Participant& p, dds::DataWriter* w) : participant_(p), writer_(w) {}
+  ~DdsWriter() override { participant_.publisher()->delete_datawriter(writer_); }
+
+  using bus::Writer<Sample>::write;
+  void write(const Sample& sample) override {
+    Wire w = to_wire(sample);
+    writer_->write(&w);
+  }
+  std::int32_t matched_readers() const override {
+    dds::PublicationMatchedStatus status;
+    writer_->get_publication_matched_status(status);
+    return status.current_count;
+  }
+  void assert_alive() override { writer_->assert_liveliness(); }
+  void flush(double seconds) override {
+    if (t_on_receive_thread) {
+      throw std::logic_error("flushing a writer inside an on-arrival handler (bus.hpp)");
+    }
+    writer_->wait_for_acknowledgments(to_duration(seconds));
+  }
+
+ private:
+  Participant& participant_;
+  dds::DataWriter* writer_;
+};
+
+QosSizing sizing_of(const bus::ReaderOptions& o) { return {o.uavs, o.targets}; }
+
+}  // namespace
+
+DdsBus::DdsBus(const BusOptions& options, Doorbell& doorbell, nodes::Log& log)
+    : participant_(options), doorbell_(doorbell), log_(log) {}
+
+DdsBus::~DdsBus() {
+  // First the entities, so that no listener is called any more; then the listeners go.
+  participant_.participant()->delete_contained_entities();
+}
+
+void DdsBus::refuse_on_receive_thread(const char* what) const {
+  if (t_on_receive_thread) {
+    throw std::logic_error(std::string(what) + " inside an on-arrival handler (bus.hpp)");
+  }
+}
+
+void DdsBus::spin(double seconds, std::uint64_t rings) {
+  doorbell_.wait_for_rings(rings, seconds);
+  std::lock_guard<std::mutex> guard(lock_);
+  const std::vector<std::shared_ptr<Core>> readers = readers_;  // handlers may add or retire some
+  for (const auto& r : readers) {
+    if (!r->detached.load()) r->drain();
+  }
+  delete_retired();
+}
+
+void DdsBus::delete_retired() {
+  for (const auto& r : retired_) {
+    participant_.subscriber()->delete_datareader(r->reader);
+    detached_.push_back(r);
+  }
+  retired_.clear();
+}
+
+template <typename Wire, typename PubSub, typename Sample>
+std::unique_ptr<bus::Reader> DdsBus::make_reader(const char* topic, const char* what,
+                                                 const dds::DataReaderQos& qos,
+                                                 const bus::ReaderOptions& options,
+                                                 bus::Handler<Sample> on_sample,
+                                                 bus::LostHandler on_lost) {
+  refuse_on_receive_thread("making a reader");
+  auto core = std::make_shared<TypedCore<Wire, Sample>>(*this, what, options.on_arrival);
+  core->on_sample = std::move(on_sample);
+  core->on_lost = std::move(on_lost);
+  core->expect.mission = options.mission;
+  // The reader exists (and its listener may be called) before create_datareader returns.
+  readers_.push_back(core);
+  core->reader = participant_.reader(participant_.topic<PubSub>(topic), qos, core.get());
+  std::weak_ptr<Core> weak = core;
+  return std::make_unique<DdsReader>(core, [this, weak] {
+    const auto c = weak.lock();
+    if (!c) return;
+    c->detached.store(true);
+    readers_.erase(std::remove(readers_.begin(), readers_.end(), c), readers_.end());
+    retired_.push_back(c);
+  });
+}
+
+template <typename Wire, typename PubSub, typename Sample>
+std::unique_ptr<bus::Writer<Sample>> DdsBus::make_writer(const char* topic,
+                                                         const dds::DataWriterQos& qos) {
+  refuse_on_receive_thread("making a writer");
+  dds::DataWriter* w = participant_.writer(participant_.topic<PubSub>(topic), qos);
+  return std::make_unique<DdsWriter<Wire, Sample>>(participant_, w);
+}
+
+std::unique_ptr<bus::Writer<MissionSample>> DdsBus::mission_writer() {
+  return make_writer<wire::Mission, wire::MissionPubSubType, MissionSample>(topics::kMission,
+                                                                            mission_writer_qos());
+}
+
+std::unique_ptr<bus::Writer<TerrainSample>> DdsBus::terrain_writer() {
+  return make_writer<wire::TerrainGrid, wire::TerrainGridPubSubType, TerrainSample>(
+      topics::kTerrain, terrain_writer_qos());
+}
+
+std::unique_ptr<bus::Writer<ClockSample>> DdsBus::clock_writer(TimeMode mode) {
+  return make_writer<wire::Clock, wire::ClockPubSubType, ClockSample>(topics::kClock,
+                                                                      clock_writer_qos(mode));
+}
+
+std::unique_ptr<bus::Writer<TruthSample>> DdsBus::truth_writer(TimeMode mode) {
+  return make_writer<wire::TruthFrame, wire::TruthFramePubSubType, TruthSample>(
+      topics::kTargetTruth, truth_writer_qos(mode));
+}
+
+std::unique_ptr<bus::Writer<StateSample>> DdsBus::state_writer(TimeMode mode) {
+  return make_writer<wire::UavState, wire::UavStatePubSubType, StateSample>(
+      topics::kUavState, state_writer_qos(mode));
+}
+
+std::unique_ptr<bus::Writer<BeliefSample>> DdsBus::belief_writer() {
+  return make_writer<wire::BeliefSnapshot, wire::BeliefSnapshotPubSubType, BeliefSample>(
+      topics::kTeamBelief, belief_writer_qos());
+}
+
+std::unique_ptr<bus::Reader> DdsBus::read_missions(bus::Handler<MissionSample> on_sample) {
+  return make_reader<wire::Mission, wire::MissionPubSubType, MissionSample>(
+      topics::kMission, "mission", mission_reader_qos(), {}, std::move(on_sample), {});
+}
+
+std::unique_ptr<bus::Reader> DdsBus::read_terrain(bus::Handler<TerrainSample> on_sample) {
+  return make_reader<wire::TerrainGrid, wire::TerrainGridPubSubType, TerrainSample>(
+      topics::kTerrain, "terrain", terrain_reader_qos(), {}, std::move(on_sample), {});
+}
+
+std::unique_ptr<bus::Reader> DdsBus::read_clock(const bus::ReaderOptions& options,
+                                                bus::Handler<ClockSample> on_sample) {
+  return make_reader<wire::Clock, wire::ClockPubSubType, ClockSample>(
+      topics::kClock, "clock sample", clock_reader_qos(options.mode), options,
+      std::move(on_sample), {});
+}
+
+std::unique_ptr<bus::Reader> DdsBus::read_truth(const bus::ReaderOptions& options,
+                                                bus::Handler<TruthSample> on_sample) {
+  return make_reader<wire::TruthFrame, wire::TruthFramePubSubType, TruthSample>(
+      topics::kTargetTruth, "truth frame", truth_reader_qos(options.mode), options,
+      std::move(on_sample), {});
+}
+
+std::unique_ptr<bus::Reader> DdsBus::read_states(const bus::ReaderOptions& options,
+                                                 bus::Handler<StateSample> on_sample,
+                                                 bus::LostHandler on_lost) {
+  const dds::DataReaderQos qos = options.every_sample
+                                     ? monitor_state_reader_qos(sizing_of(options))
+                                     : state_reader_qos(options.mode, sizing_of(options));
+  // Lost writers are watched whether or not the node listens for them (the liveliness status).
+  if (!on_lost) on_lost = [](bus::WriterId) {};
+  return make_reader<wire::UavState, wire::UavStatePubSubType, StateSample>(
+      topics::kUavState, "UAV state", qos, options, std::move(on_sample), std::move(on_lost));
+}
+
+std::unique_ptr<bus::Reader> DdsBus::read_beliefs(const bus::ReaderOptions& options,
+                                                  bus::Handler<BeliefSample> on_sample) {
+  return make_reader<wire::BeliefSnapshot, wire::BeliefSnapshotPubSubType, BeliefSample>(
+      topics::kTeamBelief, "belief snapshot", belief_reader_qos(sizing_of(options)), options,
+      std::move(on_sample), {});
+}
+
+}  // namespace uavcov::wire

@@ -1,0 +1,94 @@
+#pragma once
+// The bus seam over Fast DDS: each topic's samples converted (and validated) at the edge by
+// wire_convert, with the QoS of qos.cpp, on one participant per process. The shell drives it:
+// spin() wakes on the doorbell and hands every pending sample to its node's handler; a reader
+// made `on_arrival` hands its samples over on the middleware's receive thread instead, when it
+// can take the bus's lock at once (it never waits for it, so the receive thread can never be
+// stuck behind the node). Either way one lock serialises every handler and the shell's calls.
+#include "bus.hpp"
+#include "doorbell.hpp"
+#include "node.hpp"
+#include "participant.hpp"
+
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <vector>
+
+namespace uavcov::wire {
+
+class DdsBus final : public bus::Bus {
+ public:
+  // `doorbell` wakes the shell's loop (the stop signal rings it too); `log` hears of dropped
+  // samples.
+  // @throws std::runtime_error when the participant cannot be created.
+  DdsBus(const BusOptions& options, Doorbell& doorbell, nodes::Log& log);
+  ~DdsBus() override;
+  DdsBus(const DdsBus&) = delete;
+  DdsBus& operator=(const DdsBus&) = delete;
+
+  // Waits until the doorbell rang `rings` times or `seconds` passed, then hands every pending
+  // sample to its handler, under the lock.
+  void spin(double seconds, std::uint64_t rings = 1);
+  // Runs `f` under the lock that serialises the handlers.
+  template <typename F>
+  void exclusive(F&& f) {
+    std::lock_guard<std::mutex> guard(lock_);
+    f();
+  }
+  // Called under the lock after samples were handled on arrival: the shell rings its doorbell
+  // there when the node wants its poll() now.
+  void after_arrival(std::function<void()> hook) { after_arrival_ = std::move(hook); }
+
+  std::unique_ptr<bus::Writer<MissionSample>> mission_writer() override;
+  std::unique_ptr<bus::Writer<TerrainSample>> terrain_writer() override;
+  std::unique_ptr<bus::Writer<ClockSample>> clock_writer(TimeMode mode) override;
+  std::unique_ptr<bus::Writer<TruthSample>> truth_writer(TimeMode mode) override;
+  std::unique_ptr<bus::Writer<StateSample>> state_writer(TimeMode mode) override;
+  std::unique_ptr<bus::Writer<BeliefSample>> belief_writer() override;
+
+  std::unique_ptr<bus::Reader> read_missions(bus::Handler<MissionSample> on_sample) override;
+  std::unique_ptr<bus::Reader> read_terrain(bus::Handler<TerrainSample> on_sample) override;
+  std::unique_ptr<bus::Reader> read_clock(const bus::ReaderOptions& options,
+                                          bus::Handler<ClockSample> on_sample) override;
+  std::unique_ptr<bus::Reader> read_truth(const bus::ReaderOptions& options,
+                                          bus::Handler<TruthSample> on_sample) override;
+  std::unique_ptr<bus::Reader> read_states(const bus::ReaderOptions& options,
+                                           bus::Handler<StateSample> on_sample,
+                                           bus::LostHandler on_lost) override;
+  std::unique_ptr<bus::Reader> read_beliefs(const bus::ReaderOptions& options,
+                                            bus::Handler<BeliefSample> on_sample) override;
+
+  // The raw participant, for the few tools that need Fast DDS itself.
+  Participant& participant() { return participant_; }
+
+  struct Core;  // one reader's listener and handler (dds_bus.cpp)
+
+ private:
+  template <typename Wire, typename PubSub, typename Sample>
+  std::unique_ptr<bus::Reader> make_reader(const char* topic, const char* what,
+                                           const eprosima::fastdds::dds::DataReaderQos& qos,
+                                           const bus::ReaderOptions& options,
+                                           bus::Handler<Sample> on_sample,
+                                           bus::LostHandler on_lost);
+  template <typename Wire, typename PubSub, typename Sample>
+  std::unique_ptr<bus::Writer<Sample>> make_writer(const char* topic,
+                                                   const eprosima::fastdds::dds::DataWriterQos& qos);
+  void refuse_on_receive_thread(const char* what) const;
+  void delete_retired();
+
+  Participant participant_;
+  Doorbell& doorbell_;
+  nodes::Log& log_;
+  std::mutex lock_;
+  std::function<void()> after_arrival_;
+  std::vector<std::shared_ptr<Core>> readers_;
+  // Readers the node let go of: their DDS reader is deleted outside any handler, and their
+  // listener lives as long as the bus, since the middleware may still be calling it.
+  std::vector<std::shared_ptr<Core>> retired_;
+  std::vector<std::shared_ptr<Core>> detached_;
+
+  friend struct Core;
+};
+
+}  // namespace uavcov::wire
