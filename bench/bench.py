@@ -27,7 +27,7 @@ def run_distributed(uavcov, scenario, out, extra=()):
     world's first tick)."""
     started = time.monotonic()
     process = subprocess.Popen([str(uavcov), "run", str(scenario), "--seed", "3", "--out", str(out),
-                                *extra], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                                "--no-plots", *extra], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
                                text=True)
     flying = None
     rate = None
@@ -48,7 +48,8 @@ def run_distributed(uavcov, scenario, out, extra=()):
 
 
 def run_in_process(uavcov, scenario, out):
-    subprocess.run([str(uavcov), "sim", str(scenario), "--seed", "3", "--out", str(out), "-q"],
+    subprocess.run([str(uavcov), "sim", str(scenario), "--seed", "3", "--out", str(out), "-q",
+                    "--no-plots"],
                    check=True, stdout=subprocess.DEVNULL)
     report = json.loads((out / "report.json").read_text())
     ticks = report["ticks_recorded"]

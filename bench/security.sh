@@ -26,7 +26,7 @@ for ((i = 1; i <= repeats; ++i)); do
     extra=()
     [[ $mode == secure ]] && extra=(--security "$work/certs")
     timeout 300 "$build/bin/uavcov" run "$here/../scenarios/fig9.yaml" --seed 3 \
-      --out "$work/$mode-$i" "${extra[@]}" >/dev/null 2>"$work/$mode-$i.log"
+      --out "$work/$mode-$i" --no-plots "${extra[@]}" >/dev/null 2>"$work/$mode-$i.log"
     r=$(rate "$work/$mode-$i.log")
     [[ -n $r ]] || { echo "no ticks/s line in $mode run $i:" >&2; tail -5 "$work/$mode-$i.log" >&2; exit 1; }
     rates[$mode]+="$r "

@@ -15,7 +15,7 @@ packages=(
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   libgdal-dev
   iproute2 nftables openssl tshark
-  python3 python3-matplotlib python3-numpy chromium
+  python3 python3-matplotlib python3-numpy python3-jsonschema chromium
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,10 +1,12 @@
 # What a run reports: revisit and loss statistics, the recorder that computes them from ground
-# truth, and the report folder's files.
+# truth, and the report folder: its number format, its writer (files and page) and its reader.
 add_library(uavcov_report STATIC
   loss_statistics.cpp
   mission_report.cpp
   report_files.cpp
+  report_format.cpp
   report_html.cpp
+  report_reader.cpp
   revisit_statistics.cpp
 )
 target_include_directories(uavcov_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -19,6 +19,7 @@ struct TargetLoss {
   std::optional<double> found;    // s, time of the first observation after start
   UavId found_by = 0;
   double search_time = 0.0;       // found - start; for a loss never closed, mission end - start
+  bool operator==(const TargetLoss&) const = default;
 };
 
 struct LossSummary {
@@ -28,6 +29,7 @@ struct LossSummary {
   double median_search = 0.0; // s, over the losses found again (0 without)
   double max_search = 0.0;    // s, over every loss (an open one counts until the end)
   double total_search = 0.0;  // s, sum over every loss
+  bool operator==(const LossSummary&) const = default;
 };
 
 class LossTracker {

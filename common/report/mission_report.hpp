@@ -24,12 +24,14 @@ struct UavReport {
   int pursuit_switches = 0;
   Tick states = 0;              // states recorded
   std::optional<double> last_state_time;  // s
+  bool operator==(const UavReport&) const = default;
 };
 
 struct TargetReport {
   TargetRevisitStats truth;     // ground truth
   int occluded_ticks = 0;       // inside some footprint but hidden by the terrain
   TargetRevisitStats claimed;   // from what the UAVs said they observed
+  bool operator==(const TargetReport&) const = default;
 };
 
 struct TrajectoryRow {
@@ -41,6 +43,7 @@ struct TrajectoryRow {
   double speed = 0.0;    // m/s
   TargetId pursuit = 0;  // UAVs
   UavMode mode = UavMode::idle;
+  bool operator==(const TrajectoryRow&) const = default;
 };
 
 // Samples received against expected on one topic (the monitor fills it; the in-process runner
@@ -49,6 +52,7 @@ struct TopicAccount {
   std::int64_t expected = 0;
   std::int64_t received = 0;
   std::int64_t dropped_malformed = 0;
+  bool operator==(const TopicAccount&) const = default;
 };
 
 struct MissionReport {
@@ -82,7 +86,9 @@ struct MissionReport {
   std::vector<TargetLoss> losses;
   std::vector<TrajectoryRow> trajectories;
   std::map<std::string, TopicAccount> topics;
-  std::map<std::string, double> counters;  // e.g. barrier timeouts, wall time
+  // Named *_s: seconds (wall time, ages of data); any other name: a count.
+  std::map<std::string, double> counters;
+  bool operator==(const MissionReport&) const = default;
 };
 
 class MissionRecorder {

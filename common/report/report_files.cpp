@@ -4,7 +4,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <ostream>
@@ -13,16 +12,10 @@
 
 namespace uavcov {
 
-// Fixed formatting: byte-identical files for identical runs, readable by people and pandas.
-std::string fixed(double value, int decimals) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
-  return buffer;
-}
-
 namespace {
 
 using Json = nlohmann::ordered_json;
+namespace d = report_decimals;
 
 Json optional_number(const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); }
 
@@ -36,17 +29,16 @@ Json stats_json(const TargetRevisitStats& s) {
               {"gaps", s.gap_count}};
 }
 
-void write_file(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path temporary = path.string() + ".partial";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out) throw std::runtime_error("cannot write " + temporary.string());
+// Missed ticks as [first, last] runs: a monitor that lost a stretch says which, compactly.
+Json tick_ranges(const std::vector<Tick>& ticks) {
+  Json ranges = Json::array();
+  for (std::size_t i = 0; i < ticks.size();) {
+    std::size_t j = i;
+    while (j + 1 < ticks.size() && ticks[j + 1] == ticks[j] + 1) ++j;
+    ranges.push_back(Json::array({ticks[i], ticks[j]}));
+    i = j + 1;
   }
-  std::error_code ec;
-  std::filesystem::rename(temporary, path, ec);
-  if (ec) throw std::runtime_error("cannot rename " + temporary.string() + ": " + ec.message());
+  return ranges;
 }
 
 std::string join_ids(const std::vector<UavId>& ids) {
@@ -60,7 +52,8 @@ std::string join_ids(const std::vector<UavId>& ids) {
 
 }  // namespace
 
-std::string report_json(const MissionReport& r) {
+std::string report_json(const MissionReport& report) {
+  const MissionReport r = as_written_summary(report);
   Json j;
   j["schema"] = kReportSchema;
   j["scenario"] = r.scenario;
@@ -76,6 +69,7 @@ std::string report_json(const MissionReport& r) {
   j["observed_to_s"] = r.observed_to;
   j["ticks_recorded"] = r.ticks_recorded;
   j["ticks_missed"] = r.ticks_missed.size();
+  j["missed_tick_ranges"] = tick_ranges(r.ticks_missed);
   j["max_revisit_s"] = r.max_revisit;
   j["max_claimed_revisit_s"] = r.max_claimed_revisit;
   j["occluded_moments"] = r.occluded_moments;
@@ -83,7 +77,7 @@ std::string report_json(const MissionReport& r) {
   for (const TargetReport& t : r.targets) {
     Json tj = stats_json(t.truth);
     tj["occluded_ticks"] = t.occluded_ticks;
-    tj["claimed"] = Json{{"visits", t.claimed.visits}, {"max_gap_s", t.claimed.max_gap}};
+    tj["claimed"] = stats_json(t.claimed);
     targets.push_back(tj);
   }
   j["targets"] = targets;
@@ -115,57 +109,70 @@ std::string report_json(const MissionReport& r) {
   }
   j["topics"] = topics;
   Json counters = Json::object();
-  for (const auto& [name, value] : r.counters) counters[name] = value;
+  for (const auto& [name, value] : r.counters) {
+    if (counter_is_seconds(name)) {
+      counters[name] = value;
+    } else {
+      counters[name] = static_cast<std::int64_t>(value);
+    }
+  }
   j["counters"] = counters;
   return j.dump(2) + "\n";
 }
 
-std::string visits_csv(const MissionReport& r) {
+std::string visits_csv(const MissionReport& report) {
+  const MissionReport r = as_written_summary(report);
   std::ostringstream out;
   out << "target_id,start_s,end_s,uav_ids\n";
   for (const Visit& v : r.visits) {
-    out << v.target << ',' << fixed(v.start, 3) << ',' << fixed(v.end, 3) << ',' << join_ids(v.uavs)
-        << '\n';
+    out << v.target << ',' << fixed(v.start, d::kCsvTime) << ',' << fixed(v.end, d::kCsvTime)
+        << ',' << join_ids(v.uavs) << '\n';
   }
   return out.str();
 }
 
-std::string gaps_csv(const MissionReport& r) {
+std::string gaps_csv(const MissionReport& report) {
+  const MissionReport r = as_written_summary(report);
   std::ostringstream out;
   out << "target_id,start_s,end_s,length_s,kind\n";
   for (const Gap& g : r.gaps) {
-    out << g.target << ',' << fixed(g.start, 3) << ',' << fixed(g.end, 3) << ','
-        << fixed(g.length(), 3) << ',' << to_string(g.kind) << '\n';
+    out << g.target << ',' << fixed(g.start, d::kCsvTime) << ',' << fixed(g.end, d::kCsvTime)
+        << ',' << fixed(g.length(), d::kCsvTime) << ',' << to_string(g.kind) << '\n';
   }
   return out.str();
 }
 
-std::string losses_csv(const MissionReport& r) {
+std::string losses_csv(const MissionReport& report) {
+  const MissionReport r = as_written_summary(report);
   std::ostringstream out;
   out << "target_id,searcher_uav,lost_s,found_s,found_by_uav,search_s\n";
   for (const TargetLoss& l : r.losses) {
-    out << l.target << ',' << l.searcher << ',' << fixed(l.start, 3) << ','
-        << (l.found ? fixed(*l.found, 3) : std::string()) << ','
+    out << l.target << ',' << l.searcher << ',' << fixed(l.start, d::kCsvTime) << ','
+        << (l.found ? fixed(*l.found, d::kCsvTime) : std::string()) << ','
         << (l.found ? std::to_string(l.found_by) : std::string()) << ','
-        << fixed(l.search_time, 3) << '\n';
+        << fixed(l.search_time, d::kCsvTime) << '\n';
   }
   return out.str();
 }
 
+// Straight from the report: fixed(x, d) prints what rounded(x, d) holds, and rounding every row
+// first would cost more than a short mission.
 std::string trajectories_csv(const MissionReport& r) {
   std::ostringstream out;
   out << "time_s,entity,id,x_m,y_m,z_m,heading_rad,speed_mps,pursuit_target,mode\n";
   for (const TrajectoryRow& t : r.trajectories) {
-    out << fixed(t.time, 3) << ',' << (t.is_uav ? "uav" : "target") << ',' << t.id << ','
-        << fixed(t.position.x(), 4) << ',' << fixed(t.position.y(), 4) << ','
-        << fixed(t.position.z(), 4) << ',' << fixed(t.heading, 5) << ',' << fixed(t.speed, 4)
-        << ',' << (t.is_uav ? std::to_string(t.pursuit) : std::string()) << ','
+    out << fixed(t.time, d::kCsvTime) << ',' << (t.is_uav ? "uav" : "target") << ',' << t.id
+        << ',' << fixed(t.position.x(), d::kCsvPosition) << ','
+        << fixed(t.position.y(), d::kCsvPosition) << ',' << fixed(t.position.z(), d::kCsvPosition)
+        << ',' << fixed(t.heading, d::kCsvHeading) << ',' << fixed(t.speed, d::kCsvSpeed) << ','
+        << (t.is_uav ? std::to_string(t.pursuit) : std::string()) << ','
         << (t.is_uav ? to_string(t.mode) : "") << '\n';
   }
   return out.str();
 }
 
-std::string report_markdown(const MissionReport& r) {
+std::string report_markdown(const MissionReport& report) {
+  const MissionReport r = as_written_summary(report);
   std::ostringstream out;
   out << "# uavcov report: " << r.scenario << "\n\n";
   out << "| | |\n|---|---|\n";
@@ -215,27 +222,58 @@ std::string report_markdown(const MissionReport& r) {
   }
   if (!r.counters.empty()) {
     out << "\n## Counters\n\n| counter | value |\n|---|---:|\n";
-    for (const auto& [name, value] : r.counters) out << "| " << name << " | " << value << " |\n";
+    for (const auto& [name, value] : r.counters) {
+      out << "| " << name << " | "
+          << fixed(value, counter_is_seconds(name) ? d::kCounterSeconds : 0) << " |\n";
+    }
   }
   return out.str();
+}
+
+void write_file_atomically(const std::filesystem::path& path, const std::string& text) {
+  const std::filesystem::path temporary = path.string() + ".partial";
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.flush();
+    if (!out) throw std::runtime_error("cannot write " + temporary.string());
+  }
+  std::error_code ec;
+  std::filesystem::rename(temporary, path, ec);
+  if (ec) throw std::runtime_error("cannot rename " + temporary.string() + ": " + ec.message());
 }
 
 void write_report_folder(const std::filesystem::path& folder, const MissionReport& report) {
   std::error_code ec;
   std::filesystem::create_directories(folder, ec);
   if (ec) throw std::runtime_error("cannot create " + folder.string() + ": " + ec.message());
-  write_file(folder / "visits.csv", visits_csv(report));
-  write_file(folder / "gaps.csv", gaps_csv(report));
-  write_file(folder / "losses.csv", losses_csv(report));
-  write_file(folder / "trajectories.csv", trajectories_csv(report));
-  write_file(folder / "report.md", report_markdown(report));
-  // Last: a report.json present means the folder is complete.
-  write_file(folder / "report.json", report_json(report));
-  // The page reads the files above, so that `uavcov report DIR` can redraw it from a folder.
-  write_run_report_html(folder);
+  const MissionReport r = as_written_summary(report);
+  write_file_atomically(folder / "visits.csv", visits_csv(r));
+  write_file_atomically(folder / "gaps.csv", gaps_csv(r));
+  write_file_atomically(folder / "losses.csv", losses_csv(r));
+  write_file_atomically(folder / "trajectories.csv", trajectories_csv(report));
+  write_file_atomically(folder / "report.md", report_markdown(r));
+  write_file_atomically(folder / "report.json", report_json(r));
+  write_run_report_html(folder, r);
 }
 
-void print_summary(std::ostream& out, const MissionReport& r) {
+RunPageFiles run_page_files(const std::filesystem::path& folder) {
+  RunPageFiles files;
+  files.snapshots_plot = std::filesystem::exists(folder / (std::string(kRunPlotName) + ".png"));
+  for (const char* f :
+       {"report.json", "report.md", "visits.csv", "gaps.csv", "losses.csv", "trajectories.csv"}) {
+    if (std::filesystem::exists(folder / f)) files.data_files.emplace_back(f);
+  }
+  return files;
+}
+
+void write_run_report_html(const std::filesystem::path& folder, const MissionReport& report) {
+  write_file_atomically(folder / "report.html", run_report_html(report, run_page_files(folder)));
+}
+
+std::string summary_text(const MissionReport& report) {
+  const MissionReport r = as_written_summary(report);
+  std::ostringstream out;
   out << r.scenario << " (" << r.algorithm << ", seed " << r.seed << ", " << r.runner << ", "
       << fixed(r.observed_from, 0) << "-" << fixed(r.observed_to, 0) << " s)\n";
   out << "  target  visits  first(s)  mean gap(s)  max gap(s)\n";
@@ -255,6 +293,13 @@ void print_summary(std::ostream& out, const MissionReport& r) {
         << l.never_found << "; search time median " << fixed(l.median_search, 1) << " s, max "
         << fixed(l.max_search, 1) << " s\n";
   }
+  // The distributed monitor can miss ticks (the in-process runner cannot); say so beside tau.
+  if (!r.ticks_missed.empty()) {
+    out << "  the monitor missed " << r.ticks_missed.size() << " ticks of the world's clock\n";
+  }
+  return out.str();
 }
+
+void print_summary(std::ostream& out, const MissionReport& report) { out << summary_text(report); }
 
 }  // namespace uavcov

@@ -1,23 +1,16 @@
 #include "report_html.hpp"
 
-#include "report_files.hpp"
-
-#include <nlohmann/json.hpp>
+#include "report_format.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <sstream>
-#include <stdexcept>
 #include <vector>
 
 namespace uavcov {
 
 namespace {
-
-using Json = nlohmann::json;
-namespace fs = std::filesystem;
 
 // One style sheet for every page uavcov writes, inline so that the page needs no other file.
 constexpr const char* kStyle = R"css(
@@ -37,44 +30,6 @@ img { max-width: 100%; border: 1px solid #eee; }
 details { margin: 0.4em 0; }
 code { background: #f4f4f4; padding: 0 0.2em; }
 )css";
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + path.string());
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-// Rows of a CSV the report writer produced (no quoting: its fields never hold commas), without
-// the header. A missing file gives no rows: the page then says so rather than failing.
-std::vector<std::vector<std::string>> read_csv_rows(const fs::path& path) {
-  std::vector<std::vector<std::string>> rows;
-  std::ifstream in(path);
-  std::string line;
-  if (!std::getline(in, line)) return rows;
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    std::vector<std::string> fields;
-    std::string field;
-    std::istringstream s(line);
-    while (std::getline(s, field, ',')) fields.push_back(field);
-    if (!line.empty() && line.back() == ',') fields.emplace_back();
-    rows.push_back(std::move(fields));
-  }
-  return rows;
-}
-
-double number_or(const Json& j, const char* key, double fallback) {
-  const auto it = j.find(key);
-  return it != j.end() && it->is_number() ? it->get<double>() : fallback;
-}
-
-std::string seconds(const Json& j, const char* key, int decimals = 1) {
-  const auto it = j.find(key);
-  if (it == j.end() || it->is_null()) return "&ndash;";
-  return fixed(it->get<double>(), decimals);
-}
 
 struct Interval {
   double start = 0.0;
@@ -157,37 +112,29 @@ std::string html_page(std::string_view title, std::string_view body) {
   return page;
 }
 
-std::string run_report_html(const fs::path& folder) {
-  const fs::path json_path = folder / "report.json";
-  Json r;
-  try {
-    r = Json::parse(read_text(json_path));
-  } catch (const Json::exception& e) {
-    throw std::runtime_error(json_path.string() + ": " + e.what());
-  }
-  const std::string scenario = r.value("scenario", std::string("?"));
-  const double tau = number_or(r, "max_revisit_s", 0.0);
-  const double from = number_or(r, "observed_from_s", 0.0);
-  const double to = number_or(r, "observed_to_s", 0.0);
-
+std::string run_report_html(const MissionReport& report, const RunPageFiles& files) {
+  const MissionReport r = as_written_summary(report);
+  namespace d = report_decimals;
+  const auto seconds = [](const std::optional<double>& v) {
+    return v ? fixed(*v, d::kSeconds) : std::string("&ndash;");
+  };
   std::ostringstream b;
-  b << "<h1>" << html_escape(scenario) << "</h1>\n<p class=\"sub\">algorithm "
-    << html_escape(r.value("algorithm", std::string("?"))) << " &middot; seed "
-    << r.value("seed", 0ULL) << " &middot; " << html_escape(r.value("runner", std::string("?")))
-    << " run &middot; observed " << fixed(from, 1) << "&ndash;" << fixed(to, 1) << " s</p>\n";
+  b << "<h1>" << html_escape(r.scenario) << "</h1>\n<p class=\"sub\">algorithm "
+    << html_escape(r.algorithm) << " &middot; seed " << r.seed << " &middot; "
+    << html_escape(r.runner) << " run &middot; observed " << fixed(r.observed_from, 1) << "&ndash;"
+    << fixed(r.observed_to, 1) << " s</p>\n";
 
   b << "<h2>Revisit time</h2>\n<table id=\"tau-table\">\n"
     << "<tr><th>quantity</th><th>value</th></tr>\n"
     << "<tr class=\"tau\"><td>max revisit time &tau; (ground truth, eq. 6)</td><td id=\"tau\">"
-    << fixed(tau, 1) << " s</td></tr>\n"
-    << "<tr><td>&tau; the UAVs claim</td><td>" << seconds(r, "max_claimed_revisit_s")
+    << fixed(r.max_revisit, 1) << " s</td></tr>\n"
+    << "<tr><td>&tau; the UAVs claim</td><td>" << fixed(r.max_claimed_revisit, 1)
     << " s</td></tr>\n"
-    << "<tr><td>ticks recorded / missed</td><td>" << r.value("ticks_recorded", 0LL) << " / "
-    << r.value("ticks_missed", 0LL) << "</td></tr>\n"
+    << "<tr><td>ticks recorded / missed</td><td>" << r.ticks_recorded << " / "
+    << r.ticks_missed.size() << "</td></tr>\n"
     << "<tr><td>smallest UAV separation</td><td>"
-    << (r.contains("min_separation_m") && !r["min_separation_m"].is_null()
-            ? fixed(r["min_separation_m"].get<double>(), 2) + " m"
-            : std::string("n/a (one UAV)"))
+    << (r.min_separation ? fixed(*r.min_separation, d::kSeparation) + " m"
+                         : std::string("n/a (one UAV)"))
     << "</td></tr>\n</table>\n";
 
   // Per target, with the row of the target that sets tau marked.
@@ -195,73 +142,65 @@ std::string run_report_html(const fs::path& folder) {
   b << "<h2>Targets (ground truth)</h2>\n<table id=\"targets\">\n<tr><th>target</th><th>visits</th>"
        "<th>first visit (s)</th><th>mean gap (s)</th><th>p95 gap (s)</th><th>max gap &tau;<sub>j</sub> (s)</th>"
        "<th>gaps</th><th>occluded ticks</th><th>claimed visits</th><th>claimed max gap (s)</th></tr>\n";
-  for (const Json& t : r.value("targets", Json::array())) {
-    const int id = t.value("id", 0);
-    target_ids.push_back(id);
-    const bool worst = std::abs(number_or(t, "max_gap_s", -1.0) - tau) < 1e-9;
-    const Json claimed = t.value("claimed", Json::object());
-    b << "<tr" << (worst ? " class=\"worst\"" : "") << "><td>" << id << "</td><td>"
-      << t.value("visits", 0) << "</td><td>" << seconds(t, "first_visit_s") << "</td><td>"
-      << seconds(t, "mean_gap_s") << "</td><td>" << seconds(t, "p95_gap_s") << "</td><td>"
-      << seconds(t, "max_gap_s") << "</td><td>" << t.value("gaps", 0) << "</td><td>"
-      << t.value("occluded_ticks", 0) << "</td><td>" << claimed.value("visits", 0) << "</td><td>"
-      << seconds(claimed, "max_gap_s") << "</td></tr>\n";
+  for (const TargetReport& t : r.targets) {
+    target_ids.push_back(t.truth.id);
+    const bool worst = t.truth.max_gap == r.max_revisit;
+    b << "<tr" << (worst ? " class=\"worst\"" : "") << "><td>" << t.truth.id << "</td><td>"
+      << t.truth.visits << "</td><td>" << seconds(t.truth.first_visit) << "</td><td>"
+      << fixed(t.truth.mean_gap, 1) << "</td><td>" << fixed(t.truth.p95_gap, 1) << "</td><td>"
+      << fixed(t.truth.max_gap, 1) << "</td><td>" << t.truth.gap_count << "</td><td>"
+      << t.occluded_ticks << "</td><td>" << t.claimed.visits << "</td><td>"
+      << fixed(t.claimed.max_gap, 1) << "</td></tr>\n";
   }
   b << "</table>\n<p class=\"note\">A gap runs from the last covered tick of one visit to the first "
        "of the next; the stretch before the first visit and after the last count too.</p>\n";
 
   std::map<int, std::vector<Interval>> visits;
-  for (const auto& row : read_csv_rows(folder / "visits.csv")) {
-    if (row.size() >= 3) visits[std::stoi(row[0])].push_back({std::stod(row[1]), std::stod(row[2])});
-  }
+  for (const Visit& v : r.visits) visits[v.target].push_back({v.start, v.end});
   std::map<int, Interval> worst_gap;
-  std::map<int, std::vector<std::vector<std::string>>> gaps;
-  for (const auto& row : read_csv_rows(folder / "gaps.csv")) {
-    if (row.size() < 5) continue;
-    const int id = std::stoi(row[0]);
-    const Interval g{std::stod(row[1]), std::stod(row[2])};
-    const auto w = worst_gap.find(id);
-    if (w == worst_gap.end() || g.end - g.start > w->second.end - w->second.start) worst_gap[id] = g;
-    gaps[id].push_back(row);
+  std::map<int, std::vector<const Gap*>> gaps;
+  for (const Gap& g : r.gaps) {
+    const auto w = worst_gap.find(g.target);
+    if (w == worst_gap.end() || g.length() > w->second.end - w->second.start) {
+      worst_gap[g.target] = {g.start, g.end};
+    }
+    gaps[g.target].push_back(&g);
   }
   b << "<h2>Coverage over time</h2>\n"
-    << coverage_timeline(target_ids, from, to, visits, worst_gap)
+    << coverage_timeline(target_ids, r.observed_from, r.observed_to, visits, worst_gap)
     << "<p class=\"note\">Blue: the target is inside some UAV's footprint and in sight. Red outline: "
        "its longest gap.</p>\n";
   for (const auto& [id, rows] : gaps) {
     b << "<details><summary>gaps of target " << id << " (" << rows.size() << ")</summary>\n"
       << "<table><tr><th>from (s)</th><th>to (s)</th><th>length (s)</th><th>kind</th></tr>\n";
-    for (const auto& g : rows) {
-      b << "<tr><td>" << html_escape(g[1]) << "</td><td>" << html_escape(g[2]) << "</td><td>"
-        << html_escape(g[3]) << "</td><td>" << html_escape(g[4]) << "</td></tr>\n";
+    for (const Gap* g : rows) {
+      b << "<tr><td>" << fixed(g->start, d::kCsvTime) << "</td><td>" << fixed(g->end, d::kCsvTime)
+        << "</td><td>" << fixed(g->length(), d::kCsvTime) << "</td><td>" << to_string(g->kind)
+        << "</td></tr>\n";
     }
     b << "</table></details>\n";
   }
 
-  // Unknown paths: every loss, when it was found again and by whom (losses.csv).
-  if (const Json search = r.value("search", Json::object());
-      !search.empty() && !search.value("paths_known", true)) {
-    const int losses = search.value("losses", 0);
+  // Unknown paths: every loss, when it was found again and by whom.
+  if (!r.paths_known) {
+    const LossSummary& l = r.loss_summary;
     b << "<h2>Lost targets and search</h2>\n<table id=\"search\">\n"
       << "<tr><th>quantity</th><th>value</th></tr>\n"
-      << "<tr><td>losses</td><td id=\"losses-count\">" << losses << "</td></tr>\n"
-      << "<tr><td>found again / never found</td><td>" << search.value("found_again", 0) << " / "
-      << search.value("never_found", 0) << "</td></tr>\n"
-      << "<tr><td>search time, median / max (found again)</td><td>"
-      << seconds(search, "median_search_s") << " / " << seconds(search, "max_search_s")
-      << " s</td></tr>\n</table>\n";
-    const auto rows = read_csv_rows(folder / "losses.csv");
-    if (!rows.empty()) {
+      << "<tr><td>losses</td><td id=\"losses-count\">" << l.losses << "</td></tr>\n"
+      << "<tr><td>found again / never found</td><td>" << l.found << " / " << l.never_found
+      << "</td></tr>\n"
+      << "<tr><td>search time, median / max (found again)</td><td>" << fixed(l.median_search, 1)
+      << " / " << fixed(l.max_search, 1) << " s</td></tr>\n</table>\n";
+    if (!r.losses.empty()) {
       b << "<table id=\"losses\">\n<tr><th>target</th><th>searcher</th><th>lost (s)</th>"
            "<th>found (s)</th><th>found by</th><th>search (s)</th></tr>\n";
-      for (const auto& row : rows) {
-        if (row.size() < 6) continue;
-        const bool open = row[3].empty();
-        b << "<tr" << (open ? " class=\"worst\"" : "") << "><td>" << html_escape(row[0])
-          << "</td><td>" << html_escape(row[1]) << "</td><td>" << html_escape(row[2])
-          << "</td><td>" << (open ? std::string("never") : html_escape(row[3])) << "</td><td>"
-          << (open ? std::string("&ndash;") : html_escape(row[4])) << "</td><td>"
-          << html_escape(row[5]) << "</td></tr>\n";
+      for (const TargetLoss& loss : r.losses) {
+        const bool open = !loss.found;
+        b << "<tr" << (open ? " class=\"worst\"" : "") << "><td>" << loss.target << "</td><td>"
+          << loss.searcher << "</td><td>" << fixed(loss.start, d::kCsvTime) << "</td><td>"
+          << (open ? std::string("never") : fixed(*loss.found, d::kCsvTime)) << "</td><td>"
+          << (open ? std::string("&ndash;") : std::to_string(loss.found_by)) << "</td><td>"
+          << fixed(loss.search_time, d::kCsvTime) << "</td></tr>\n";
       }
       b << "</table>\n<p class=\"note\">A loss runs from the searcher's first searching state to "
            "the first sighting of the target after it; one never found counts until the end.</p>\n";
@@ -270,67 +209,50 @@ std::string run_report_html(const fs::path& folder) {
 
   b << "<h2>Team</h2>\n<table id=\"uavs\">\n<tr><th>UAV</th><th>distance (m)</th>"
        "<th>holding (s)</th><th>idle (s)</th><th>pursuit switches</th><th>states</th></tr>\n";
-  for (const Json& u : r.value("uavs", Json::array())) {
-    b << "<tr><td>" << u.value("id", 0) << "</td><td>" << seconds(u, "distance_m") << "</td><td>"
-      << seconds(u, "hold_s") << "</td><td>" << seconds(u, "idle_s") << "</td><td>"
-      << u.value("pursuit_switches", 0) << "</td><td>" << u.value("states", 0LL) << "</td></tr>\n";
+  for (const UavReport& u : r.uavs) {
+    b << "<tr><td>" << u.id << "</td><td>" << fixed(u.distance, d::kDistance) << "</td><td>"
+      << fixed(u.hold_time, 1) << "</td><td>" << fixed(u.idle_time, 1) << "</td><td>"
+      << u.pursuit_switches << "</td><td>" << u.states << "</td></tr>\n";
   }
   b << "</table>\n";
 
-  if (const Json topics = r.value("topics", Json::object()); !topics.empty()) {
+  if (!r.topics.empty()) {
     b << "<h2>Bus accounting</h2>\n<table id=\"topics\">\n<tr><th>topic</th><th>expected</th>"
          "<th>received</th><th>received (%)</th><th>malformed dropped</th></tr>\n";
-    for (const auto& [name, a] : topics.items()) {
-      const double expected = number_or(a, "expected", 0.0);
-      const double received = number_or(a, "received", 0.0);
-      b << "<tr><td>" << html_escape(name) << "</td><td>" << fixed(expected, 0) << "</td><td>"
-        << fixed(received, 0) << "</td><td>"
-        << (expected > 0 ? fixed(100.0 * received / expected, 1) : std::string("&ndash;"))
-        << "</td><td>" << fixed(number_or(a, "dropped_malformed", 0.0), 0) << "</td></tr>\n";
+    for (const auto& [name, a] : r.topics) {
+      b << "<tr><td>" << html_escape(name) << "</td><td>" << a.expected << "</td><td>" << a.received
+        << "</td><td>"
+        << (a.expected > 0
+                ? fixed(100.0 * static_cast<double>(a.received) / static_cast<double>(a.expected), 1)
+                : std::string("&ndash;"))
+        << "</td><td>" << a.dropped_malformed << "</td></tr>\n";
     }
     b << "</table>\n";
   }
-  if (const Json counters = r.value("counters", Json::object()); !counters.empty()) {
+  if (!r.counters.empty()) {
     b << "<h2>Counters</h2>\n<table id=\"counters\">\n<tr><th>counter</th><th>value</th></tr>\n";
-    for (const auto& [name, value] : counters.items()) {
+    for (const auto& [name, value] : r.counters) {
       b << "<tr><td>" << html_escape(name) << "</td><td>"
-        << (value.is_number() ? fixed(value.get<double>(), 3) : html_escape(value.dump()))
-        << "</td></tr>\n";
+        << fixed(value, counter_is_seconds(name) ? d::kCounterSeconds : 0) << "</td></tr>\n";
     }
     b << "</table>\n";
   }
 
   // Only plots that exist are linked, so the page never shows a broken image.
   const std::string plot = kRunPlotName;
-  if (fs::exists(folder / (plot + ".png"))) {
+  if (files.snapshots_plot) {
     b << "<h2>Trajectories</h2>\n<p><a href=\"" << plot << ".svg\"><img src=\"" << plot
       << ".png\" alt=\"trajectory snapshots and revisit gaps\"></a></p>\n";
   } else {
-    b << "<p class=\"note\">No plots in this folder yet: <code>uavcov report "
-      << html_escape(folder.string()) << "</code> draws them.</p>\n";
+    b << "<p class=\"note\">No plots in this folder: <code>uavcov report DIR</code> on it "
+         "draws them.</p>\n";
   }
   b << "<h2>Files</h2>\n<ul>\n";
-  for (const char* f :
-       {"report.json", "report.md", "visits.csv", "gaps.csv", "losses.csv", "trajectories.csv"}) {
-    if (fs::exists(folder / f)) b << "<li><a href=\"" << f << "\">" << f << "</a></li>\n";
+  for (const std::string& f : files.data_files) {
+    b << "<li><a href=\"" << html_escape(f) << "\">" << html_escape(f) << "</a></li>\n";
   }
   b << "</ul>\n";
-  return html_page("uavcov report: " + scenario, b.str());
-}
-
-void write_run_report_html(const fs::path& folder) {
-  const std::string page = run_report_html(folder);
-  const fs::path path = folder / "report.html";
-  const fs::path temporary = path.string() + ".partial";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out << page;
-    out.flush();
-    if (!out) throw std::runtime_error("cannot write " + temporary.string());
-  }
-  std::error_code ec;
-  fs::rename(temporary, path, ec);
-  if (ec) throw std::runtime_error("cannot rename " + temporary.string() + ": " + ec.message());
+  return html_page("uavcov report: " + r.scenario, b.str());
 }
 
 }  // namespace uavcov

@@ -1,11 +1,13 @@
 #pragma once
-// report.html: the page a person opens first. It is built from the files of a report folder
-// (report.json, visits.csv, gaps.csv), so `uavcov sim`, the monitor and `uavcov report DIR`
-// render the same page. It is self-contained: inline CSS, no script, no network resource;
-// plots are linked relatively, and only when their files exist in the folder.
-#include <filesystem>
+// report.html: the page a person opens first, built from the typed report (as_written, so a
+// page made from a folder read back is the page that was written). It is self-contained: inline
+// CSS, no script, no network resource; plots and data files are linked relatively, and only
+// those the folder holds (report_files.hpp writes the page into the folder).
+#include "mission_report.hpp"
+
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace uavcov {
 
@@ -18,12 +20,13 @@ std::string html_escape(std::string_view text);
 // A complete page: the shared style sheet, `title`, and `body` (already HTML).
 std::string html_page(std::string_view title, std::string_view body);
 
-// The page for the report folder `folder`.
-// @throws std::runtime_error when report.json is missing or unreadable.
-std::string run_report_html(const std::filesystem::path& folder);
+// What the folder beside the page holds, so that it links nothing that is missing.
+struct RunPageFiles {
+  bool snapshots_plot = false;          // snapshots.png (and .svg)
+  std::vector<std::string> data_files;  // report.json, visits.csv, ... as present
+};
 
-// Writes folder/report.html (through a temporary name, like the other report files).
-// @throws std::runtime_error naming the file that could not be read or written.
-void write_run_report_html(const std::filesystem::path& folder);
+// The page of one run.
+std::string run_report_html(const MissionReport& report, const RunPageFiles& files);
 
 }  // namespace uavcov

@@ -18,6 +18,7 @@ struct Visit {
   double start = 0.0;  // time of the first covered tick, s
   double end = 0.0;    // time of the last covered tick, s
   std::vector<UavId> uavs;  // every UAV that saw it during the visit, sorted
+  bool operator==(const Visit&) const = default;
 };
 
 enum class GapKind { leading, interior, trailing, never_seen };
@@ -29,6 +30,7 @@ struct Gap {
   double end = 0.0;
   GapKind kind = GapKind::interior;
   double length() const { return end - start; }
+  bool operator==(const Gap&) const = default;
 };
 
 struct TargetRevisitStats {
@@ -39,6 +41,7 @@ struct TargetRevisitStats {
   double mean_gap = 0.0;  // s, 0 without gaps
   double p95_gap = 0.0;   // nearest rank, s
   int gap_count = 0;
+  bool operator==(const TargetRevisitStats&) const = default;
 };
 
 class RevisitTracker {

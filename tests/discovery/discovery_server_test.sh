@@ -75,7 +75,7 @@ timeout 120 tail --pid="$monitor" -f /dev/null || fail "the mission did not end 
 wait "$monitor" || fail "monitor exited with $?"
 wait "$world" || fail "world exited with $?"
 
-"$bin/uavcov" sim "$fig9" --seed 3 --set duration=100 --out "$dir/sim" -q >/dev/null
+"$bin/uavcov" sim "$fig9" --seed 3 --set duration=100 --out "$dir/sim" -q --no-plots >/dev/null
 cmp -s "$dir/sim/visits.csv" "$dir/report/visits.csv" || fail "visits differ from uavcov sim"
 grep -q '"ticks_missed": 0' "$dir/report/report.json" || fail "the monitor missed ticks"
 # The rules really dropped multicast (Fast DDS tried), so discovery came from the server.

@@ -33,29 +33,36 @@ case $case in
   determinism)
     # The distributed lockstep run, the in-process runner, and a second distributed run agree
     # to the byte.
-    "$bin/uavcov" sim "$fig9" --seed 3 --out "$dir/sim" -q >/dev/null || fail "uavcov sim failed"
+    "$bin/uavcov" sim "$fig9" --seed 3 --out "$dir/sim" -q --no-plots >/dev/null || fail "uavcov sim failed"
     for run in first second; do
       # A starved CPU (CI runs tests in parallel) must not look like a silent UAV here.
-      timeout 120 "$bin/uavcov" run "$fig9" --seed 3 --barrier-timeout 20 --out "$dir/$run" -q >"$dir/$run.log" 2>&1 ||
-        fail "uavcov run ($run) exited with $?"
+      # The first run draws its plots, as a plain `uavcov run` does; the second does not.
+      plots=(); [[ $run == second ]] && plots=(--no-plots)
+      timeout 120 "$bin/uavcov" run "$fig9" --seed 3 --barrier-timeout 20 --out "$dir/$run" -q "${plots[@]}" \
+        >"$dir/$run.log" 2>&1 || fail "uavcov run ($run) exited with $?"
     done
+    [[ -s $dir/first/snapshots.png && ! -e $dir/second/snapshots.png ]] || fail "plots drawn or skipped wrongly"
+    grep -q '<img src="snapshots.png"' "$dir/first/report.html" || fail "the run's page does not show its plots"
+    # The monitor's report validates against the schema, counters and topics included.
+    ${UAVCOV_PYTHON:-/usr/bin/python3} "$src/tests/figures/check_report.py" "$src/docs/report.schema.json" \
+      "$src/docs/report.md" "$dir/first" || fail "the monitor's report.json does not validate"
     same_files "$dir/sim" "$dir/first" visits.csv gaps.csv trajectories.csv
     same_files "$dir/first" "$dir/second" visits.csv gaps.csv trajectories.csv
     expect_complete_report "$dir/first"
     # Our own planner (algorithm: rollout) too: it plays the team forward from the shared states.
-    "$bin/uavcov" sim "$fig9" --seed 3 --set algorithm=rollout --out "$dir/sim-rollout" -q >/dev/null ||
+    "$bin/uavcov" sim "$fig9" --seed 3 --set algorithm=rollout --out "$dir/sim-rollout" -q --no-plots >/dev/null ||
       fail "uavcov sim (rollout) failed"
     timeout 120 "$bin/uavcov" run "$fig9" --seed 3 --set algorithm=rollout --barrier-timeout 20 \
-      --out "$dir/rollout" -q >"$dir/rollout.log" 2>&1 || fail "uavcov run (rollout) exited with $?"
+      --out "$dir/rollout" -q --no-plots >"$dir/rollout.log" 2>&1 || fail "uavcov run (rollout) exited with $?"
     same_files "$dir/sim-rollout" "$dir/rollout" visits.csv gaps.csv trajectories.csv
     # Over uneven ground the planner plans for half the highest point: the briefing must carry it
     # (a UAV once planned for the default height over the bus, and flew another mission).
     uneven=(--seed 3 --set algorithm=rollout --set terrain.kind=procedural --set terrain.max_height=3
             --set duration=150)
-    "$bin/uavcov" sim "$fig9" "${uneven[@]}" --out "$dir/sim-rollout-uneven" -q >/dev/null ||
+    "$bin/uavcov" sim "$fig9" "${uneven[@]}" --out "$dir/sim-rollout-uneven" -q --no-plots >/dev/null ||
       fail "uavcov sim (rollout, uneven) failed"
     timeout 120 "$bin/uavcov" run "$fig9" "${uneven[@]}" --barrier-timeout 20 \
-      --out "$dir/rollout-uneven" -q >"$dir/rollout-uneven.log" 2>&1 ||
+      --out "$dir/rollout-uneven" -q --no-plots >"$dir/rollout-uneven.log" 2>&1 ||
       fail "uavcov run (rollout, uneven) exited with $?"
     same_files "$dir/sim-rollout-uneven" "$dir/rollout-uneven" visits.csv gaps.csv trajectories.csv
     ;;
@@ -65,8 +72,8 @@ case $case in
     # and the loss accounting give the same result over the bus as in process (seed 3 has a
     # loss found again).
     walk=$src/scenarios/random_walk.yaml
-    "$bin/uavcov" sim "$walk" --seed 3 --out "$dir/sim" -q >/dev/null || fail "uavcov sim failed"
-    timeout 120 "$bin/uavcov" run "$walk" --seed 3 --barrier-timeout 20 --out "$dir/run" -q >"$dir/run.log" 2>&1 ||
+    "$bin/uavcov" sim "$walk" --seed 3 --out "$dir/sim" -q --no-plots >/dev/null || fail "uavcov sim failed"
+    timeout 120 "$bin/uavcov" run "$walk" --seed 3 --barrier-timeout 20 --out "$dir/run" -q --no-plots >"$dir/run.log" 2>&1 ||
       fail "uavcov run exited with $?"
     same_files "$dir/sim" "$dir/run" visits.csv gaps.csv trajectories.csv losses.csv
     (($(wc -l <"$dir/run/losses.csv") > 1)) || fail "no loss in losses.csv: the case tests no search"
@@ -76,9 +83,9 @@ case $case in
   discovery-server)
     # `uavcov run --discovery-server` starts a server, every process discovers through it
     # alone, and the launcher stops it at the end.
-    "$bin/uavcov" sim "$fig9" --seed 3 --set duration=100 --out "$dir/sim" -q >/dev/null
+    "$bin/uavcov" sim "$fig9" --seed 3 --set duration=100 --out "$dir/sim" -q --no-plots >/dev/null
     timeout 120 "$bin/uavcov" run "$fig9" --seed 3 --set duration=100 --barrier-timeout 20 \
-      --out "$dir/report" --domain 78 --discovery-server >"$dir/run.log" 2>&1 ||
+      --out "$dir/report" --domain 78 --discovery-server --no-plots >"$dir/run.log" 2>&1 ||
       fail "uavcov run exited with $?"
     same_files "$dir/sim" "$dir/report" visits.csv
     pgrep -f -- "--domain 78" >/dev/null && fail "processes left: $(pgrep -af -- "--domain 78")"
@@ -105,7 +112,7 @@ case $case in
       ((rc == 0)) || fail "$name exited with $rc"
     done
     expect_complete_report "$dir/report"
-    "$bin/uavcov" sim "$fig9" --seed 3 --out "$dir/sim" -q >/dev/null
+    "$bin/uavcov" sim "$fig9" --seed 3 --out "$dir/sim" -q --no-plots >/dev/null
     same_files "$dir/sim" "$dir/report" visits.csv
     ;;
 
@@ -134,7 +141,7 @@ case $case in
     # 60 simulated seconds at 20x real time: late data is just late, but nothing should be lost
     # on one host, every UAV stays alive and every target gets seen.
     timeout 120 "$bin/uavcov" run "$fig9" --mode realtime --rate 20 --set duration=60 \
-      --out "$dir/report" >"$dir/run.log" 2>&1 || fail "uavcov run exited with $?"
+      --out "$dir/report" --no-plots >"$dir/run.log" 2>&1 || fail "uavcov run exited with $?"
     report=$dir/report/report.json
     [[ -f $report ]] || { fail "no report"; exit 1; }
     [[ $(json "$report" "r['runner']") == distributed ]] || fail "not a distributed report"
@@ -164,7 +171,7 @@ case $case in
     # Ctrl-C on a real-time run: every process stops cleanly and the report of what the
     # monitor saw is written.
     # A domain of its own, so that its processes can be told from other tests' (same PID space).
-    start run "$bin/uavcov" run "$fig9" --mode realtime --rate 5 --domain 77 --out "$dir/report"
+    start run "$bin/uavcov" run "$fig9" --mode realtime --rate 5 --domain 77 --out "$dir/report" --no-plots
     wait_line run "\[monitor\] monitor: t = " 60 || fail "no progress line from the monitor"
     kill -INT "$pid_run"
     wait_exit "$pid_run" 30; rc=$?

@@ -4,12 +4,16 @@ and fails on any console error, uncaught exception or failed resource load; also
 the given CSS selectors are present in the DOM.
 
   check_html.py [--expect-errors] PAGE.html [--selector CSS ...] [--text CSS=TEXT ...]
+                [--screenshot FILE.png]
 
 --expect-errors inverts the verdict: the negative control that proves errors are caught.
+--screenshot saves what the browser drew of the page's first image (its box on the page, as
+the page lays it out) as a PNG.
 Run it without network (tools/isolated): the pages must need none.
 """
 
 import argparse
+import base64
 import json
 import os
 import select
@@ -116,7 +120,25 @@ def problems_of(events):
     return found
 
 
-def check(page, selectors, texts):
+def screenshot_of_first_image(browser, session, path):
+    """The page as drawn, clipped to the first <img> (scrolled into view); False without one."""
+    box = browser.send("Runtime.evaluate", {
+        "expression": "(() => { const e = document.querySelector('img'); if (!e) return null;"
+                      " e.scrollIntoView(); const r = e.getBoundingClientRect();"
+                      " return [r.x + window.scrollX, r.y + window.scrollY, r.width, r.height]; })()",
+        "returnByValue": True}, session=session)["result"].get("value")
+    if not box or box[2] < 1 or box[3] < 1:
+        return False
+    shot = browser.send("Page.captureScreenshot", {
+        "format": "png", "captureBeyondViewport": True,
+        "clip": {"x": box[0], "y": box[1], "width": box[2], "height": box[3], "scale": 1}},
+        session=session)
+    with open(path, "wb") as f:
+        f.write(base64.b64decode(shot["data"]))
+    return True
+
+
+def check(page, selectors, texts, screenshot=None):
     browser = Browser()
     try:
         target = browser.send("Target.createTarget", {"url": "about:blank"})["targetId"]
@@ -144,6 +166,8 @@ def check(page, selectors, texts):
             got = text_of(css)
             if got is None or want not in got:
                 missing.append(f"{css} reads {got!r}, expected it to contain {want!r}")
+        if screenshot and not screenshot_of_first_image(browser, session, screenshot):
+            missing.append("no image on the page to take a screenshot of")
         return problems_of(browser.events), missing
     finally:
         browser.close()
@@ -156,9 +180,10 @@ def main():
     parser.add_argument("--text", action="append", default=[], metavar="CSS=TEXT",
                         help="the element's text must contain TEXT")
     parser.add_argument("--expect-errors", action="store_true")
+    parser.add_argument("--screenshot", metavar="FILE.png")
     args = parser.parse_args()
     texts = [tuple(t.split("=", 1)) for t in args.text]
-    problems, missing = check(args.page, args.selector, texts)
+    problems, missing = check(args.page, args.selector, texts, args.screenshot)
     for p in problems:
         print(f"{args.page}: {p}")
     for m in missing:

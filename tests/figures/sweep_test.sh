@@ -11,7 +11,7 @@ sweep --jobs 1 --out "$work/one" --no-plot >/dev/null || fail "sweep on one thre
 check_images "$work/two/sweep.png" "$work/two/sweep.svg"
 cmp "$work/one/sweep.csv" "$work/two/sweep.csv" || fail "1 and 2 threads give different CSVs"
 
-"$uavcov" sim "$scenario" --set uav.vmax=1.2 --set duration=60 --seed 2 --out "$work/sim" -q >/dev/null
+"$uavcov" sim "$scenario" --set uav.vmax=1.2 --set duration=60 --seed 2 --out "$work/sim" -q --no-plots >/dev/null
 "$py" - "$work/two/sweep.csv" "$work/sim/report.json" <<'PY' || fail "sweep.csv is wrong"
 import csv, json, sys
 rows = list(csv.DictReader(open(sys.argv[1])))

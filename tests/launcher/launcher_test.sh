@@ -52,16 +52,17 @@ new_case() {
   bin_dir=$fakes
 }
 
-# launch ARGS...: `uavcov run ARGS` in the foreground; sets rc.
+# launch ARGS...: `uavcov run --no-plots ARGS` in the foreground; sets rc. (The fake monitor
+# writes only report.json, which is all the summary needs; the plots need the whole folder.)
 launch() {
-  UAVCOV_BIN_DIR=$bin_dir PATH="$fakes/path:$PATH" timeout 60 "$uavcov" run "$@" \
+  UAVCOV_BIN_DIR=$bin_dir PATH="$fakes/path:$PATH" timeout 60 "$uavcov" run --no-plots "$@" \
     >"$dir/stdout" 2>"$dir/stderr" 3>&-
   rc=$?
 }
 
-# launch_background ARGS...: `uavcov run ARGS` as a background job ($job).
+# launch_background ARGS...: `uavcov run --no-plots ARGS` as a background job ($job).
 launch_background() {
-  UAVCOV_BIN_DIR=$bin_dir PATH="$fakes/path:$PATH" timeout 60 "$uavcov" run "$@" \
+  UAVCOV_BIN_DIR=$bin_dir PATH="$fakes/path:$PATH" timeout 60 "$uavcov" run --no-plots "$@" \
     >"$dir/stdout" 2>"$dir/stderr" 3>&- &
   job=$!
 }
@@ -295,11 +296,21 @@ expect_summary
 # The monitor exits 0 without a report; a report.json left by an earlier run does not count.
 new_case no_report no_report
 mkdir -p out
-echo '{"schema": "uavcov.report/1"}' > out/report.json
+echo '{"schema": "uavcov.report/2"}' > out/report.json
 touch -d '2020-01-01' out/report.json
 launch --out out
 expect_rc 1
 expect_err "uavcov run: the monitor ended without writing out/report.json"
+
+# Without --no-plots the run reads the monitor's folder back to draw its plots: a folder with
+# only report.json is an incomplete report, and the run says which file is missing.
+new_case plots_need_the_folder happy
+UAVCOV_BIN_DIR=$bin_dir PATH="$fakes/path:$PATH" timeout 60 "$uavcov" run --out out \
+  >"$dir/stdout" 2>"$dir/stderr" 3>&-
+rc=$?
+expect_rc 1
+expect_summary
+expect_err "uavcov run: out/visits.csv: cannot read"
 
 # `fastdds shm clean` failing is a warning; the run goes on.
 new_case shm_clean_fails shm_fails
@@ -321,7 +332,7 @@ expect_nothing_started
 if script -qec true /dev/null >/dev/null 2>&1; then
   new_case terminal happy
   UAVCOV_BIN_DIR=$bin_dir PATH="$fakes/path:$PATH" timeout 60 \
-    script -qec "'$uavcov' run --out out" /dev/null >"$dir/stderr" 2>&1 3>&- </dev/null
+    script -qec "'$uavcov' run --no-plots --out out" /dev/null >"$dir/stderr" 2>&1 3>&- </dev/null
   rc=$?
   cp "$dir/stderr" "$dir/stdout"
   expect_rc 0

@@ -9,7 +9,7 @@ dir=$(mktemp -d "${TMPDIR:-/tmp}/uavcov-ordering.XXXXXX")
 trap 'rm -rf "$dir"' EXIT
 for fig in 6 7 8 9; do
   for seed in $(seq 1 10); do
-    "$bin/uavcov" sim "$src/scenarios/fig$fig.yaml" --seed "$seed" --out "$dir/fig$fig-$seed" -q >/dev/null
+    "$bin/uavcov" sim "$src/scenarios/fig$fig.yaml" --seed "$seed" --out "$dir/fig$fig-$seed" -q --no-plots >/dev/null
   done
 done
 python3 - "$dir" <<'PY'

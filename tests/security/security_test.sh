@@ -25,7 +25,7 @@ stop() {
 # run NAME ARGS...: a bounded `uavcov run` of fig9 with seed 3, report in $dir/NAME.
 run() {
   local name=$1; shift
-  timeout 180 "$bin/uavcov" run "$fig9" --seed 3 --out "$dir/$name" -q "$@" >"$dir/$name.log" 2>&1 ||
+  timeout 180 "$bin/uavcov" run "$fig9" --seed 3 --out "$dir/$name" -q --no-plots "$@" >"$dir/$name.log" 2>&1 ||
     fail "uavcov run $* ($name) exited with $?"
 }
 
@@ -85,7 +85,7 @@ case $case in
 
   same-report)
     # A secured lockstep mission flies exactly as the in-process reference and the open run.
-    "$bin/uavcov" sim "$fig9" --seed 3 --out "$dir/sim" -q >/dev/null || fail "uavcov sim failed"
+    "$bin/uavcov" sim "$fig9" --seed 3 --out "$dir/sim" -q --no-plots >/dev/null || fail "uavcov sim failed"
     run open
     run secure --secure
     [[ -f $dir/secure/certs/ca.pem ]] || fail "--secure made no certificates in <out>/certs"
@@ -126,7 +126,7 @@ case $case in
       grep -Eq "published [1-9]" "$dir/$who.log" || fail "$who published no fake frame"
     done
     # Its fake camera frames reached no UAV: the report is the reference's.
-    "$bin/uavcov" sim "$fig9" --seed 3 --out "$dir/sim" -q >/dev/null || fail "uavcov sim failed"
+    "$bin/uavcov" sim "$fig9" --seed 3 --out "$dir/sim" -q --no-plots >/dev/null || fail "uavcov sim failed"
     same_files "$dir/sim" "$dir/secure" visits.csv gaps.csv trajectories.csv
     ;;
 

@@ -17,7 +17,7 @@ trap cleanup EXIT
 json() { python3 -c "import json,sys; r=json.load(open(sys.argv[1])); print($2)" "$1"; }
 
 "$bin/uavcov" run "$src/scenarios/fig9.yaml" --mode realtime --rate 10 --set duration=60 \
-  --out "$dir/report" >"$dir/run.log" 2>&1 &
+  --out "$dir/report" --no-plots >"$dir/run.log" 2>&1 &
 run=$!
 timeout 60 grep -q -m1 "world: flying" <(tail -n +1 -F "$dir/run.log" 2>/dev/null) || fail "the mission did not start"
 timeout 60 "$bin/uavcov-inject" --seconds 3 >"$dir/inject.log" 2>&1 || fail "the injector failed"

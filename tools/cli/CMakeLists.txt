@@ -5,6 +5,7 @@ add_executable(uavcov
   figure_command.cpp
   main.cpp
   report_command.cpp
+  report_plots.cpp
   run_command.cpp
   run_summary.cpp
   scenario_options.cpp

@@ -1,7 +1,9 @@
-// uavcov report DIR: (re)draws the plots of an existing report folder and its report.html.
+// uavcov report DIR: reads a report folder back (common/report report_reader.hpp), (re)draws its
+// plots and rewrites its report.html from the typed report.
 #include "commands.hpp"
-#include "plot_script.hpp"
-#include "report_html.hpp"
+#include "report_files.hpp"
+#include "report_plots.hpp"
+#include "report_reader.hpp"
 #include "scenario_options.hpp"
 
 #include <filesystem>
@@ -13,15 +15,16 @@ namespace uavcov::tools {
 
 int report_command(const std::vector<std::string>& args) {
   std::string folder;
-  bool no_plot = false;
+  bool no_plots = false;
   po::options_description options("uavcov report DIR [options]");
   options.add_options()("help,h", "show this help")("folder", po::value(&folder), "report folder")(
-      "no-plot", po::bool_switch(&no_plot), "only rewrite report.html");
+      "no-plots", po::bool_switch(&no_plots), "only rewrite report.html");
   bool help = false;
   if (!parse_command_line(args, options, "folder", &help)) return kExitUsage;
   if (help) {
     std::cout << options << "\nDraws DIR/snapshots.{png,svg} and writes DIR/report.html from the "
-                            "folder's report.json, gaps.csv, visits.csv and trajectories.csv.\n";
+                            "folder's report.json, visits.csv, gaps.csv, losses.csv and "
+                            "trajectories.csv.\n";
     return kExitOk;
   }
   if (folder.empty() || !std::filesystem::is_regular_file(std::filesystem::path(folder) / "report.json")) {
@@ -30,24 +33,23 @@ int report_command(const std::vector<std::string>& args) {
               << "\n";
     return kExitUsage;
   }
-  int status = kExitOk;
-  if (!no_plot) {
-    try {
-      run_plot_script({"run", folder});
-    } catch (const PlotError& e) {
-      // The page is still worth writing: it links only the plots that exist.
-      std::cerr << "uavcov report: " << e.what() << "\n";
+  try {
+    const MissionReport report = read_report_folder(folder);
+    int status = kExitOk;
+    if (no_plots) {
+      write_run_report_html(folder, report);
+    } else if (!plot_report_folder(folder, report, "uavcov report")) {
       status = kExitFailure;
     }
-  }
-  try {
-    write_run_report_html(folder);
+    std::cout << (std::filesystem::path(folder) / "report.html").string() << "\n";
+    return status;
+  } catch (const ReportReadError& e) {
+    std::cerr << "uavcov report: " << e.what() << "\n";
+    return kExitUsage;
   } catch (const std::exception& e) {
     std::cerr << "uavcov report: " << e.what() << "\n";
     return kExitFailure;
   }
-  std::cout << (std::filesystem::path(folder) / "report.html").string() << "\n";
-  return status;
 }
 
 }  // namespace uavcov::tools

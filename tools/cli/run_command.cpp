@@ -5,6 +5,8 @@
 #include "certificates.hpp"
 #include "commands.hpp"
 #include "launcher.hpp"
+#include "report_plots.hpp"
+#include "report_reader.hpp"
 #include "run_summary.hpp"
 #include "scenario_loader.hpp"
 #include "scenario_options.hpp"
@@ -55,6 +57,7 @@ struct RunRequest {
   std::optional<std::filesystem::path> discovery_server;  // --discovery-server alone: fastdds to start
   double timeout_s = 0;
   bool quiet = false;
+  bool no_plots = false;
   wire::BusCommandLine bus;
   bool secure = false;
   std::string certs;  // --secure: where the certificates are made or reused
@@ -123,6 +126,8 @@ std::optional<int> parse_request(const std::vector<std::string>& args, RunReques
       ("timeout", po::value(&r.timeout_s)->default_value(0),
        "stop everything and fail if the run has not ended after this many seconds (0: no limit)")
       ("quiet,q", po::bool_switch(&r.quiet), "print only errors and the summary")
+      ("no-plots", po::bool_switch(&r.no_plots),
+       "do not draw snapshots.{png,svg} after the run (uavcov report DIR draws them later)")
       ("secure", po::bool_switch(&r.secure),
        "DDS Security: make or reuse the team's certificates (see --certs) and pass --security "
        "to every process")
@@ -257,7 +262,11 @@ int run_command(const std::vector<std::string>& args) {
       limit = std::chrono::duration_cast<Launcher::Clock::duration>(
           std::chrono::duration<double>(request.timeout_s));
     }
-    return launcher.run(plan, request.out, limit);
+    const int status = launcher.run(plan, request.out, limit);
+    if (status != kExitOk || request.no_plots) return status;
+    // The monitor wrote the report folder; the plots are the front door's, as for `uavcov sim`.
+    const MissionReport report = read_report_folder(request.out);
+    return plot_report_folder(request.out, report, "uavcov run") ? kExitOk : kExitFailure;
   } catch (const std::exception& e) {
     std::cerr << "uavcov run: " << e.what() << "\n";
     return kExitFailure;

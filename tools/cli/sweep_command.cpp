@@ -33,7 +33,7 @@ int sweep_command(const std::vector<std::string>& args) {
       ("jobs,j", po::value(&jobs), "worker threads (default: the number of cores)")
       ("out", po::value(&out), "output folder (default: sweeps/<scenario>-<first key>)")
       ("keep-runs", po::bool_switch(&keep_runs), "also write every run's report folder under OUT/runs")
-      ("no-plot", po::bool_switch(&no_plot), "write the CSV only")
+      ("no-plots", po::bool_switch(&no_plot), "write the CSV only")
       ("quiet,q", po::bool_switch(&quiet), "no progress, only the summary");
   bool help = false;
   if (!parse_command_line(args, options, "scenario", &help)) return kExitUsage;

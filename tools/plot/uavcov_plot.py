@@ -57,15 +57,16 @@ class Run:
         with open(os.path.join(folder, "gaps.csv"), encoding="utf-8") as f:
             for row in csv.DictReader(f):
                 self.gaps[int(row["target_id"])].append(float(row["length_s"]))
-        self.uavs = defaultdict(list)     # id -> rows (t, x, y, z)
-        self.targets = defaultdict(list)  # id -> rows (t, x, y, z)
+        self.uavs = defaultdict(list)     # id -> rows (t, x, y, z, pursuit target id or 0)
+        self.targets = defaultdict(list)  # id -> rows (t, x, y, z, 0)
         traj = os.path.join(folder, "trajectories.csv")
         if os.path.exists(traj):
             with open(traj, encoding="utf-8") as f:
                 for row in csv.DictReader(f):
+                    is_uav = row["entity"] == "uav"
                     entry = (float(row["time_s"]), float(row["x_m"]), float(row["y_m"]),
-                             float(row["z_m"]))
-                    (self.uavs if row["entity"] == "uav" else self.targets)[int(row["id"])].append(entry)
+                             float(row["z_m"]), float(row["pursuit_target"] or 0) if is_uav else 0.0)
+                    (self.uavs if is_uav else self.targets)[int(row["id"])].append(entry)
         self.uavs = {k: np.array(v) for k, v in sorted(self.uavs.items())}
         self.targets = {k: np.array(v) for k, v in sorted(self.targets.items())}
 
@@ -89,10 +90,11 @@ class Run:
 
 
 def save(fig, stem):
-    """Writes stem.png and stem.svg."""
+    """Writes stem.png and stem.svg. Every figure is laid out by tight_layout already; a tight
+    bounding box on saving would measure it again, twice, which was 40 % of a run's plotting."""
     os.makedirs(os.path.dirname(os.path.abspath(stem)), exist_ok=True)
-    fig.savefig(stem + ".png", dpi=130, bbox_inches="tight")
-    fig.savefig(stem + ".svg", bbox_inches="tight", metadata={"Date": None})
+    fig.savefig(stem + ".png", dpi=130)
+    fig.savefig(stem + ".svg", metadata={"Date": None})
     plt.close(fig)
 
 
@@ -105,20 +107,62 @@ def at_time(rows, t):
     return rows[max(i, 0)]
 
 
+def clip_half_plane(polygon, point, normal, offset):
+    """The part of a convex polygon where normal . p <= offset (Sutherland-Hodgman, one edge)."""
+    out = []
+    for k, a in enumerate(polygon):
+        b = polygon[(k + 1) % len(polygon)]
+        da, db = np.dot(normal, a) - offset, np.dot(normal, b) - offset
+        if da <= 0:
+            out.append(a)
+        if da * db < 0:
+            out.append(a + (b - a) * (da / (da - db)))
+    return out
+
+
+def voronoi_cells(points, width, height):
+    """The Voronoi cell (20) of every point inside the region: the set of places nearer to it than
+    to any other point, each the region clipped by one half-plane per other point."""
+    cells = []
+    for i, p in enumerate(points):
+        cell = [np.array(c, dtype=float) for c in ((0, 0), (width, 0), (width, height), (0, height))]
+        for j, q in enumerate(points):
+            if i == j or not len(cell):
+                continue
+            normal = q - p  # nearer to p than to q: normal . x <= normal . (p + q) / 2
+            if not normal.any():
+                continue
+            cell = clip_half_plane(cell, p, normal, np.dot(normal, (p + q) / 2))
+        cells.append(cell)
+    return cells
+
+
 def snapshot_panel(ax, run, t_from, t_to, letter):
     """The paper's panels (a)-(e): each UAV's track over (t_from, t_to] (solid), its position and
-    vision circle at t_to (dashed), and the targets at t_to (cyan dots) with their recent tracks."""
+    vision circle at t_to (dashed), a dotted line to its pursuit target, and the targets at t_to
+    (cyan dots) with their recent tracks. Under Algorithm 3 the UAVs' Voronoi cells (20) at t_to
+    are tinted in their colours."""
     width, height = run.region()
     ax.set_xlim(0, width)
     ax.set_ylim(0, height)
     ax.set_aspect("equal")
     ax.set_title(f"({letter}) t = {t_to:.0f} s", fontsize=9)
+    ax.set_xlabel("x (m)", fontsize=7)
+    ax.set_ylabel("y (m)", fontsize=7)
     ax.tick_params(labelsize=7)
+    uav_now = {uid: at_time(rows, t_to) for uid, rows in run.uavs.items()}
+    if run.report.get("algorithm") == "voronoi" and len(uav_now) > 1:
+        points = [now[1:3] for now in uav_now.values()]
+        for i, cell in enumerate(voronoi_cells(points, width, height)):
+            if len(cell) >= 3:
+                ax.add_patch(plt.Polygon(cell, closed=True, fc=UAV_COLOURS[i % len(UAV_COLOURS)],
+                                         alpha=0.08, ec="0.45", lw=0.6, ls=":"))
+    target_now = {tid: at_time(rows, t_to) for tid, rows in run.targets.items()}
     for tid, rows in run.targets.items():
         window = rows[(rows[:, 0] > t_from) & (rows[:, 0] <= t_to)]
         if len(window):
             ax.plot(window[:, 1], window[:, 2], color=TARGET_COLOUR, lw=0.8, alpha=0.45)
-        now = at_time(rows, t_to)
+        now = target_now[tid]
         ax.plot(now[1], now[2], "o", color=TARGET_COLOUR, ms=5, mec="k", mew=0.4)
         ax.annotate(str(tid), (now[1], now[2]), xytext=(3, 3), textcoords="offset points",
                     fontsize=7)
@@ -128,8 +172,11 @@ def snapshot_panel(ax, run, t_from, t_to, letter):
         if len(window):
             ax.plot(window[:, 1], window[:, 2], color=colour, lw=1.0,
                     label=f"UAV {uid}")
-        now = at_time(rows, t_to)
+        now = uav_now[uid]
         ax.plot(now[1], now[2], "^", color=colour, ms=5)
+        pursued = target_now.get(int(now[4]))
+        if pursued is not None:
+            ax.plot([now[1], pursued[1]], [now[2], pursued[2]], ":", color=colour, lw=0.9)
         # Footprint on flat ground under the UAV; with terrain the circle for a target at height
         # z is smaller, which the report's coverage accounts for.
         ax.add_patch(plt.Circle((now[1], now[2]), run.footprint_radius(), fill=False,
@@ -185,12 +232,19 @@ def snapshots_figure(runs, title, stem):
         for k, (ax, t) in enumerate(zip(axes.flat, instants)):
             snapshot_panel(ax, first, previous, t, "abcde"[k])
             previous = t
-        axes.flat[0].legend(fontsize=7, loc="lower left")
+        legend_panel = axes.flat[0]
+        legend_panel.plot([], [], ":", color="0.3", lw=0.9, label="to its pursuit target")
+        if first.report.get("algorithm") == "voronoi" and len(first.uavs) > 1:
+            legend_panel.fill([], [], fc="0.5", alpha=0.15, ec="0.45", lw=0.6, ls=":",
+                              label="Voronoi cell (20)")
+        legend_panel.legend(fontsize=7, loc="lower left")
     taus = [r.tau for r in runs]
-    seeds = f"{len(runs)} seed{'s' if len(runs) > 1 else ''}"
-    gap_box_panel(axes.flat[5], {"": runs},
-                  f"(f) revisit gaps, {seeds}: tau median {np.median(taus):.1f} s, "
-                  f"range {min(taus):.1f}-{max(taus):.1f} s")
+    if len(runs) == 1:
+        gap_title = f"(f) revisit gaps: tau {taus[0]:.1f} s"
+    else:
+        gap_title = (f"(f) revisit gaps, {len(runs)} seeds: tau median {np.median(taus):.1f} s, "
+                     f"range {min(taus):.1f}-{max(taus):.1f} s")
+    gap_box_panel(axes.flat[5], {"": runs}, gap_title)
     fig.suptitle(f"{title}  (snapshots: seed {first.report.get('seed')})")
     fig.tight_layout()
     save(fig, stem)
@@ -212,6 +266,8 @@ def coverage_figure(runs, baseline, baseline_label, title, stem):
         ax_a.plot(rows[:, 1], rows[:, 2], color=UAV_COLOURS[i % len(UAV_COLOURS)], lw=1.0,
                   label=f"UAV {uid} path")
     ax_a.set_title("(a) the UAV on the complete coverage path (cyan: target tracks)", fontsize=9)
+    ax_a.set_xlabel("x (m)")
+    ax_a.set_ylabel("y (m)")
     ax_a.legend(fontsize=7, loc="lower left")
     label = "coverage path"
     taus = [r.tau for r in runs]
@@ -239,6 +295,11 @@ def read_sweep(path):
     if not params:
         sys.exit(f"uavcov_plot: {path} names no swept parameter")
     return params, rows
+
+
+# Axis labels with units for the keys the figures sweep; any other key is shown as typed.
+AXIS_LABELS = {"uav.vmax": "Vmax (m/s)", "uav.umax": "Umax (rad/s)", "camera.altitude": "Z (m)",
+               "duration": "mission duration (s)"}
 
 
 def as_number(text):
@@ -279,7 +340,7 @@ def tau_against(ax, params, rows, colour_offset=0):
     if not numeric:
         ax.set_xticks(range(len(categories)))
         ax.set_xticklabels(categories)
-    ax.set_xlabel(x_name)
+    ax.set_xlabel(AXIS_LABELS.get(x_name, x_name))
     ax.set_ylabel("max revisit time tau (s)")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7, title="line: median; bands: quartiles, range", title_fontsize=7)
