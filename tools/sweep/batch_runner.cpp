@@ -10,6 +10,8 @@
 #include <condition_variable>
 #include <cstdio>
 #include <iostream>
+#include <map>
+#include <memory>
 #include <mutex>
 #include <thread>
 
@@ -23,13 +25,48 @@ double now_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-BatchResult run_one(const BatchJob& job) {
+// The missions of a batch that fly over the same ground share one Terrain: figure 11's 1001 x 1001
+// procedural grid took 0.3 s to build, more than the 500 s mission over it. A Terrain is
+// immutable once built, so the worker threads read it without locks.
+class TerrainCache {
+ public:
+  std::shared_ptr<const Terrain> get(const Scenario& s) {
+    Entry* entry = nullptr;
+    {
+      const std::lock_guard lock(mutex_);
+      entry = &entries_[key(s)];  // map nodes do not move
+    }
+    // One thread builds, the others wait for it; if building throws, the next caller retries.
+    std::call_once(entry->built, [&] { entry->terrain = make_terrain(s); });
+    return entry->terrain;
+  }
+
+ private:
+  struct Entry {
+    std::once_flag built;
+    std::shared_ptr<const Terrain> terrain;
+  };
+
+  // Everything make_terrain reads.
+  static std::string key(const Scenario& s) {
+    const TerrainSpec& t = s.terrain;
+    char numbers[256];
+    std::snprintf(numbers, sizeof numbers, "%d %llu %d %.17g %.17g %d %.17g %.17g %.17g %.17g %.17g",
+                  static_cast<int>(t.kind), static_cast<unsigned long long>(t.seed), t.hills,
+                  t.max_height, t.hill_radius, t.ridges, t.resolution, t.height_scale,
+                  t.height_offset, s.region.width, s.region.height);
+    return std::string(numbers) + "|" + t.file + "|" + s.source_path;
+  }
+
+  std::mutex mutex_;
+  std::map<std::string, Entry> entries_;
+};
+
+BatchResult run_one(const BatchJob& job, TerrainCache& terrains) {
   BatchResult result;
   const double start = now_s();
   try {
-    // The terrain is built per job: building is cheap next to a mission, and no Terrain object
-    // is then shared between threads.
-    MissionReport report = run_in_process(job.scenario, make_terrain(job.scenario));
+    MissionReport report = run_in_process(job.scenario, terrains.get(job.scenario));
     result.wall_s = now_s() - start;
     report.counters["wall_time_s"] = result.wall_s;
     if (!job.folder.empty()) write_report_folder(job.folder, report);
@@ -54,10 +91,11 @@ std::vector<BatchResult> run_batch(const std::vector<BatchJob>& jobs, unsigned t
   std::mutex mutex;
   std::condition_variable finished_one;
   std::size_t done = 0;
+  TerrainCache terrains;
 
   const auto worker = [&] {
     for (std::size_t i = next++; i < jobs.size(); i = next++) {
-      BatchResult r = run_one(jobs[i]);
+      BatchResult r = run_one(jobs[i], terrains);
       const std::lock_guard lock(mutex);
       results[i] = std::move(r);
       ++done;

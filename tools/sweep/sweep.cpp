@@ -102,31 +102,43 @@ std::vector<SweepPoint> sweep_points(const std::vector<SweepAxis>& axes, std::ui
   return points;
 }
 
+SweepPlan plan_sweep(const std::string& scenario_file, const std::vector<std::string>& fixed_overrides,
+                     const std::vector<SweepAxis>& axes, std::uint64_t seeds,
+                     const std::filesystem::path& folders) {
+  SweepPlan plan;
+  plan.points = sweep_points(axes, seeds);
+  plan.jobs.reserve(plan.points.size());
+  for (const SweepPoint& point : plan.points) {
+    std::vector<std::string> overrides = fixed_overrides;
+    std::string name;
+    for (std::size_t a = 0; a < axes.size(); ++a) {
+      overrides.push_back(axes[a].key + "=" + point.values[a]);
+      name += axes[a].key + "-" + point.values[a] + "_";
+    }
+    overrides.push_back("seed=" + std::to_string(point.seed));
+    name += "seed" + std::to_string(point.seed);
+    plan.jobs.push_back({load_scenario_file(scenario_file, overrides),
+                         folders.empty() ? std::filesystem::path() : folders / name});
+  }
+  return plan;
+}
+
+std::vector<SweepRun> sweep_runs(const SweepPlan& plan, std::vector<BatchResult> results) {
+  std::vector<SweepRun> runs;
+  runs.reserve(plan.points.size());
+  for (std::size_t i = 0; i < plan.points.size() && i < results.size(); ++i) {
+    runs.push_back({plan.points[i], std::move(results[i])});
+  }
+  return runs;
+}
+
 std::vector<SweepRun> run_sweep(const std::string& scenario_file,
                                 const std::vector<std::string>& fixed_overrides,
                                 const std::vector<SweepAxis>& axes, std::uint64_t seeds,
                                 unsigned threads, const BatchProgress& progress,
                                 const std::filesystem::path& folders) {
-  const std::vector<SweepPoint> points = sweep_points(axes, seeds);
-  std::vector<BatchJob> jobs;
-  jobs.reserve(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    std::vector<std::string> overrides = fixed_overrides;
-    std::string name;
-    for (std::size_t a = 0; a < axes.size(); ++a) {
-      overrides.push_back(axes[a].key + "=" + points[i].values[a]);
-      name += axes[a].key + "-" + points[i].values[a] + "_";
-    }
-    overrides.push_back("seed=" + std::to_string(points[i].seed));
-    name += "seed" + std::to_string(points[i].seed);
-    jobs.push_back({load_scenario_file(scenario_file, overrides),
-                    folders.empty() ? std::filesystem::path() : folders / name});
-  }
-  std::vector<BatchResult> results = run_batch(jobs, threads, progress);
-  std::vector<SweepRun> runs;
-  runs.reserve(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) runs.push_back({points[i], std::move(results[i])});
-  return runs;
+  const SweepPlan plan = plan_sweep(scenario_file, fixed_overrides, axes, seeds, folders);
+  return sweep_runs(plan, run_batch(plan.jobs, threads, progress));
 }
 
 std::string sweep_csv(const std::vector<SweepAxis>& axes, const std::vector<SweepRun>& runs) {

@@ -42,8 +42,23 @@ struct SweepRun {
 // 1..seeds.
 std::vector<SweepPoint> sweep_points(const std::vector<SweepAxis>& axes, std::uint64_t seeds);
 
-// Loads the scenario for every point (so a bad value fails before anything runs), then runs
-// them. `folders`: when not empty, each run writes its report folder under it.
+// The missions of a sweep, not yet run: one job per point, in sweep order.
+struct SweepPlan {
+  std::vector<SweepPoint> points;
+  std::vector<BatchJob> jobs;
+};
+
+// Loads the scenario for every point (so a bad value fails before anything runs). `folders`:
+// when not empty, each run writes its report folder under it.
+// @throws ScenarioError for the first point whose scenario does not validate.
+SweepPlan plan_sweep(const std::string& scenario_file, const std::vector<std::string>& fixed_overrides,
+                     const std::vector<SweepAxis>& axes, std::uint64_t seeds,
+                     const std::filesystem::path& folders = {});
+
+// The plan's points with the results of its jobs (in job order).
+std::vector<SweepRun> sweep_runs(const SweepPlan& plan, std::vector<BatchResult> results);
+
+// plan_sweep, then run_batch, then sweep_runs.
 // @throws ScenarioError for the first point whose scenario does not validate.
 std::vector<SweepRun> run_sweep(const std::string& scenario_file,
                                 const std::vector<std::string>& fixed_overrides,
