@@ -3,6 +3,7 @@ add_executable(uavcov
   certs_command.cpp
   check_command.cpp
   figure_command.cpp
+  figures.cpp
   main.cpp
   report_command.cpp
   report_plots.cpp
