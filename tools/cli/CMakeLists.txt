@@ -1,10 +1,12 @@
-# uavcov: the front door (sim, check, run, figure, sweep, report, certs).
+# uavcov: the front door (sim, check, run, figure, paper, sweep, report, certs).
 add_executable(uavcov
   certs_command.cpp
   check_command.cpp
   figure_command.cpp
   figures.cpp
   main.cpp
+  paper.cpp
+  paper_command.cpp
   report_command.cpp
   report_plots.cpp
   run_command.cpp
@@ -16,5 +18,7 @@ add_executable(uavcov
 target_link_libraries(uavcov PRIVATE
   uavcov_nodes uavcov_input uavcov_sweep uavcov_plot uavcov_certs uavcov_launch uavcov_shell
   uavcov_warnings Boost::program_options nlohmann_json::nlohmann_json)
-# `uavcov figure` finds the shipped scenarios in the source tree unless told otherwise.
-target_compile_definitions(uavcov PRIVATE UAVCOV_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+# `uavcov figure` finds the shipped scenarios, and `uavcov paper` docs/results.md, in the source
+# tree unless told otherwise.
+target_compile_definitions(uavcov PRIVATE UAVCOV_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"
+                                          UAVCOV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -14,6 +14,7 @@ int run_command(const std::vector<std::string>& args);
 int figure_command(const std::vector<std::string>& args);
 int sweep_command(const std::vector<std::string>& args);
 int report_command(const std::vector<std::string>& args);
+int paper_command(const std::vector<std::string>& args);
 int certs_command(const std::vector<std::string>& args);
 
 }  // namespace uavcov::tools

@@ -23,6 +23,8 @@ const std::map<std::string, Command>& commands() {
       {"run", {uavcov::tools::run_command,
                "fly a scenario with world, UAVs and monitor as processes over DDS"}},
       {"figure", {uavcov::tools::figure_command, "regenerate figure 6-12 of the paper (plots and page)"}},
+      {"paper", {uavcov::tools::paper_command,
+                 "regenerate every table of docs/results.md (and the figures) from the scenarios"}},
       {"sweep", {uavcov::tools::sweep_command, "tau over ranges of scenario keys and seeds, in process"}},
       {"report", {uavcov::tools::report_command, "(re)draw the plots and report.html of a report folder"}},
       {"certs", {uavcov::tools::certs_command,
