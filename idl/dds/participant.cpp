@@ -1,5 +1,6 @@
 #include "participant.hpp"
 
+#include "qos.hpp"
 #include "security.hpp"
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
@@ -57,8 +58,8 @@ void set_transports(dds::DomainParticipantQos& q, Transport transport, std::uint
 // Fast DDS 2.9.1 (PDP::check_remote_participant_liveliness).
 void set_short_lease(dds::DomainParticipantQos& q) {
   auto& d = q.wire_protocol().builtin.discovery_config;
-  d.leaseDuration = eprosima::fastrtps::Duration_t(8, 0);
-  d.leaseDuration_announcementperiod = eprosima::fastrtps::Duration_t(2, 0);
+  d.leaseDuration = eprosima::fastrtps::Duration_t(kParticipantLease);
+  d.leaseDuration_announcementperiod = eprosima::fastrtps::Duration_t(kParticipantLeaseAnnouncement);
 }
 
 std::string resolve_ipv4(const std::string& host) {

@@ -7,10 +7,6 @@ using eprosima::fastrtps::Duration_t;
 
 namespace {
 
-// Depth of the UAV state history: more than the ticks a lockstep reader can fall behind
-// (the truth topic's window bounds that), so no state is overwritten before it is read.
-constexpr std::int32_t kStateDepth = 2 * kLockstepWindow;
-
 // Every topic is reliable and TRANSIENT_LOCAL. Durability is what late joiners need on the
 // mission, terrain, state and belief topics; on the per-tick topics it covers the asymmetry of
 // discovery (a reader whose side of the match completes after the writer's still gets what was
@@ -47,8 +43,8 @@ void keep_all(Qos& q, std::int32_t per_instance, std::int32_t instances) {
 // Lockstep: a lost sample stalls the whole team until it is repaired, and the repair starts
 // with the writer's next heartbeat. The next tick's write would carry one, but it waits for this
 // tick's barrier, so without a periodic one (default 3 s) every loss ran into the barrier
-// timeout (measured with 30 % loss on a UAV's link: 909 timeouts of 0.2 s in a 300 s fig9).
-constexpr double kLockstepHeartbeat = 0.05;
+// timeout (measured with 30 % loss on a UAV's link: 909 timeouts of 0.2 s in a 300 s fig9):
+// hence kLockstepHeartbeat (qos.hpp).
 
 void repair_quickly(dds::DataWriterQos& q) {
   q.reliable_writer_qos().times.heartbeatPeriod = Duration_t(kLockstepHeartbeat);
@@ -112,7 +108,7 @@ dds::DataWriterQos clock_writer_qos(TimeMode mode) {
     blocking(q);
     repair_quickly(q);
   } else {
-    keep_last(q, 64, 1);  // what a starved reader may still fetch before it is overwritten
+    keep_last(q, kRealtimeClockWriterDepth, 1);
   }
   return q;
 }
@@ -123,9 +119,9 @@ dds::DataReaderQos clock_reader_qos(TimeMode mode) {
   if (mode == TimeMode::lockstep) {
     // Keep all: a full reader stops acknowledging, so a starved monitor throttles the world.
     // With keep-last it silently lost ticks (measured: 320 of 5000 under a load of 15).
-    keep_all(q, 4 * kLockstepWindow, 1);
+    keep_all(q, kLockstepReaderWindow, 1);
   } else {
-    keep_last(q, 256, 1);  // real time: over a second of ticks for a monitor that is starved
+    keep_last(q, kRealtimeClockReaderDepth, 1);
   }
   return q;
 }
@@ -134,7 +130,7 @@ dds::DataWriterQos state_writer_qos(TimeMode mode) {
   dds::DataWriterQos q = dds::DATAWRITER_QOS_DEFAULT;
   // Durable, so that a world or monitor that starts later gets each UAV's latest pose.
   base(q);
-  keep_last(q, mode == TimeMode::lockstep ? kStateDepth : 2, 1);
+  keep_last(q, mode == TimeMode::lockstep ? kLockstepStateDepth : kRealtimeStateDepth, 1);
   if (mode == TimeMode::lockstep) repair_quickly(q);
   liveliness(q);
   return q;
@@ -143,7 +139,7 @@ dds::DataWriterQos state_writer_qos(TimeMode mode) {
 dds::DataReaderQos state_reader_qos(TimeMode mode, const QosSizing& s) {
   dds::DataReaderQos q = dds::DATAREADER_QOS_DEFAULT;
   base(q);
-  keep_last(q, mode == TimeMode::lockstep ? kStateDepth : 2, s.uavs);
+  keep_last(q, mode == TimeMode::lockstep ? kLockstepStateDepth : kRealtimeStateDepth, s.uavs);
   liveliness(q);
   return q;
 }
@@ -152,7 +148,7 @@ dds::DataReaderQos monitor_state_reader_qos(const QosSizing& s) {
   dds::DataReaderQos q = state_reader_qos(TimeMode::realtime, s);
   // The monitor takes its samples in batches (every 20 ms or so) only to count them: room for
   // a batch at high rates, or it would count overwritten states as lost.
-  keep_last(q, kStateDepth, s.uavs);
+  keep_last(q, kLockstepStateDepth, s.uavs);
   return q;
 }
 

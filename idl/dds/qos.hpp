@@ -35,5 +35,24 @@ eprosima::fastdds::dds::DataReaderQos truth_reader_qos(TimeMode mode);
 
 // Ticks the world may run ahead of the slowest lockstep reader before its writes block.
 inline constexpr std::int32_t kLockstepWindow = 32;
+// A lockstep clock or truth reader keeps all, up to this many samples: a full reader stops
+// acknowledging, so a starved monitor throttles the world.
+inline constexpr std::int32_t kLockstepReaderWindow = 4 * kLockstepWindow;
+// Real time: the clock and truth samples a starved reader may still fetch before they are
+// overwritten (writer), and over a second of ticks for a starved monitor (reader).
+inline constexpr std::int32_t kRealtimeClockWriterDepth = 64;
+inline constexpr std::int32_t kRealtimeClockReaderDepth = 256;
+// UAV state history: in lockstep more than the ticks a reader can fall behind (the truth
+// topic's window bounds that), so no state is overwritten before it is read; in real time the
+// latest two.
+inline constexpr std::int32_t kLockstepStateDepth = 2 * kLockstepWindow;
+inline constexpr std::int32_t kRealtimeStateDepth = 2;
+// Heartbeat period of the per-tick lockstep writers (clock, truth, UAV state), s.
+inline constexpr double kLockstepHeartbeat = 0.05;
+
+// The participant's lease, and how often it is announced, s (idl/dds/participant.cpp): a dead
+// process's endpoints are removed within seconds instead of Fast DDS's default 20 s.
+inline constexpr double kParticipantLease = 8.0;
+inline constexpr double kParticipantLeaseAnnouncement = 2.0;
 
 }  // namespace uavcov::wire

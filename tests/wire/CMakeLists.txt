@@ -1,9 +1,12 @@
-# Conversions between wire types and domain types: pure functions, no DDS participant.
+# Conversions between wire types and domain types, and docs/architecture.md's QoS numbers
+# against the code's: pure functions, no DDS participant.
 add_executable(uavcov_wire_tests
+  architecture_doc_test.cpp
   terrain_wire_test.cpp
   wire_convert_test.cpp
 )
 target_link_libraries(uavcov_wire_tests PRIVATE uavcov_dds uavcov_input GTest::gtest_main uavcov_warnings)
+target_compile_definitions(uavcov_wire_tests PRIVATE UAVCOV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(uavcov_wire_tests)
 
 # Malformed samples on every per-tick topic during a real mission (needs root: its own
