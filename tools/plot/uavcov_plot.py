@@ -363,7 +363,7 @@ def tau_pair_figure(csv_a, csv_b, title, stem):
     for k, (ax, path) in enumerate(zip(axes, (csv_a, csv_b))):
         params, rows = read_sweep(path)
         tau_against(ax, params, rows, colour_offset=k)
-        ax.set_title(f"({'ab'[k]}) tau against {params[0]}", fontsize=9)
+        ax.set_title(f"({'ab'[k]}) tau against {AXIS_LABELS.get(params[0], params[0])}", fontsize=9)
     fig.suptitle(title)
     fig.tight_layout()
     save(fig, stem)
