@@ -1,5 +1,5 @@
 # The front door and what it is built from, one folder a job:
-#   cli      `uavcov`: sim, run, check, figure, sweep, report, certs
+#   cli      `uavcov`: sim, run, check, figure, paper, sweep, report, certs
 #   launch   the launcher of `uavcov run`: child processes, their output, the console
 #   sweep    many in-process missions at once, and the sweep grid
 #   plot     the plotting script and how it is called
@@ -13,4 +13,7 @@ add_subdirectory(sweep)
 add_subdirectory(plot)
 add_subdirectory(certs)
 add_subdirectory(cli)
+if(UAVCOV_BUILD_TESTS)
+  add_subdirectory(cli/test)
+endif()
 add_subdirectory(monitor)

@@ -4,6 +4,7 @@ add_executable(uavcov
   check_command.cpp
   figure_command.cpp
   figures.cpp
+  generated_blocks.cpp
   main.cpp
   paper.cpp
   paper_command.cpp
