@@ -315,8 +315,9 @@ class CsvRows {
 void read_tables(const fs::path& folder, MissionReport& r) {
   {
     CsvRows rows(folder / "visits.csv", "target_id,start_s,end_s,uav_ids");
-    while (rows.next())
+    while (rows.next()) {
       r.visits.push_back({rows.id(0), rows.number(1), rows.number(2), rows.ids(3)});
+    }
   }
   {
     CsvRows rows(folder / "gaps.csv", "target_id,start_s,end_s,length_s,kind");

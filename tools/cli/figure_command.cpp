@@ -99,6 +99,9 @@ int figure_command(const std::vector<std::string>& args) {
   } catch (const ScenarioError& e) {
     std::cerr << e.what() << "\n";
     return kExitUsage;
+  } catch (const MissingScenarioError& e) {
+    std::cerr << "uavcov figure " << number << ": " << e.what() << "\n";
+    return kExitUsage;
   } catch (const std::exception& e) {
     std::cerr << "uavcov figure " << number << ": " << e.what() << "\n";
     return kExitFailure;

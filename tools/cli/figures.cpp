@@ -96,14 +96,6 @@ std::string seed_folder(std::uint64_t seed) {
   return name;
 }
 
-fs::path scenario_file(const FigureRequest& r, const char* name) {
-  const fs::path file = r.scenario_dir / name;
-  if (!fs::is_regular_file(file)) {
-    throw std::runtime_error("scenario " + file.string() + " does not exist");
-  }
-  return file;
-}
-
 std::vector<BatchJob> seed_jobs(const fs::path& scenario, const FigureRequest& r,
                                 const fs::path& folder) {
   std::vector<BatchJob> jobs;
@@ -133,8 +125,9 @@ std::string tau_csv(const std::vector<BatchResult>& results) {
   std::ostringstream out;
   out << "seed,tau_s";
   if (!results.empty()) {
-    for (const TargetReport& t : results.front().report.targets)
+    for (const TargetReport& t : results.front().report.targets) {
       out << ",tau_target_" << t.truth.id << "_s";
+    }
   }
   out << '\n';
   for (const BatchResult& r : results) {
@@ -201,8 +194,9 @@ std::vector<std::string> folders_of(const std::vector<BatchJob>& jobs) {
 // Medians per swept value, as an HTML table.
 std::string sweep_table(const SweepAxis& axis, const std::vector<SweepRun>& runs, const char* id) {
   std::map<std::string, std::vector<double>> taus;
-  for (const SweepRun& run : runs)
+  for (const SweepRun& run : runs) {
     taus[run.point.values.front()].push_back(run.result.report.max_revisit);
+  }
   std::ostringstream b;
   b << "<table id=\"" << id << "\">\n<tr><th>" << html_escape(axis.key)
     << "</th><th>&tau; median (s)</th><th>min (s)</th><th>max (s)</th></tr>\n";
@@ -219,8 +213,9 @@ std::string sweep_table(const SweepAxis& axis, const std::vector<SweepRun>& runs
 // Largest minus smallest median over the swept values: how much tau moves with the parameter.
 double median_spread(const std::vector<SweepRun>& runs) {
   std::map<std::string, std::vector<double>> taus;
-  for (const SweepRun& run : runs)
+  for (const SweepRun& run : runs) {
     taus[run.point.values.front()].push_back(run.result.report.max_revisit);
+  }
   std::vector<double> medians;
   for (const auto& [v, t] : taus) medians.push_back(median_of(t));
   return *std::max_element(medians.begin(), medians.end()) -
@@ -228,6 +223,15 @@ double median_spread(const std::vector<SweepRun>& runs) {
 }
 
 }  // namespace
+
+fs::path scenario_file(const FigureRequest& r, const std::string& name) {
+  const fs::path file = r.scenario_dir / name;
+  if (!fs::is_regular_file(file)) {
+    throw MissingScenarioError("scenario " + file.string() +
+                               " does not exist; pass --scenarios DIR to use another folder");
+  }
+  return file;
+}
 
 FigurePlan plan_figure(const FigureSpec& f, const FigureRequest& r) {
   FigurePlan plan;
@@ -263,8 +267,9 @@ FigurePlan plan_figure(const FigureSpec& f, const FigureRequest& r) {
 FigureResults finish_figure(const FigurePlan& plan, const FigureRequest& r,
                             std::vector<BatchResult> results) {
   check_results(results);
-  if (results.size() != plan.jobs.size())
+  if (results.size() != plan.jobs.size()) {
     throw std::logic_error("finish_figure: results do not match the plan");
+  }
   const FigureSpec& f = *plan.spec;
   fs::create_directories(r.out);
   const auto split = results.begin() + static_cast<long>(plan.first_part);
@@ -298,11 +303,13 @@ FigureResults finish_figure(const FigurePlan& plan, const FigureRequest& r,
                                     "--baseline-label",
                                     "Algorithm 1 (figure 6)",
                                     "--baseline"};
-      for (std::size_t i = plan.first_part; i < plan.jobs.size(); ++i)
+      for (std::size_t i = plan.first_part; i < plan.jobs.size(); ++i) {
         args.push_back(plan.jobs[i].folder.string());
+      }
       args.push_back("--");
-      for (std::size_t i = 0; i < plan.first_part; ++i)
+      for (std::size_t i = 0; i < plan.first_part; ++i) {
         args.push_back(plan.jobs[i].folder.string());
+      }
       run_plot_script(args);
       const TauSummary p = summarise(out.runs), b = summarise(out.baseline);
       std::ostringstream body;

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,15 @@ std::filesystem::path default_scenario_dir();
 // The overrides every run of the request gets (--set, and --duration).
 std::vector<std::string> run_overrides(const FigureRequest& request);
 
+// A scenario file the figures or tables need is not in the scenario folder.
+class MissingScenarioError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// `name` in the request's scenario folder. @throws MissingScenarioError
+std::filesystem::path scenario_file(const FigureRequest& request, const std::string& name);
+
 // The missions of a figure, not yet run.
 struct FigurePlan {
   const FigureSpec* spec = nullptr;
@@ -60,8 +70,7 @@ struct FigurePlan {
   SweepPlan vmax, umax;        // figure 12
 };
 
-// @throws ScenarioError for a scenario that does not validate; std::runtime_error when a
-// scenario file is missing.
+// @throws ScenarioError for a scenario that does not validate; MissingScenarioError.
 FigurePlan plan_figure(const FigureSpec& figure, const FigureRequest& request);
 
 struct FigureResults {

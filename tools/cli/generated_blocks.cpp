@@ -43,16 +43,18 @@ std::string replace_generated_blocks(const std::string& document, const std::str
     const std::string end = marker_id(line, kEnd);
     if (!begin.empty()) {
       if (!open.empty()) fail(number, "block '" + begin + "' begins inside block '" + open + "'");
-      if (!by_id.contains(begin))
+      if (!by_id.contains(begin)) {
         fail(number, "block '" + begin + "' is not one uavcov paper generates");
+      }
       if (!seen.insert(begin).second) fail(number, "block '" + begin + "' appears twice");
       open = begin;
       open_line = number;
       out << line << '\n' << by_id[begin]->markdown;
     } else if (!end.empty()) {
-      if (end != open)
+      if (end != open) {
         fail(number, "END of '" + end + "' without its BEGIN" +
                          (open.empty() ? "" : " (open: '" + open + "')"));
+      }
       open.clear();
       out << line << '\n';
     } else if (open.empty()) {

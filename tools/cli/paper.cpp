@@ -55,8 +55,9 @@ const Runs& runs_of(const PaperResults& p, const std::string& key) {
 
 const FigureResults& figure(const PaperResults& p, int number) {
   const auto it = p.figures.find(number);
-  if (it == p.figures.end())
+  if (it == p.figures.end()) {
     throw std::runtime_error("figure " + std::to_string(number) + " was not run");
+  }
   return it->second;
 }
 
@@ -468,8 +469,9 @@ LossTotals loss_totals(const Runs& runs) {
 }
 
 std::string search_cells(const LossTotals& t, bool with_max = true) {
-  if (t.found_search.empty())
+  if (t.found_search.empty()) {
     return with_max ? std::string(kDash) + " | " + kDash : std::string(kDash);
+  }
   const std::string median = s1(median_of(t.found_search));
   if (!with_max) return median;
   return median + " | " + s1(*std::max_element(t.found_search.begin(), t.found_search.end()));
@@ -510,8 +512,9 @@ GeneratedBlock unknown_summary(const PaperResults& p) {
       }
     }
   }
-  if (longest >= 0)
+  if (longest >= 0) {
     md += "\n" + paragraph("The longest search that ended: " + s1(longest) + " s (" + where + ").");
+  }
   return {"unknown-summary", md};
 }
 

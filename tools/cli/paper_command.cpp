@@ -3,7 +3,6 @@
 #include "commands.hpp"
 #include "figures.hpp"
 #include "paper.hpp"
-#include "plot_script.hpp"
 #include "report_files.hpp"
 #include "scenario_loader.hpp"
 #include "scenario_options.hpp"
@@ -11,6 +10,7 @@
 #include <chrono>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 namespace po = boost::program_options;
@@ -32,31 +32,15 @@ std::string read_text(const fs::path& path) {
   return text.str();
 }
 
-
-// Jobs of several sources in one list, and where each source's results are.
-class JobList {
- public:
-  std::size_t add(const std::vector<BatchJob>& more) {
-    const std::size_t at = jobs_.size();
-    jobs_.insert(jobs_.end(), more.begin(), more.end());
-    return at;
-  }
-  const std::vector<BatchJob>& jobs() const { return jobs_; }
-
- private:
-  std::vector<BatchJob> jobs_;
-};
-
+// Moves results [at, at + count) out of the batch's results.
 std::vector<BatchResult> take(std::vector<BatchResult>& results, std::size_t at,
                               std::size_t count) {
   return {std::make_move_iterator(results.begin() + static_cast<long>(at)),
           std::make_move_iterator(results.begin() + static_cast<long>(at + count))};
 }
 
-std::vector<BatchJob> experiment_jobs(const PaperExperiment& e, const fs::path& scenario_dir) {
-  const fs::path file = scenario_dir / e.scenario;
-  if (!fs::is_regular_file(file))
-    throw std::runtime_error("scenario " + file.string() + " does not exist");
+std::vector<BatchJob> experiment_jobs(const PaperExperiment& e, const FigureRequest& request) {
+  const fs::path file = scenario_file(request, e.scenario);
   std::vector<BatchJob> jobs;
   for (std::uint64_t s = e.first_seed; s <= e.last_seed; ++s) {
     std::vector<std::string> o = e.overrides;
@@ -66,24 +50,100 @@ std::vector<BatchJob> experiment_jobs(const PaperExperiment& e, const fs::path& 
   return jobs;
 }
 
-}  // namespace
+// Every mission behind the tables, in one list, and where each source's results lie in it.
+class PaperBatch {
+ public:
+  // The dearest missions first (paper_experiments), the figures' last: a long mission handed
+  // out last would leave the other cores idle.
+  PaperBatch(FigureRequest request, const fs::path& out) : request_(std::move(request)), out_(out) {
+    for (const PaperExperiment& e : paper_experiments()) {
+      experiment_at_.push_back(add(experiment_jobs(e, request_)));
+    }
+    const std::string fig11 = scenario_file(request_, "fig11.yaml").string();
+    fig11_vmax_ = plan_sweep(fig11, {}, {parse_sweep_axis(kVmaxRange)}, 10);
+    fig11_umax_ = plan_sweep(fig11, {}, {parse_sweep_axis(kUmaxRange)}, 10);
+    vmax_at_ = add(fig11_vmax_.jobs);
+    umax_at_ = add(fig11_umax_.jobs);
+    for (const FigureSpec& f : paper_figures()) {
+      plans_.push_back(plan_figure(f, figure_request(f.number)));
+      figure_at_.push_back(add(plans_.back().jobs));
+    }
+  }
 
-int paper_command(const std::vector<std::string>& args) {
-  std::string out = "paper", scenario_dir, results_doc;
+  std::size_t missions() const { return jobs_.size(); }
+
+  // Runs every mission, then finishes each figure (its CSVs, and with plots its figure and page).
+  // @throws std::runtime_error when a mission failed.
+  PaperResults run(unsigned threads) {
+    BatchProgressDisplay progress("paper", request_.quiet);
+    std::vector<BatchResult> results = run_batch(jobs_, threads, std::ref(progress));
+    for (const BatchResult& r : results) {
+      if (!r.error.empty()) throw std::runtime_error("a run failed: " + r.error);
+    }
+    PaperResults paper;
+    for (std::size_t i = 0; i < plans_.size(); ++i) {
+      const int number = plans_[i].spec->number;
+      paper.figures[number] = finish_figure(plans_[i], figure_request(number),
+                                            take(results, figure_at_[i], plans_[i].jobs.size()));
+    }
+    paper.fig11_vmax = sweep_runs(fig11_vmax_, take(results, vmax_at_, fig11_vmax_.jobs.size()));
+    paper.fig11_umax = sweep_runs(fig11_umax_, take(results, umax_at_, fig11_umax_.jobs.size()));
+    for (std::size_t i = 0; i < paper_experiments().size(); ++i) {
+      const PaperExperiment& e = paper_experiments()[i];
+      paper.runs[e.key] = take(results, experiment_at_[i], e.last_seed - e.first_seed + 1);
+    }
+    return paper;
+  }
+
+ private:
+  std::size_t add(const std::vector<BatchJob>& more) {
+    const std::size_t at = jobs_.size();
+    jobs_.insert(jobs_.end(), more.begin(), more.end());
+    return at;
+  }
+
+  FigureRequest figure_request(int number) const {
+    FigureRequest r = request_;
+    r.out = out_ / ("fig" + std::to_string(number));
+    return r;
+  }
+
+  FigureRequest request_;
+  fs::path out_;
+  std::vector<BatchJob> jobs_;
+  std::vector<std::size_t> experiment_at_, figure_at_;
+  SweepPlan fig11_vmax_, fig11_umax_;
+  std::size_t vmax_at_ = 0, umax_at_ = 0;
+  std::vector<FigurePlan> plans_;
+};
+
+struct PaperRequest {
+  fs::path out = "paper";
+  fs::path doc;  // the document whose blocks are generated
+  FigureRequest figures;
   unsigned threads = default_threads();
-  bool no_plots = false, update = false, quiet = false;
+  bool update = false;
+};
+
+// The request, or the exit code when there is nothing to run (help, bad usage).
+std::optional<int> parse_request(const std::vector<std::string>& args, PaperRequest& r) {
+  std::string out = r.out.string(), scenario_dir, results_doc;
+  bool no_plots = false;
   po::options_description options("uavcov paper [options]");
-  options.add_options()("help,h", "show this help")("out", po::value(&out),
-                                                    "output folder (default: paper)")(
-      "results", po::value(&results_doc),
-      "the Markdown document whose generated blocks to fill (default: the source tree's "
-      "docs/results.md)")("update", po::bool_switch(&update),
-                          "rewrite the --results document in place")(
-      "no-plots", po::bool_switch(&no_plots), "tables only: no figures, pages or run folders")(
-      "jobs,j", po::value(&threads), "worker threads (default: the number of cores)")(
-      "scenarios", po::value(&scenario_dir),
-      "folder of the shipped scenarios (default: $UAVCOV_SCENARIOS, else the source tree's)")(
-      "quiet,q", po::bool_switch(&quiet), "no progress, only the summary");
+  // clang-format off
+  options.add_options()
+      ("help,h", "show this help")
+      ("out", po::value(&out), "output folder (default: paper)")
+      ("results", po::value(&results_doc),
+       "the Markdown document whose generated blocks to fill (default: the source tree's "
+       "docs/results.md)")
+      ("update", po::bool_switch(&r.update), "rewrite the --results document in place")
+      ("no-plots", po::bool_switch(&no_plots), "tables only: no figures, pages or run folders")
+      ("jobs,j", po::value(&r.threads), "worker threads (default: the number of cores)")
+      ("scenarios", po::value(&scenario_dir),
+       "folder of the shipped scenarios (default: $UAVCOV_SCENARIOS, else the source tree's)")
+      ("quiet,q", po::bool_switch(&r.figures.quiet), "no progress, only the summary");
+  // clang-format on
   bool help = false;
   if (!parse_command_line(args, options, nullptr, &help)) return kExitUsage;
   if (help) {
@@ -98,91 +158,72 @@ With --update the --results document itself is rewritten.
 )";
     return kExitOk;
   }
-  if (threads < 1) {
+  if (r.threads < 1) {
     std::cerr << "uavcov paper: --jobs must be at least 1\n";
     return kExitUsage;
   }
-  const fs::path doc = results_doc.empty() ? fs::path(UAVCOV_SOURCE_DIR) / "docs" / "results.md"
-                                           : fs::path(results_doc);
+  r.out = out;
+  r.doc = results_doc.empty() ? fs::path(UAVCOV_SOURCE_DIR) / "docs" / "results.md"
+                              : fs::path(results_doc);
+  if (!fs::is_regular_file(r.doc)) {
+    std::cerr << "uavcov paper: " << r.doc.string()
+              << " does not exist (--results names the document whose tables to generate)\n";
+    return kExitUsage;
+  }
+  r.figures.scenario_dir = scenario_dir.empty() ? default_scenario_dir() : fs::path(scenario_dir);
+  r.figures.plots = !no_plots;
+  return std::nullopt;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+int paper_command(const std::vector<std::string>& args) {
+  PaperRequest r;
+  if (const auto done = parse_request(args, r)) return *done;
   try {
     const auto start = std::chrono::steady_clock::now();
-    // Checked first: a document whose markers are broken must not cost a batch of missions.
-    const std::string document = read_text(doc);
-    FigureRequest request;
-    request.scenario_dir = scenario_dir.empty() ? default_scenario_dir() : fs::path(scenario_dir);
-    request.plots = !no_plots;
-    request.quiet = quiet;
-
-    // Checked before any mission runs: the markers of every block, in pairs.
+    // Checked before any mission runs: a document whose markers are broken must not cost a
+    // batch of missions.
+    const std::string document = read_text(r.doc);
     std::vector<GeneratedBlock> placeholders;
     for (const std::string& id : paper_block_ids()) placeholders.push_back({id, ""});
-    replace_generated_blocks(document, doc.string(), placeholders);
+    replace_generated_blocks(document, r.doc.string(), placeholders);
 
-    // One batch, the dearest missions first (paper_experiments), the figures' last.
-    JobList list;
-    std::vector<std::size_t> experiment_at;
-    for (const PaperExperiment& e : paper_experiments()) {
-      experiment_at.push_back(list.add(experiment_jobs(e, request.scenario_dir)));
-    }
-    const fs::path fig11 = request.scenario_dir / "fig11.yaml";
-    const SweepPlan fig11_vmax = plan_sweep(fig11.string(), {}, {parse_sweep_axis(kVmaxRange)}, 10);
-    const SweepPlan fig11_umax = plan_sweep(fig11.string(), {}, {parse_sweep_axis(kUmaxRange)}, 10);
-    const std::size_t vmax_at = list.add(fig11_vmax.jobs);
-    const std::size_t umax_at = list.add(fig11_umax.jobs);
-    std::vector<FigurePlan> plans;
-    std::vector<std::size_t> figure_at;
-    for (const FigureSpec& f : paper_figures()) {
-      request.out = fs::path(out) / ("fig" + std::to_string(f.number));
-      plans.push_back(plan_figure(f, request));
-      figure_at.push_back(list.add(plans.back().jobs));
-    }
+    PaperBatch batch(r.figures, r.out);
+    const PaperResults results = batch.run(r.threads);
+    const double missions_s = seconds_since(start);
 
-    BatchProgressDisplay progress("paper", quiet);
-    std::vector<BatchResult> results = run_batch(list.jobs(), threads, std::ref(progress));
-    for (const BatchResult& r : results) {
-      if (!r.error.empty()) throw std::runtime_error("a run failed: " + r.error);
+    const std::vector<GeneratedBlock> blocks = paper_blocks(results);
+    fs::create_directories(r.out / "tables");
+    for (const GeneratedBlock& b : blocks) {
+      write_file_atomically(r.out / "tables" / (b.id + ".md"), b.markdown);
     }
-    const double missions_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const std::string regenerated = replace_generated_blocks(document, r.doc.string(), blocks);
+    write_file_atomically(r.out / "results.md", regenerated);
+    if (r.update && regenerated != document) write_file_atomically(r.doc, regenerated);
 
-    PaperResults paper;
-    for (std::size_t i = 0; i < plans.size(); ++i) {
-      request.out = fs::path(out) / ("fig" + std::to_string(plans[i].spec->number));
-      paper.figures[plans[i].spec->number] =
-          finish_figure(plans[i], request, take(results, figure_at[i], plans[i].jobs.size()));
-    }
-    paper.fig11_vmax = sweep_runs(fig11_vmax, take(results, vmax_at, fig11_vmax.jobs.size()));
-    paper.fig11_umax = sweep_runs(fig11_umax, take(results, umax_at, fig11_umax.jobs.size()));
-    for (std::size_t i = 0; i < paper_experiments().size(); ++i) {
-      const PaperExperiment& e = paper_experiments()[i];
-      paper.runs[e.key] = take(results, experiment_at[i], e.last_seed - e.first_seed + 1);
-    }
-
-    const std::vector<GeneratedBlock> blocks = paper_blocks(paper);
-    fs::create_directories(fs::path(out) / "tables");
-    for (const GeneratedBlock& b : blocks)
-      write_file_atomically(fs::path(out) / "tables" / (b.id + ".md"), b.markdown);
-    const std::string regenerated = replace_generated_blocks(document, doc.string(), blocks);
-    write_file_atomically(fs::path(out) / "results.md", regenerated);
-    if (update && regenerated != document) write_file_atomically(doc, regenerated);
-
-    const double total_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::cout << "uavcov paper: " << list.jobs().size() << " missions in " << fixed(missions_s, 1)
-              << " s on " << threads << " thread" << (threads > 1 ? "s" : "") << ", "
-              << fixed(total_s, 1) << " s in all; " << blocks.size() << " tables in "
-              << (fs::path(out) / "tables").string() << "\n";
+    std::cout << "uavcov paper: " << batch.missions() << " missions in " << fixed(missions_s, 1)
+              << " s on " << r.threads << " thread" << (r.threads > 1 ? "s" : "") << ", "
+              << fixed(seconds_since(start), 1) << " s in all; " << blocks.size() << " tables in "
+              << (r.out / "tables").string() << "\n  " << r.doc.string() << ": ";
     if (regenerated == document) {
-      std::cout << "  " << doc.string() << ": every table is as generated\n";
-    } else if (update) {
-      std::cout << "  " << doc.string() << ": tables rewritten\n";
+      std::cout << "every table is as generated\n";
+    } else if (r.update) {
+      std::cout << "tables rewritten\n";
     } else {
-      std::cout << "  " << doc.string() << ": tables differ; diff -u " << doc.string() << " "
-                << (fs::path(out) / "results.md").string() << " (--update rewrites them)\n";
+      std::cout << "tables differ; diff -u " << r.doc.string() << " "
+                << (r.out / "results.md").string() << " (--update rewrites them)\n";
     }
     return kExitOk;
   } catch (const ScenarioError& e) {
     std::cerr << e.what() << "\n";
+    return kExitUsage;
+  } catch (const MissingScenarioError& e) {
+    std::cerr << "uavcov paper: " << e.what() << "\n";
     return kExitUsage;
   } catch (const GeneratedBlockError& e) {
     std::cerr << "uavcov paper: " << e.what() << "\n";
