@@ -7,7 +7,7 @@ source "$(dirname "$0")/common.sh"
 scenario=$src/scenarios/fig9.yaml
 sweep() { "$uavcov" sweep "$scenario" --set uav.vmax=0.8:1.2:0.4 --set duration=60 --seeds 2 -q "$@"; }
 sweep --jobs 2 --out "$work/two" >"$work/two.txt" || fail "sweep failed: $(cat "$work/two.txt")"
-sweep --jobs 1 --out "$work/one" --no-plot >/dev/null || fail "sweep on one thread failed"
+sweep --jobs 1 --out "$work/one" --no-plots >/dev/null || fail "sweep on one thread failed"
 check_images "$work/two/sweep.png" "$work/two/sweep.svg"
 cmp "$work/one/sweep.csv" "$work/two/sweep.csv" || fail "1 and 2 threads give different CSVs"
 

@@ -145,6 +145,8 @@ SCENARIO: the embedded figure 9 mission) as separate processes talking over Fast
 [monitor] on stderr; the summary goes to stdout. The executables are looked for beside uavcov,
 or in $UAVCOV_BIN_DIR.
 
+When the mission has ended, the monitor's report folder gets its plots (snapshots.png, .svg)
+and a report.html that shows them, unless --no-plots.
 Ctrl-C stops every process cleanly (the monitor writes the report of what it saw). A process
 that fails stops the run, and its last lines of stderr are shown.
 Exit status: 0 done, 1 a process failed, 2 bad usage or scenario, 130/143 interrupted.
