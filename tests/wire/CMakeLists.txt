@@ -1,12 +1,14 @@
-# Conversions between wire types and domain types: pure functions, no DDS participant.
+# Conversions between wire types and domain types, and docs/architecture.md's QoS numbers
+# against the code's: pure functions, no DDS participant.
 add_executable(uavcov_wire_tests
+  architecture_doc_test.cpp
   terrain_wire_test.cpp
   wire_convert_test.cpp
 )
 target_link_libraries(uavcov_wire_tests PRIVATE uavcov_dds uavcov_input GTest::gtest_main uavcov_warnings)
-# Every shipped scenario's briefing makes the round trip.
+# Every shipped scenario's briefing makes the round trip; docs/architecture.md is checked.
 target_compile_definitions(uavcov_wire_tests PRIVATE
-  UAVCOV_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+  UAVCOV_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios" UAVCOV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(uavcov_wire_tests)
 
 # Malformed samples on every per-tick topic during a real mission (needs root: its own
