@@ -59,11 +59,13 @@ struct WriterRecord {
   bool liveliness = false;  // the state topic: lost when its lease lapses
   bool lost = false;
   double last_alive = 0.0;
-  std::deque<Kept> kept;    // for late readers, oldest first
+  // For late readers: a ring of the last durable_depth samples, the oldest at `oldest`.
+  std::vector<Kept> kept;
+  std::size_t oldest = 0;
 };
 
 struct Delivery {
-  std::shared_ptr<ReaderRecord> reader;
+  ReaderRecord* reader;  // kept alive by Detail::readers or Detail::retired until delivered
   std::shared_ptr<const void> sample;  // null: the writer was lost
   WriterId writer = 0;
 };
@@ -79,6 +81,8 @@ struct MemoryBus::Detail {
   std::array<std::vector<std::shared_ptr<ReaderRecord>>, static_cast<std::size_t>(Topic::count)> readers;
   std::array<std::vector<WriterRecord*>, static_cast<std::size_t>(Topic::count)> writers;
   std::deque<Delivery> queue;
+  // Readers destroyed while deliveries to them may still be queued.
+  std::vector<std::shared_ptr<ReaderRecord>> retired;
   WriterId next_writer = 1;
   bool in_arrival_handler = false;
   std::string violation;  // what an on-arrival handler did that it may not
@@ -101,19 +105,29 @@ struct MemoryBus::Detail {
 
   void enqueue(const std::shared_ptr<ReaderRecord>& reader, std::shared_ptr<const void> sample,
                WriterId writer) {
-    queue.push_back({reader, std::move(sample), writer});
+    queue.push_back({reader.get(), std::move(sample), writer});
+  }
+
+  void keep(WriterRecord& w, std::int64_t key, const std::shared_ptr<const void>& sample) {
+    const std::size_t depth = durable_depth(w.topic);
+    if (depth == 1) {  // the latest of each instance
+      const auto it = std::find_if(w.kept.begin(), w.kept.end(),
+                                   [key](const Kept& k) { return k.key == key; });
+      if (it != w.kept.end()) {
+        it->sample = sample;
+      } else {
+        w.kept.push_back({key, sample});
+      }
+    } else if (w.kept.size() < depth) {
+      w.kept.push_back({key, sample});
+    } else {
+      w.kept[w.oldest] = {key, sample};
+      w.oldest = (w.oldest + 1) % depth;
+    }
   }
 
   void publish(WriterRecord& w, std::int64_t key, std::shared_ptr<const void> sample) {
-    const std::size_t depth = durable_depth(w.topic);
-    if (depth == 1) {
-      const auto it = std::find_if(w.kept.begin(), w.kept.end(),
-                                   [key](const Kept& k) { return k.key == key; });
-      if (it != w.kept.end()) w.kept.erase(it);
-    } else if (w.kept.size() >= depth) {
-      w.kept.pop_front();
-    }
-    w.kept.push_back({key, sample});
+    keep(w, key, sample);
     alive(w);
     for (const auto& r : readers_of(w.topic)) {
       if (r->alive && reaches(w.participant, r->participant)) enqueue(r, sample, w.id);
@@ -142,10 +156,12 @@ struct MemoryBus::Detail {
     }
   }
 
-  // A reader made late, or reconnected, gets what each writer kept.
+  // A reader made late, or reconnected, gets what each writer kept, oldest first.
   void replay(const std::shared_ptr<ReaderRecord>& r, const WriterRecord& w) {
     if (!reaches(w.participant, r->participant)) return;
-    for (const Kept& k : w.kept) enqueue(r, k.sample, w.id);
+    for (std::size_t i = 0; i < w.kept.size(); ++i) {
+      enqueue(r, w.kept[(w.oldest + i) % w.kept.size()].sample, w.id);
+    }
   }
 
   void add_reader(const std::shared_ptr<ReaderRecord>& r) {
@@ -161,6 +177,7 @@ struct MemoryBus::Detail {
     r->alive = false;
     auto& list = readers_of(r->topic);
     list.erase(std::remove(list.begin(), list.end(), r), list.end());
+    if (!queue.empty()) retired.push_back(r);
   }
 
   void add_writer(WriterRecord* w) {
@@ -338,6 +355,7 @@ std::size_t MemoryBus::deliver(std::size_t most) {
       d.in_arrival_handler = false;
       if (!d.violation.empty()) throw std::logic_error(std::exchange(d.violation, {}));
     }
+    d.retired.clear();
     d.check_leases();
     if (d.queue.empty()) return delivered;
   }

@@ -19,6 +19,28 @@ constexpr double kGiveUpSeconds = 1.0;
 
 std::string uav_topic(UavId id) { return "uav_state/uav" + std::to_string(id); }
 
+// The entry of `tick` in a tick-ordered window, made if absent.
+template <typename T>
+T& entry(std::deque<std::pair<Tick, T>>& window, Tick tick) {
+  auto it = std::lower_bound(window.begin(), window.end(), tick,
+                             [](const auto& e, Tick t) { return e.first < t; });
+  if (it == window.end() || it->first != tick) it = window.insert(it, {tick, T{}});
+  return it->second;
+}
+
+template <typename T>
+const T* find(const std::deque<std::pair<Tick, T>>& window, Tick tick) {
+  auto it = std::lower_bound(window.begin(), window.end(), tick,
+                             [](const auto& e, Tick t) { return e.first < t; });
+  return it != window.end() && it->first == tick ? &it->second : nullptr;
+}
+
+// Drops the entries before `tick`.
+template <typename T>
+void forget_before(std::deque<std::pair<Tick, T>>& window, Tick tick) {
+  while (!window.empty() && window.front().first < tick) window.pop_front();
+}
+
 }  // namespace
 
 MonitorNode::MonitorNode(MonitorConfig config, bus::Bus& bus, const Timebase& time, Log& log)
@@ -84,20 +106,20 @@ void MonitorNode::begin_recording() {
 
 void MonitorNode::on_clock(const std::shared_ptr<const ClockSample>& clock) {
   if (clock->mission_id != mission_->mission_id || state_ != State::recording) return;
-  clocks_[clock->tick] = {clock, time_.now()};
+  entry(clocks_, clock->tick) = {clock, time_.now()};
   barrier_timeouts_ = std::max(barrier_timeouts_, clock->barrier_timeouts);
   if (clock->finished && !finished_at_) {
     finished_at_ = clock->tick;
     finished_seen_ = time_.now();
   }
-  ++topics_["clock"].received;
+  ++clock_account_.received;
   advance();
 }
 
 void MonitorNode::on_truth(const std::shared_ptr<const TruthSample>& truth) {
   if (truth->mission_id != mission_->mission_id || state_ != State::recording) return;
-  truth_[truth->tick] = truth;
-  ++topics_["target_truth"].received;
+  entry(truth_, truth->tick) = truth;
+  ++truth_account_.received;
   advance();
 }
 
@@ -114,24 +136,24 @@ void MonitorNode::on_belief(const std::shared_ptr<const BeliefSample>& sample) {
 
 // The tick's data, when complete: the clock (with the states the world used) and the truth.
 bool MonitorNode::complete(Tick k) const {
-  return clocks_.find(k) != clocks_.end() && truth_.find(k) != truth_.end();
+  return find(clocks_, k) != nullptr && find(truth_, k) != nullptr;
 }
 
 void MonitorNode::record(Tick k) {
   const Scenario& s = mission_->mission.scenario;
-  const ClockSample& clock = *clocks_.at(k).clock;
+  const ClockSample& clock = *find(clocks_, k)->clock;
   if (!recorder_) {
     recorder_.emplace(s, terrain_->terrain, k);
     if (k > 0) {
       log_.info("joined late: statistics cover t >= " + std::to_string(s.time_of(k)) + " s");
     }
   }
-  recorder_->record(k, truth_.at(k)->targets, clock.states);
+  recorder_->record(k, (*find(truth_, k))->targets, clock.states);
   for (const UavState& st : clock.states) {
     worst_state_age_ = std::max(worst_state_age_, s.time_of(k) - st.time);
   }
-  topics_["clock"].expected += 1;
-  topics_["target_truth"].expected += 1;
+  clock_account_.expected += 1;
+  truth_account_.expected += 1;
   // In real time the world may use a UAV's state for two ticks (the next one was late): a state
   // is expected once. In lockstep the monitor does not read the state topic.
   if (state_reader_) {
@@ -150,7 +172,7 @@ void MonitorNode::record(Tick k) {
 void MonitorNode::advance() {
   if (!next_tick_) {
     if (clocks_.empty()) return;
-    next_tick_ = clocks_.begin()->first;
+    next_tick_ = clocks_.front().first;
   }
   for (;;) {
     const Tick k = *next_tick_;
@@ -159,9 +181,8 @@ void MonitorNode::advance() {
       record(k);
     } else {
       // Given up only when much later ticks are complete, or the world finished long ago.
-      const auto clock = clocks_.find(k);
-      const bool waited =
-          clock == clocks_.end() || time_.now() >= clock->second.seen + kGiveUpSeconds;
+      const TickClock* clock = find(clocks_, k);
+      const bool waited = clock == nullptr || time_.now() >= clock->seen + kGiveUpSeconds;
       const bool later_complete = waited && complete(k + kGiveUpAfter);
       const bool grace_over =
           finished_at_ && time_.now() >= finished_seen_ + config_.finish_grace;
@@ -169,8 +190,8 @@ void MonitorNode::advance() {
       if (!later_complete && !grace_over) break;
     }
     *next_tick_ = k + 1;
-    clocks_.erase(clocks_.begin(), clocks_.lower_bound(k + 1));
-    truth_.erase(truth_.begin(), truth_.lower_bound(k + 1));
+    forget_before(clocks_, k + 1);
+    forget_before(truth_, k + 1);
   }
   check_end();
 }
@@ -209,7 +230,7 @@ double MonitorNode::next_poll() const {
   double next = last_progress_ + config_.progress_period;
   if (finished_at_) next = std::min(next, finished_seen_ + config_.finish_grace);
   // An incomplete tick is given up after kGiveUpSeconds.
-  if (!clocks_.empty()) next = std::min(next, clocks_.begin()->second.seen + kGiveUpSeconds);
+  if (!clocks_.empty()) next = std::min(next, clocks_.front().second.seen + kGiveUpSeconds);
   return next;
 }
 

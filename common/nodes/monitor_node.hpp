@@ -6,6 +6,7 @@
 #include "mission_report.hpp"
 #include "node.hpp"
 
+#include <deque>
 #include <map>
 #include <memory>
 #include <optional>
@@ -81,14 +82,17 @@ class MonitorNode final : public Node {
   std::shared_ptr<const TerrainSample> terrain_;
   std::optional<MissionRecorder> recorder_;
 
-  std::map<Tick, TickClock> clocks_;
-  std::map<Tick, std::shared_ptr<const TruthSample>> truth_;
+  // The ticks not recorded yet, in tick order (they come nearly in order: few at a time).
+  std::deque<std::pair<Tick, TickClock>> clocks_;
+  std::deque<std::pair<Tick, std::shared_ptr<const TruthSample>>> truth_;
   std::optional<Tick> next_tick_;
   Tick last_recorded_ = -1;
   std::optional<Tick> finished_at_;
   double finished_seen_ = 0.0;
   std::uint64_t barrier_timeouts_ = 0;
   std::map<std::string, TopicAccount> topics_;
+  TopicAccount& clock_account_ = topics_["clock"];
+  TopicAccount& truth_account_ = topics_["target_truth"];
   std::map<UavId, Tick> last_counted_state_;
   double worst_state_age_ = 0.0;
   std::size_t uavs_alive_ = 0;

@@ -168,8 +168,8 @@ void UavNode::check_id() {
   if (settled || now >= check_since_ + config_.identity_check + kIdCheckSlack) go_live();
 }
 
-void UavNode::publish(const UavState& state) {
-  state_writer_->write(StateSample{mission_->mission_id, config_.session, state});
+void UavNode::publish(UavState state) {
+  state_writer_->write(StateSample{mission_->mission_id, config_.session, std::move(state)});
   last_write_ = last_state_ = time_.now();
 }
 
@@ -238,10 +238,11 @@ void UavNode::step(const ClockSample& clock, const CameraFrame& frame) {
   if (!lockstep()) {
     for (const auto& [id, t] : team_) heard.push_back(t.latest);
   }
-  const UavState& next = agent_->step(frame, lockstep() ? clock.states : heard);
+  UavState next = agent_->step(frame, lockstep() ? clock.states : heard);
   last_stepped_ = frame.tick;
-  publish(next);
-  if (next.tick % snapshot_interval(s) == 0) {
+  const bool snapshot_due = next.tick % snapshot_interval(s) == 0;
+  publish(std::move(next));
+  if (snapshot_due) {
     belief_writer_->write(BeliefSample{mission_->mission_id, agent_->snapshot()});
   }
 }

@@ -183,8 +183,12 @@ std::vector<UavState> WorldNode::states_for(Tick tick) {
   out.reserve(uavs_.size());
   for (auto& [id, slot] : uavs_) {
     if (!slot.live) continue;
-    auto it = std::upper_bound(slot.states.begin(), slot.states.end(), tick,
-                               [](Tick t, const auto& s) { return t < s->state.tick; });
+    // Nearly always the newest state is the one (lockstep: every UAV answered this tick).
+    auto it = slot.states.end();
+    if (!slot.states.empty() && slot.states.back()->state.tick > tick) {
+      it = std::upper_bound(slot.states.begin(), slot.states.end(), tick,
+                            [](Tick t, const auto& s) { return t < s->state.tick; });
+    }
     if (it == slot.states.begin()) continue;
     const UavState& latest = (*std::prev(it))->state;
     UavState relayed = latest;
