@@ -16,6 +16,8 @@ namespace {
 // state) can arrive after many later ticks from the other writers.
 constexpr Tick kGiveUpAfter = 2 * bus::kLockstepWindow;
 constexpr double kGiveUpSeconds = 1.0;
+// How long a monitor that joined in flight collects ticks before it picks the first it records.
+constexpr double kHistorySettles = 0.5;
 
 std::string uav_topic(UavId id) { return "uav_state/uav" + std::to_string(id); }
 
@@ -106,6 +108,7 @@ void MonitorNode::begin_recording() {
 
 void MonitorNode::on_clock(const std::shared_ptr<const ClockSample>& clock) {
   if (clock->mission_id != mission_->mission_id || state_ != State::recording) return;
+  if (clocks_.empty() && !next_tick_) first_clock_seen_ = time_.now();
   entry(clocks_, clock->tick) = {clock, time_.now()};
   barrier_timeouts_ = std::max(barrier_timeouts_, clock->barrier_timeouts);
   if (clock->finished && !finished_at_) {
@@ -172,6 +175,9 @@ void MonitorNode::record(Tick k) {
 void MonitorNode::advance() {
   if (!next_tick_) {
     if (clocks_.empty()) return;
+    // A reader matched in flight gets the writer's history and the live ticks in no certain
+    // order: unless tick 0 came, wait a moment for earlier ticks before the first is chosen.
+    if (clocks_.front().first > 0 && time_.now() < first_clock_seen_ + kHistorySettles) return;
     next_tick_ = clocks_.front().first;
   }
   for (;;) {
@@ -229,8 +235,10 @@ double MonitorNode::next_poll() const {
   if (state_ != State::recording) return kNever;
   double next = last_progress_ + config_.progress_period;
   if (finished_at_) next = std::min(next, finished_seen_ + config_.finish_grace);
-  // An incomplete tick is given up after kGiveUpSeconds.
+  // An incomplete tick is given up after kGiveUpSeconds; the first tick is chosen after
+  // kHistorySettles.
   if (!clocks_.empty()) next = std::min(next, clocks_.front().second.seen + kGiveUpSeconds);
+  if (!next_tick_ && !clocks_.empty()) next = std::min(next, first_clock_seen_ + kHistorySettles);
   return next;
 }
 

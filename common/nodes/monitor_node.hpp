@@ -86,6 +86,7 @@ class MonitorNode final : public Node {
   std::deque<std::pair<Tick, TickClock>> clocks_;
   std::deque<std::pair<Tick, std::shared_ptr<const TruthSample>>> truth_;
   std::optional<Tick> next_tick_;
+  double first_clock_seen_ = 0.0;
   Tick last_recorded_ = -1;
   std::optional<Tick> finished_at_;
   double finished_seen_ = 0.0;

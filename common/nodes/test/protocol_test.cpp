@@ -1,6 +1,7 @@
 // The protocol between world, UAVs and monitor, on the in-memory bus with a manual clock: the
 // cases that once needed real processes in network namespaces (late joiner, duplicate id, lost
 // and rejoining UAV, world restart, monitor started late) as ordinary unit tests.
+#include "briefing.hpp"
 #include "default_mission.hpp"
 #include "memory_bus.hpp"
 #include "mission_runner.hpp"
@@ -8,6 +9,7 @@
 #include "scenario_loader.hpp"
 #include "uav_node.hpp"
 #include "world_node.hpp"
+#include "world_sim.hpp"
 
 #include <gtest/gtest.h>
 
@@ -296,6 +298,44 @@ TEST_F(Protocol, AMonitorStartedLateReportsFromWhereItJoined) {
   EXPECT_DOUBLE_EQ(report->observed_to, 100.0);
   EXPECT_TRUE(report->ticks_missed.empty());
   EXPECT_NE(trace().find("joined late"), std::string::npos);
+}
+
+TEST_F(Protocol, AMonitorHearingLiveTicksBeforeTheHistoryRecordsFromTheOldest) {
+  // GIVEN a monitor briefed on a real-time mission (written here by hand, as a world would)
+  MonitorNode& m = monitor();
+  const auto hand = bus_.join("hand-made world");
+  const auto mission = hand->mission_writer();
+  const auto terrain = hand->terrain_writer();
+  const auto clock = hand->clock_writer(TimeMode::realtime);
+  const auto truth = hand->truth_writer(TimeMode::realtime);
+  const Scenario s = fig9(1.0);
+  const auto ground = std::make_shared<FlatTerrain>();
+  const WorldSim sim(s, ground);
+  mission->write(MissionSample{"hand", TimeMode::realtime, 1.0, as_briefed(make_mission(s), "hand")});
+  terrain->write(TerrainSample{"hand", TerrainKind::flat, ground});
+  const auto tick = [&](Tick k, bool finished) {
+    ClockSample c;
+    c.mission_id = "hand";
+    c.tick = k;
+    c.time = s.time_of(k);
+    c.finished = finished;
+    clock->write(c);
+    truth->write(TruthSample{"hand", k, s.time_of(k), sim.truth(k)});
+  };
+  ASSERT_TRUE(run_until([&] { return m.state() == MonitorNode::State::recording; }, 1.0));
+  // WHEN a live tick arrives before the history of the ticks before it
+  tick(8, false);
+  bus_.deliver();
+  for (Tick k = 0; k < 8; ++k) tick(k, false);
+  tick(9, false);
+  tick(10, true);
+  // THEN the report starts at the oldest tick and misses none
+  ASSERT_TRUE(run_until([&] { return m.done(); }, 10.0)) << trace();
+  const auto report = m.report(0.0);
+  ASSERT_TRUE(report);
+  EXPECT_EQ(report->observed_from, 0.0);
+  EXPECT_EQ(report->ticks_recorded, 11);
+  EXPECT_TRUE(report->ticks_missed.empty());
 }
 
 TEST_F(Protocol, AUavOutsideTheRosterStopsWithUsageStatus) {
