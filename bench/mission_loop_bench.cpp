@@ -1,0 +1,204 @@
+// The in-process mission loop of figure 9 and the world and report kernels it calls every tick
+// (issue 19: the loop at 1 000 000 ticks/s). `MissionLoop` is run_in_process as `uavcov sim`
+// calls it, without writing the report files; the kernels replay a tape of figure 9's mission
+// (truth, UAV positions and states of every tick), so each is measured on the inputs the loop
+// really gives it. docs/benchmarks.md has the figures.
+#include "briefing.hpp"
+#include "mission_report.hpp"
+#include "mission_runner.hpp"
+#include "scenario_loader.hpp"
+#include "terrain_factory.hpp"
+#include "uav_agent.hpp"
+#include "world_sim.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <map>
+#include <string>
+#include <vector>
+
+#ifndef UAVCOV_SCENARIO_DIR
+#define UAVCOV_SCENARIO_DIR "scenarios"
+#endif
+
+namespace uavcov {
+namespace {
+
+Scenario shipped(const std::string& name) {
+  return load_scenario_file(std::string(UAVCOV_SCENARIO_DIR) + "/" + name + ".yaml", {});
+}
+
+// What the loop hands the kernels at every tick of one mission.
+struct Tape {
+  Scenario scenario;
+  std::shared_ptr<const Terrain> terrain;
+  std::vector<std::vector<TargetTruth>> truth;       // per tick
+  std::vector<std::vector<UavPosition>> positions;   // per tick
+  std::vector<std::vector<UavState>> states;         // per tick
+  std::vector<TickCoverage> coverage;                // per tick
+};
+
+// The runner's loop (common/nodes/mission_runner.cpp), kept here only to record its inputs.
+Tape record_tape(const std::string& name) {
+  Tape tape{shipped(name), nullptr, {}, {}, {}, {}};
+  tape.terrain = make_terrain(tape.scenario);
+  const Mission mission = make_mission(tape.scenario);
+  const WorldSim world(tape.scenario, tape.terrain);
+  std::vector<UavAgent> agents;
+  for (const UavSpec& u : tape.scenario.uavs) agents.emplace_back(mission, u.id);
+  std::sort(agents.begin(), agents.end(),
+            [](const UavAgent& a, const UavAgent& b) { return a.id() < b.id(); });
+  std::vector<UavState> states;
+  for (const UavAgent& a : agents) states.push_back(a.initial_state());
+  const Tick last = tape.scenario.tick_count();
+  for (Tick k = 0; k <= last; ++k) {
+    tape.truth.push_back(world.truth(k));
+    tape.states.push_back(states);
+    std::vector<UavPosition> positions;
+    for (const UavState& s : states) positions.push_back({s.uav, s.position});
+    tape.coverage.push_back(compute_coverage(tape.scenario.camera, *tape.terrain, tape.truth.back(), positions));
+    tape.positions.push_back(positions);
+    if (k == last) break;
+    const auto frames = world.camera_frames(k, tape.truth.back(), positions, tape.coverage.back());
+    std::vector<UavState> next;
+    for (std::size_t i = 0; i < agents.size(); ++i) next.push_back(agents[i].step(frames[i], states));
+    states = std::move(next);
+  }
+  return tape;
+}
+
+const Tape& tape(const std::string& name) {
+  static std::map<std::string, Tape> tapes;
+  auto it = tapes.find(name);
+  if (it == tapes.end()) it = tapes.emplace(name, record_tape(name)).first;
+  return it->second;
+}
+
+const char* const kScenarios[] = {"fig9", "fig11", "team4"};
+
+void set_ticks_rate(benchmark::State& state, std::int64_t ticks) {
+  state.counters["ticks_per_s"] = benchmark::Counter(static_cast<double>(ticks), benchmark::Counter::kIsRate);
+}
+
+// The whole in-process mission: world, agents and recorder, the report built but not written.
+void MissionLoop(benchmark::State& state) {
+  const Scenario scenario = shipped(kScenarios[state.range(0)]);
+  const auto terrain = make_terrain(scenario);
+  std::int64_t ticks = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(run_in_process(scenario, terrain));
+    ticks += scenario.tick_count();
+  }
+  set_ticks_rate(state, ticks);
+  state.SetLabel(kScenarios[state.range(0)]);
+}
+BENCHMARK(MissionLoop)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+
+// Ground truth of every target at one tick.
+void WorldTruth(benchmark::State& state) {
+  const Tape& t = tape(kScenarios[state.range(0)]);
+  const WorldSim world(t.scenario, t.terrain);
+  const Tick last = t.scenario.tick_count();
+  Tick k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(world.truth(k));
+    k = k == last ? 0 : k + 1;
+  }
+  set_ticks_rate(state, static_cast<std::int64_t>(state.iterations()));
+  state.SetLabel(kScenarios[state.range(0)]);
+}
+BENCHMARK(WorldTruth)->Arg(0)->Arg(1)->Arg(2);
+
+// Who sees which target at one tick (the world's camera and the recorder both ask).
+void Coverage(benchmark::State& state) {
+  const Tape& t = tape(kScenarios[state.range(0)]);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(compute_coverage(t.scenario.camera, *t.terrain, t.truth[k], t.positions[k]));
+    k = k + 1 == t.truth.size() ? 0 : k + 1;
+  }
+  set_ticks_rate(state, static_cast<std::int64_t>(state.iterations()));
+  state.SetLabel(kScenarios[state.range(0)]);
+}
+BENCHMARK(Coverage)->Arg(0)->Arg(1)->Arg(2);
+
+// The camera frames of one tick, from its coverage (measurement noise drawn per sighting).
+void CameraFrames(benchmark::State& state) {
+  const Tape& t = tape(kScenarios[state.range(0)]);
+  const WorldSim world(t.scenario, t.terrain);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(world.camera_frames(static_cast<Tick>(k), t.truth[k], t.positions[k], t.coverage[k]));
+    k = k + 1 == t.truth.size() ? 0 : k + 1;
+  }
+  set_ticks_rate(state, static_cast<std::int64_t>(state.iterations()));
+  state.SetLabel(kScenarios[state.range(0)]);
+}
+BENCHMARK(CameraFrames)->Arg(0)->Arg(1)->Arg(2);
+
+// The world's part of a tick as the loop calls it: truth, coverage, camera frames.
+void WorldTick(benchmark::State& state) {
+  const Tape& t = tape(kScenarios[state.range(0)]);
+  const WorldSim world(t.scenario, t.terrain);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const auto truth = world.truth(static_cast<Tick>(k));
+    const auto coverage = compute_coverage(t.scenario.camera, *t.terrain, truth, t.positions[k]);
+    benchmark::DoNotOptimize(world.camera_frames(static_cast<Tick>(k), truth, t.positions[k], coverage));
+    k = k + 1 == t.truth.size() ? 0 : k + 1;
+  }
+  set_ticks_rate(state, static_cast<std::int64_t>(state.iterations()));
+  state.SetLabel(kScenarios[state.range(0)]);
+}
+BENCHMARK(WorldTick)->Arg(0)->Arg(1)->Arg(2);
+
+// The recorder's tick: coverage again (the monitor's own count), revisit, claim and loss
+// trackers, per-UAV sums, separation and the trajectory rows. A whole mission per pass, so the
+// trackers and rows grow as they do in a run.
+void RecorderRecord(benchmark::State& state) {
+  const Tape& t = tape(kScenarios[state.range(0)]);
+  std::int64_t ticks = 0;
+  for (auto _ : state) {
+    MissionRecorder recorder(t.scenario, t.terrain);
+    for (std::size_t k = 0; k < t.truth.size(); ++k) recorder.record(static_cast<Tick>(k), t.truth[k], t.states[k]);
+    benchmark::DoNotOptimize(recorder.ticks_recorded());
+    ticks += static_cast<std::int64_t>(t.truth.size());
+  }
+  set_ticks_rate(state, ticks);
+  state.SetLabel(kScenarios[state.range(0)]);
+}
+BENCHMARK(RecorderRecord)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+
+// The recorder's close: statistics, visits, gaps, losses and the report.
+void RecorderFinish(benchmark::State& state) {
+  const Tape& t = tape(kScenarios[state.range(0)]);
+  for (auto _ : state) {
+    state.PauseTiming();
+    MissionRecorder recorder(t.scenario, t.terrain);
+    for (std::size_t k = 0; k < t.truth.size(); ++k) recorder.record(static_cast<Tick>(k), t.truth[k], t.states[k]);
+    state.ResumeTiming();
+    benchmark::DoNotOptimize(recorder.finish(static_cast<Tick>(t.truth.size() - 1), "in-process"));
+  }
+  state.SetLabel(kScenarios[state.range(0)]);
+}
+BENCHMARK(RecorderFinish)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
+
+// Ground height under a target (the truth asks it of every target every tick): fig11's
+// 1001 x 1001 grid, at the targets' positions of the tape.
+void TerrainHeight(benchmark::State& state) {
+  const Tape& t = tape("fig11");
+  std::vector<Vec2> points;
+  for (const auto& row : t.truth) {
+    for (const TargetTruth& x : row) points.push_back(x.position.head<2>());
+  }
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(t.terrain->height(points[i]));
+    i = i + 1 == points.size() ? 0 : i + 1;
+  }
+}
+BENCHMARK(TerrainHeight);
+
+}  // namespace
+}  // namespace uavcov
