@@ -153,6 +153,26 @@ void WorldTick(benchmark::State& state) {
 }
 BENCHMARK(WorldTick)->Arg(0)->Arg(1)->Arg(2);
 
+// The same into buffers kept from tick to tick (the overloads a loop without allocations uses).
+void WorldTickInto(benchmark::State& state) {
+  const Tape& t = tape(kScenarios[state.range(0)]);
+  const WorldSim world(t.scenario, t.terrain);
+  std::vector<TargetTruth> truth;
+  TickCoverage coverage;
+  std::vector<CameraFrame> frames;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    world.truth(static_cast<Tick>(k), truth);
+    compute_coverage(t.scenario.camera, *t.terrain, truth, t.positions[k], coverage);
+    world.camera_frames(static_cast<Tick>(k), truth, t.positions[k], coverage, frames);
+    benchmark::DoNotOptimize(frames.data());
+    k = k + 1 == t.truth.size() ? 0 : k + 1;
+  }
+  set_ticks_rate(state, static_cast<std::int64_t>(state.iterations()));
+  state.SetLabel(kScenarios[state.range(0)]);
+}
+BENCHMARK(WorldTickInto)->Arg(0)->Arg(1)->Arg(2);
+
 // The recorder's tick: coverage again (the monitor's own count), revisit, claim and loss
 // trackers, per-UAV sums, separation and the trajectory rows. A whole mission per pass, so the
 // trackers and rows grow as they do in a run.
@@ -169,6 +189,23 @@ void RecorderRecord(benchmark::State& state) {
   state.SetLabel(kScenarios[state.range(0)]);
 }
 BENCHMARK(RecorderRecord)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+
+// The same given the world's coverage of each tick, which the recorder then does not count again.
+void RecorderRecordGivenCoverage(benchmark::State& state) {
+  const Tape& t = tape(kScenarios[state.range(0)]);
+  std::int64_t ticks = 0;
+  for (auto _ : state) {
+    MissionRecorder recorder(t.scenario, t.terrain);
+    for (std::size_t k = 0; k < t.truth.size(); ++k) {
+      recorder.record(static_cast<Tick>(k), t.truth[k], t.states[k], t.coverage[k]);
+    }
+    benchmark::DoNotOptimize(recorder.ticks_recorded());
+    ticks += static_cast<std::int64_t>(t.truth.size());
+  }
+  set_ticks_rate(state, ticks);
+  state.SetLabel(kScenarios[state.range(0)]);
+}
+BENCHMARK(RecorderRecordGivenCoverage)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 // The recorder's close: statistics, visits, gaps, losses and the report.
 void RecorderFinish(benchmark::State& state) {

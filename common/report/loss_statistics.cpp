@@ -5,7 +5,8 @@
 namespace uavcov {
 
 void LossTracker::record(const std::vector<UavState>& states) {
-  std::vector<const UavState*> sorted;
+  std::vector<const UavState*>& sorted = sorted_;
+  sorted.clear();
   for (const UavState& s : states) sorted.push_back(&s);
   std::sort(sorted.begin(), sorted.end(),
             [](const UavState* a, const UavState* b) { return a->uav < b->uav; });

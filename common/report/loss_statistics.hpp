@@ -48,6 +48,7 @@ class LossTracker {
   std::vector<TargetLoss> losses_;
   std::map<TargetId, std::size_t> open_;    // target -> index in losses_
   std::map<TargetId, double> last_seen_;    // target -> latest observation time
+  std::vector<const UavState*> sorted_;     // scratch of record(), kept for its capacity
 };
 
 }  // namespace uavcov

@@ -1,7 +1,5 @@
 #include "mission_report.hpp"
 
-#include "world_sim.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -33,20 +31,37 @@ MissionRecorder::MissionRecorder(const Scenario& scenario, std::shared_ptr<const
     trajectory_every_ =
         std::max<Tick>(1, std::llround(scenario.output.trajectory_period / scenario.dt));
   }
-  for (const UavSpec& u : scenario.uavs) uavs_[u.id].id = u.id;
+  for (const UavSpec& u : scenario.uavs) track_of(u.id);
+  // The rows of a whole mission at once, rather than the doublings of a growing vector.
+  const Tick ticks = std::max<Tick>(0, scenario.tick_count() - first_tick);
+  trajectories_.reserve(static_cast<std::size_t>(ticks / trajectory_every_ + 1) *
+                        (scenario.uavs.size() + scenario.targets.size()));
+}
+
+MissionRecorder::UavTrack& MissionRecorder::track_of(UavId uav) {
+  const auto it = std::lower_bound(uavs_.begin(), uavs_.end(), uav,
+                                   [](const UavTrack& t, UavId id) { return t.report.id < id; });
+  if (it != uavs_.end() && it->report.id == uav) return *it;
+  UavTrack track;
+  track.report.id = uav;
+  return *uavs_.insert(it, track);
 }
 
 void MissionRecorder::record(Tick tick, const std::vector<TargetTruth>& truth,
                              const std::vector<UavState>& states) {
+  positions_.resize(states.size());
+  for (std::size_t i = 0; i < states.size(); ++i) positions_[i] = {states[i].uav, states[i].position};
+  compute_coverage(scenario_.camera, *terrain_, truth, positions_, coverage_);
+  record(tick, truth, states, coverage_);
+}
+
+void MissionRecorder::record(Tick tick, const std::vector<TargetTruth>& truth,
+                             const std::vector<UavState>& states, const TickCoverage& coverage) {
   for (Tick k = next_expected_; k < tick; ++k) missed_.push_back(k);
   next_expected_ = tick + 1;
   ++ticks_recorded_;
   const double time = scenario_.time_of(tick);
 
-  std::vector<UavPosition> positions;
-  positions.reserve(states.size());
-  for (const UavState& s : states) positions.push_back({s.uav, s.position});
-  const TickCoverage coverage = compute_coverage(scenario_.camera, *terrain_, truth, positions);
   truth_tracker_.record(tick, time, coverage.seen_by);
   for (std::size_t j = 0; j < coverage.occluded_for.size() && j < occluded_ticks_.size(); ++j) {
     if (!coverage.occluded_for[j].empty() && coverage.seen_by[j].empty()) ++occluded_ticks_[j];
@@ -54,39 +69,39 @@ void MissionRecorder::record(Tick tick, const std::vector<TargetTruth>& truth,
 
   // What the UAVs claim: states of tick k carry the observations of frame k - 1.
   if (tick > first_tick_) {
-    std::vector<std::vector<UavId>> claims(truth.size());
+    claims_.resize(truth.size());
+    for (auto& c : claims_) c.clear();
     for (const UavState& s : states) {
       for (const Observation& o : s.observed) {
         const auto it = std::lower_bound(truth.begin(), truth.end(), o.target,
                                          [](const TargetTruth& t, TargetId id) { return t.target < id; });
         if (it != truth.end() && it->target == o.target) {
-          claims[static_cast<std::size_t>(it - truth.begin())].push_back(s.uav);
+          claims_[static_cast<std::size_t>(it - truth.begin())].push_back(s.uav);
         }
       }
     }
-    for (auto& c : claims) std::sort(c.begin(), c.end());
-    claim_tracker_.record(tick - 1, scenario_.time_of(tick - 1), claims);
+    for (auto& c : claims_) std::sort(c.begin(), c.end());
+    claim_tracker_.record(tick - 1, scenario_.time_of(tick - 1), claims_);
   }
 
   loss_tracker_.record(states);
 
   for (const UavState& s : states) {
-    UavReport& r = uavs_[s.uav];
-    r.id = s.uav;
+    UavTrack& track = track_of(s.uav);
+    UavReport& r = track.report;
     ++r.states;
     r.last_state_time = s.time;
-    const auto last = last_state_.find(s.uav);
-    if (last != last_state_.end()) {
-      const double interval = s.time - last->second.time;
-      r.distance += (s.position - last->second.position).norm();
+    if (track.previous) {
+      const Previous& last = *track.previous;
+      const double interval = s.time - last.time;
+      r.distance += (s.position - last.position).norm();
       if (s.mode == UavMode::avoiding) r.hold_time += interval;
       if (s.mode == UavMode::idle) r.idle_time += interval;
-      if (s.pursuit != last->second.pursuit && s.pursuit != 0) ++r.pursuit_switches;
+      if (s.pursuit != last.pursuit && s.pursuit != 0) ++r.pursuit_switches;
     } else if (s.pursuit != 0) {
       ++r.pursuit_switches;
     }
-    last_state_[s.uav] = s;
-    last_state_[s.uav].observed.clear();
+    track.previous = Previous{s.time, s.position, s.pursuit};
   }
   for (std::size_t a = 0; a < states.size(); ++a) {
     for (std::size_t b = a + 1; b < states.size(); ++b) {
@@ -140,7 +155,7 @@ MissionReport MissionRecorder::finish(Tick last_tick, const std::string& runner)
     r.targets.push_back({truth[j], occluded_ticks_[j], claimed[j]});
     r.occluded_moments += occluded_ticks_[j];
   }
-  for (const auto& [id, u] : uavs_) r.uavs.push_back(u);
+  for (const UavTrack& u : uavs_) r.uavs.push_back(u.report);
   r.min_separation = min_separation_;
   r.visits = truth_tracker_.visits();
   r.gaps = truth_tracker_.gaps();

@@ -7,6 +7,7 @@
 #include "revisit_statistics.hpp"
 #include "scenario.hpp"
 #include "terrain.hpp"
+#include "world_sim.hpp"
 
 #include <map>
 #include <memory>
@@ -91,9 +92,15 @@ class MissionRecorder {
                   Tick first_tick = 0);
 
   // One tick: the ground truth and the UAVs' states whose pose is at this tick. Ticks come in
-  // increasing order; missing ones are reported as missed.
+  // increasing order; missing ones are reported as missed. Allocates nothing per tick but the
+  // report's own growth (visits, gaps, trajectory rows).
   void record(Tick tick, const std::vector<TargetTruth>& truth,
               const std::vector<UavState>& states);
+  // The same with the tick's coverage already computed by the caller (the in-process world
+  // computes it for its cameras), which saves counting it twice.
+  // @pre coverage == compute_coverage(camera, terrain, truth, the states' positions).
+  void record(Tick tick, const std::vector<TargetTruth>& truth,
+              const std::vector<UavState>& states, const TickCoverage& coverage);
   // Closes the statistics at `last_tick` (inclusive).
   MissionReport finish(Tick last_tick, const std::string& runner);
 
@@ -111,12 +118,27 @@ class MissionRecorder {
   RevisitTracker truth_tracker_;
   RevisitTracker claim_tracker_;
   LossTracker loss_tracker_;
+  // What the sums of a UAV need from its previous state.
+  struct Previous {
+    double time = 0.0;
+    Vec2 position = Vec2::Zero();
+    TargetId pursuit = 0;
+  };
+  struct UavTrack {
+    UavReport report;
+    std::optional<Previous> previous;
+  };
+  UavTrack& track_of(UavId uav);
+
   std::vector<int> occluded_ticks_;
-  std::map<UavId, UavReport> uavs_;
-  std::map<UavId, UavState> last_state_;
+  std::vector<UavTrack> uavs_;  // sorted by id
   std::optional<double> min_separation_;
   std::vector<TrajectoryRow> trajectories_;
   Tick trajectory_every_ = 1;
+  // Per-tick scratch, kept so that its capacity carries over from tick to tick.
+  std::vector<UavPosition> positions_;
+  TickCoverage coverage_;
+  std::vector<std::vector<UavId>> claims_;
 };
 
 }  // namespace uavcov

@@ -9,6 +9,18 @@ namespace uavcov {
 // (5) for a target at ground height z: R = (Z - z) tan(alpha / 2).
 double footprint_radius(const CameraSpec& camera, double ground_height = 0.0);
 
+// (5) with tan(alpha / 2) computed once, for the coverage count that asks it of every target
+// every tick. radius(z) equals footprint_radius(camera, z) bit for bit.
+class Footprint {
+ public:
+  explicit Footprint(const CameraSpec& camera);
+  double radius(double ground_height) const { return (altitude_ - ground_height) * tan_half_fov_; }
+
+ private:
+  double altitude_;
+  double tan_half_fov_;
+};
+
 struct Sighting {
   bool in_footprint = false;
   bool occluded = false;  // inside the footprint but the terrain blocks the line of sight
@@ -19,5 +31,9 @@ struct Sighting {
 // `target` (x, y, z on the ground).
 Sighting camera_sighting(const CameraSpec& camera, const Terrain& terrain, const Vec2& uav_xy,
                          const Vec3& target);
+// The same with the target's footprint radius already known (footprint_radius(camera,
+// target.z())), for loops over every UAV-target pair.
+Sighting camera_sighting(const CameraSpec& camera, const Terrain& terrain, const Vec2& uav_xy,
+                         const Vec3& target, double radius);
 
 }  // namespace uavcov

@@ -59,6 +59,7 @@ TargetMotion::TargetMotion(const TargetSpec& spec, std::uint64_t seed)
   const double period = 60.0 + 120.0 * unit_uniform(hash_counter(seed, {kSpeedStream, id, 0}));
   omega_ = 2.0 * kPi / period;
   phi_ = 2.0 * kPi * unit_uniform(hash_counter(seed, {kSpeedStream, id, 1}));
+  cos_phi_ = std::cos(phi_);
 }
 
 TargetMotion::TargetMotion(const TargetSpec& spec, const Scenario& scenario)
@@ -77,6 +78,7 @@ TargetMotion::TargetMotion(const TargetSpec& spec, const Scenario& scenario)
   const double period = 60.0 + 120.0 * unit_uniform(hash_counter(seed, {kSpeedStream, id, 0}));
   omega_ = 2.0 * kPi / period;
   phi_ = 2.0 * kPi * unit_uniform(hash_counter(seed, {kSpeedStream, id, 1}));
+  cos_phi_ = std::cos(phi_);
   if (kind_ == MotionKind::random_walk) draw_random_walk(spec, scenario);
 }
 
@@ -169,8 +171,29 @@ double TargetMotion::arc(double t) const {
     const Leg& l = leg_at(t);
     return l.arc + l.velocity.norm() * std::max(0.0, t - l.start);
   }
-  const double drift = variation_ * (std::cos(phi_) - std::cos(omega_ * t + phi_)) / omega_;
+  return path_arc(t, omega_ * t + phi_);
+}
+
+double TargetMotion::path_arc(double t, double angle) const {
+  const double drift = variation_ * (cos_phi_ - std::cos(angle)) / omega_;
   return start_arc_ + speed_ * (t + drift);
+}
+
+TargetMotion::State TargetMotion::state(double t) const {
+  if (kind_ == MotionKind::random_walk) {
+    const Leg& l = leg_at(t);
+    const Vec2 p = l.from + l.velocity * (t - l.start);
+    double sx = 1.0;
+    double sy = 1.0;
+    const Vec2 folded(reflect(p.x(), region_.width, &sx), reflect(p.y(), region_.height, &sy));
+    return {folded, Vec2(sx * l.velocity.x(), sy * l.velocity.y())};
+  }
+  // position(t) and velocity(t) with the arc, the fold and the segment found once.
+  const double angle = omega_ * t + phi_;
+  const double s = path_arc(t, angle);
+  const TargetPath::Pose pose = path_.pose(s);
+  if (!path_.moving(s)) return {pose.position, Vec2::Zero()};
+  return {pose.position, speed_ * (1.0 + variation_ * std::sin(angle)) * pose.direction};
 }
 
 double TargetMotion::speed(double t) const {

@@ -33,6 +33,13 @@ class TargetMotion {
   double speed(double t) const;
   Vec2 position(double t) const;
   Vec2 velocity(double t) const;
+  // position(t) and velocity(t) in one call, equal to them bit for bit and about three times
+  // cheaper (the world asks both of every target every tick).
+  struct State {
+    Vec2 position;
+    Vec2 velocity;
+  };
+  State state(double t) const;
 
  private:
   struct Leg {
@@ -44,6 +51,8 @@ class TargetMotion {
   void draw_random_walk(const TargetSpec& spec, const Scenario& scenario);
   static PathSpec draw_route(const TargetSpec& spec, const Scenario& scenario);
   const Leg& leg_at(double t) const;
+  // arc(t) on a path, given omega t + phi.
+  double path_arc(double t, double angle) const;
 
   TargetId id_;
   MotionKind kind_ = MotionKind::path;
@@ -53,6 +62,7 @@ class TargetMotion {
   double variation_;
   double omega_;
   double phi_;
+  double cos_phi_ = 1.0;  // cos(phi_), constant in arc(t)
   RegionSpec region_;
   std::vector<Leg> legs_;  // random walk
 };

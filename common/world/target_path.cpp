@@ -18,10 +18,12 @@ TargetPath::TargetPath(const PathSpec& spec)
   vertices_ = spec.points;
   if (kind_ == PathKind::loop) vertices_.push_back(spec.points.front());
   cumulative_.assign(vertices_.size(), 0.0);
+  directions_.assign(vertices_.size(), Vec2::Zero());
   for (std::size_t i = 1; i < vertices_.size(); ++i) {
     const double segment = (vertices_[i] - vertices_[i - 1]).norm();
     if (!(segment > 0.0)) throw std::invalid_argument("path has a zero-length segment");
     cumulative_[i] = cumulative_[i - 1] + segment;
+    directions_[i] = (vertices_[i] - vertices_[i - 1]).normalized();
   }
   length_ = cumulative_.back();
 }
@@ -57,10 +59,7 @@ Vec2 TargetPath::position_folded(double f) const {
     const double angle = (clockwise_ ? -1.0 : 1.0) * f / radius_;
     return center_ + radius_ * Vec2(std::cos(angle), std::sin(angle));
   }
-  const auto it = std::upper_bound(cumulative_.begin(), cumulative_.end(), f);
-  const std::size_t i =
-      std::min<std::size_t>(static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - cumulative_.begin(), 1)),
-                            cumulative_.size() - 1);
+  const std::size_t i = segment_at(f);
   const double segment = cumulative_[i] - cumulative_[i - 1];
   const double t = std::clamp((f - cumulative_[i - 1]) / segment, 0.0, 1.0);
   return vertices_[i - 1] + t * (vertices_[i] - vertices_[i - 1]);
@@ -72,11 +71,14 @@ Vec2 TargetPath::direction_folded(double f) const {
     const Vec2 radial(std::cos(angle), std::sin(angle));
     return clockwise_ ? Vec2(radial.y(), -radial.x()) : Vec2(-radial.y(), radial.x());
   }
+  return directions_[segment_at(f)];
+}
+
+std::size_t TargetPath::segment_at(double f) const {
   const auto it = std::upper_bound(cumulative_.begin(), cumulative_.end(), f);
-  const std::size_t i =
-      std::min<std::size_t>(static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - cumulative_.begin(), 1)),
-                            cumulative_.size() - 1);
-  return (vertices_[i] - vertices_[i - 1]).normalized();
+  return std::min<std::size_t>(
+      static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - cumulative_.begin(), 1)),
+      cumulative_.size() - 1);
 }
 
 Vec2 TargetPath::position(double s) const {
@@ -90,46 +92,55 @@ Vec2 TargetPath::direction(double s) const {
   return sign * direction_folded(f);
 }
 
+TargetPath::Pose TargetPath::pose(double s) const {
+  double sign = 1.0;
+  const double f = fold(s, &sign);
+  if (kind_ == PathKind::circle) return {position_folded(f), sign * direction_folded(f)};
+  const std::size_t i = segment_at(f);
+  const double segment = cumulative_[i] - cumulative_[i - 1];
+  const double t = std::clamp((f - cumulative_[i - 1]) / segment, 0.0, 1.0);
+  return {vertices_[i - 1] + t * (vertices_[i] - vertices_[i - 1]), sign * directions_[i]};
+}
+
 bool TargetPath::moving(double s) const { return kind_ != PathKind::polyline || s < length_; }
 
 double TargetPath::project(const Vec2& p, const Vec2& velocity) const {
-  struct Candidate {
-    double distance;
-    double s;
-  };
-  std::vector<Candidate> candidates;
-  if (kind_ == PathKind::circle) {
-    const Vec2 r = p - center_;
-    double angle = r.squaredNorm() > 0.0 ? std::atan2(r.y(), r.x()) : 0.0;
-    if (clockwise_) angle = -angle;
-    if (angle < 0.0) angle += 2.0 * kPi;
-    candidates.push_back({std::abs(r.norm() - radius_), angle * radius_});
-  } else {
+  // Every candidate point, in a fixed order, as (distance to p, arc): enumerated twice below
+  // rather than stored, so that a projection (every measurement a UAV merges) allocates nothing.
+  const auto each_candidate = [&](auto&& visit) {
+    if (kind_ == PathKind::circle) {
+      const Vec2 r = p - center_;
+      double angle = r.squaredNorm() > 0.0 ? std::atan2(r.y(), r.x()) : 0.0;
+      if (clockwise_) angle = -angle;
+      if (angle < 0.0) angle += 2.0 * kPi;
+      visit(std::abs(r.norm() - radius_), angle * radius_);
+      return;
+    }
     for (std::size_t i = 1; i < vertices_.size(); ++i) {
       const Vec2 a = vertices_[i - 1];
       const Vec2 ab = vertices_[i] - a;
       const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
       const double f = cumulative_[i - 1] + t * (cumulative_[i] - cumulative_[i - 1]);
       const double d = (a + t * ab - p).norm();
-      candidates.push_back({d, f});
-      if (kind_ == PathKind::back_and_forth) candidates.push_back({d, 2.0 * length_ - f});
+      visit(d, f);
+      if (kind_ == PathKind::back_and_forth) visit(d, 2.0 * length_ - f);
     }
-  }
+  };
   double best_distance = std::numeric_limits<double>::infinity();
-  for (const auto& c : candidates) best_distance = std::min(best_distance, c.distance);
+  each_candidate([&](double d, double) { best_distance = std::min(best_distance, d); });
   // Candidates as near as the nearest (within a millimetre) are told apart by the direction of
   // motion; the first of equals wins, which keeps the choice deterministic.
   const double tolerance = 1e-3;
   double best_s = 0.0;
   double best_alignment = -std::numeric_limits<double>::infinity();
-  for (const auto& c : candidates) {
-    if (c.distance > best_distance + tolerance) continue;
-    const double alignment = velocity.squaredNorm() > 0.0 ? direction(c.s).dot(velocity) : 0.0;
+  each_candidate([&](double d, double s) {
+    if (d > best_distance + tolerance) return;
+    const double alignment = velocity.squaredNorm() > 0.0 ? direction(s).dot(velocity) : 0.0;
     if (alignment > best_alignment + 1e-12) {
       best_alignment = alignment;
-      best_s = c.s;
+      best_s = s;
     }
-  }
+  });
   return best_s;
 }
 

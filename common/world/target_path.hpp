@@ -22,6 +22,13 @@ class TargetPath {
   Vec2 position(double s) const;
   // Unit direction of motion at s (for back-and-forth, reversed on the way back).
   Vec2 direction(double s) const;
+  // Both at once (one fold and one segment search): what a target's truth needs every tick.
+  // Equal bit for bit to position(s) and direction(s).
+  struct Pose {
+    Vec2 position;
+    Vec2 direction;
+  };
+  Pose pose(double s) const;
   // Whether a target at s is still moving (false at the end of a polyline).
   bool moving(double s) const;
 
@@ -34,12 +41,15 @@ class TargetPath {
   // Position and direction on the folded path, f in [0, L].
   Vec2 position_folded(double f) const;
   Vec2 direction_folded(double f) const;
+  // The segment (index of its end vertex) that holds folded coordinate f.
+  std::size_t segment_at(double f) const;
   // Maps s to the folded coordinate and the direction sign (+1 forwards, -1 backwards).
   double fold(double s, double* sign) const;
 
   PathKind kind_;
   std::vector<Vec2> vertices_;      // closed loops repeat the first vertex at the end
   std::vector<double> cumulative_;  // arc length at each vertex
+  std::vector<Vec2> directions_;    // unit direction of the segment ending at each vertex
   double length_ = 0.0;
   Vec2 center_ = Vec2::Zero();
   double radius_ = 0.0;

@@ -17,16 +17,29 @@ TickCoverage compute_coverage(const CameraSpec& camera, const Terrain& terrain,
                               const std::vector<TargetTruth>& truth,
                               const std::vector<UavPosition>& uavs) {
   TickCoverage coverage;
-  coverage.seen_by.resize(truth.size());
-  coverage.occluded_for.resize(truth.size());
+  compute_coverage(camera, terrain, truth, uavs, coverage);
+  return coverage;
+}
+
+void compute_coverage(const CameraSpec& camera, const Terrain& terrain,
+                      const std::vector<TargetTruth>& truth, const std::vector<UavPosition>& uavs,
+                      TickCoverage& out) {
+  out.seen_by.resize(truth.size());
+  out.occluded_for.resize(truth.size());
+  const Footprint footprint(camera);
   for (std::size_t j = 0; j < truth.size(); ++j) {
+    std::vector<UavId>& seen = out.seen_by[j];
+    std::vector<UavId>& hidden = out.occluded_for[j];
+    seen.clear();
+    hidden.clear();
+    const Vec3& target = truth[j].position;
+    const double radius = footprint.radius(target.z());
     for (const UavPosition& u : uavs) {
-      const Sighting s = camera_sighting(camera, terrain, u.position, truth[j].position);
-      if (s.seen()) coverage.seen_by[j].push_back(u.uav);
-      if (s.occluded) coverage.occluded_for[j].push_back(u.uav);
+      const Sighting s = camera_sighting(camera, terrain, u.position, target, radius);
+      if (s.seen()) seen.push_back(u.uav);
+      if (s.occluded) hidden.push_back(u.uav);
     }
   }
-  return coverage;
 }
 
 WorldSim::WorldSim(const Scenario& scenario, std::shared_ptr<const Terrain> terrain)
@@ -40,33 +53,51 @@ WorldSim::WorldSim(const Scenario& scenario, std::shared_ptr<const Terrain> terr
 }
 
 std::vector<TargetTruth> WorldSim::truth(Tick k) const {
-  const double t = scenario_.time_of(k);
   std::vector<TargetTruth> out;
-  out.reserve(targets_.size());
-  for (const TargetMotion& m : targets_) {
-    const Vec2 xy = m.position(t);
-    out.push_back({m.id(), k, t, Vec3(xy.x(), xy.y(), terrain_->height(xy)), m.velocity(t)});
-  }
+  truth(k, out);
   return out;
+}
+
+void WorldSim::truth(Tick k, std::vector<TargetTruth>& out) const {
+  const double t = scenario_.time_of(k);
+  out.resize(targets_.size());
+  for (std::size_t j = 0; j < targets_.size(); ++j) {
+    const TargetMotion& m = targets_[j];
+    const TargetMotion::State x = m.state(t);
+    out[j] = {m.id(), k, t, Vec3(x.position.x(), x.position.y(), terrain_->height(x.position)),
+              x.velocity};
+  }
 }
 
 std::vector<CameraFrame> WorldSim::camera_frames(Tick k, const std::vector<TargetTruth>& truth,
                                                  const std::vector<UavPosition>& uavs,
                                                  const TickCoverage& coverage) const {
+  std::vector<CameraFrame> frames;
+  camera_frames(k, truth, uavs, coverage, frames);
+  return frames;
+}
+
+void WorldSim::camera_frames(Tick k, const std::vector<TargetTruth>& truth,
+                             const std::vector<UavPosition>& uavs, const TickCoverage& coverage,
+                             std::vector<CameraFrame>& frames) const {
   const double t = scenario_.time_of(k);
   const EstimationSpec& e = scenario_.estimation;
-  std::vector<CameraFrame> frames(uavs.size());
+  frames.resize(uavs.size());
   for (std::size_t i = 0; i < uavs.size(); ++i) {
     frames[i].uav = uavs[i].uav;
     frames[i].tick = k;
     frames[i].time = t;
+    frames[i].seen.clear();
+    frames[i].occluded = 0;
   }
   for (std::size_t j = 0; j < truth.size(); ++j) {
     const auto target = static_cast<std::uint64_t>(truth[j].target);
+    const auto& seen = coverage.seen_by[j];
+    const auto& hidden = coverage.occluded_for[j];
+    // Most targets are in nobody's footprint.
+    if (seen.empty() && hidden.empty()) continue;
     for (std::size_t i = 0; i < uavs.size(); ++i) {
       const UavId uav = uavs[i].uav;
-      const auto& seen = coverage.seen_by[j];
-      const auto& hidden = coverage.occluded_for[j];
       if (std::find(hidden.begin(), hidden.end(), uav) != hidden.end()) ++frames[i].occluded;
       if (std::find(seen.begin(), seen.end(), uav) == seen.end()) continue;
       const auto u = static_cast<std::uint64_t>(uav);
@@ -83,7 +114,6 @@ std::vector<CameraFrame> WorldSim::camera_frames(Tick k, const std::vector<Targe
       frames[i].seen.push_back(o);
     }
   }
-  return frames;
 }
 
 }  // namespace uavcov

@@ -28,6 +28,11 @@ struct TickCoverage {
 TickCoverage compute_coverage(const CameraSpec& camera, const Terrain& terrain,
                               const std::vector<TargetTruth>& truth,
                               const std::vector<UavPosition>& uavs);
+// The same into `out`, whose vectors keep their capacity from tick to tick: a loop that passes
+// the same TickCoverage every tick allocates nothing once the lists have grown.
+void compute_coverage(const CameraSpec& camera, const Terrain& terrain,
+                      const std::vector<TargetTruth>& truth, const std::vector<UavPosition>& uavs,
+                      TickCoverage& out);
 
 class WorldSim {
  public:
@@ -41,12 +46,18 @@ class WorldSim {
 
   // Ground truth of every target at tick k, sorted by target id.
   std::vector<TargetTruth> truth(Tick k) const;
+  // The same into `out` (resized to the number of targets; no allocation once it has them).
+  void truth(Tick k, std::vector<TargetTruth>& out) const;
 
   // The camera frames of tick k for the given UAVs (same order), with measurement errors drawn
   // from the seed per (tick, UAV, target), so the order of the calls does not matter.
   std::vector<CameraFrame> camera_frames(Tick k, const std::vector<TargetTruth>& truth,
                                          const std::vector<UavPosition>& uavs,
                                          const TickCoverage& coverage) const;
+  // The same into `out` (resized to the UAVs; each frame's sightings keep their capacity).
+  void camera_frames(Tick k, const std::vector<TargetTruth>& truth,
+                     const std::vector<UavPosition>& uavs, const TickCoverage& coverage,
+                     std::vector<CameraFrame>& out) const;
 
  private:
   Scenario scenario_;

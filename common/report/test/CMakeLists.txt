@@ -1,6 +1,7 @@
 # Unit tests of uavcov_report. Every source listed, no globbing.
 add_executable(uavcov_report_tests
   loss_statistics_test.cpp
+  mission_recorder_test.cpp
   revisit_statistics_test.cpp
 )
 target_link_libraries(uavcov_report_tests PRIVATE uavcov_report uavcov_testing GTest::gtest_main uavcov_warnings)

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace uavcov {
 namespace {
@@ -288,6 +289,74 @@ TEST(TargetMotion, ThePathKindIsTheSameWithEitherConstructor) {
   for (int k = 0; k <= 200; ++k) {
     EXPECT_EQ(a.position(0.37 * k), b.position(0.37 * k));
     EXPECT_EQ(a.velocity(0.37 * k), b.velocity(0.37 * k));
+  }
+}
+
+}  // namespace
+}  // namespace uavcov
+
+// ---- state(t): position and velocity in one call (issue 19) ----------------------------------
+
+namespace uavcov {
+namespace {
+
+// Every motion kind, each with speed fluctuation, so that the arc, the fold, the segment search
+// and the reflections all take part.
+std::vector<TargetMotion> one_of_each_kind() {
+  std::vector<TargetMotion> motions;
+  TargetSpec polyline;
+  polyline.id = 1;
+  polyline.path.kind = PathKind::polyline;
+  polyline.path.points = {Vec2(0.0, 0.0), Vec2(10.0, 0.0), Vec2(10.0, 7.0)};
+  polyline.speed = 0.4;
+  polyline.speed_variation = 0.2;
+  motions.emplace_back(polyline, 3);  // stops at t of about 42 s, inside the times below
+  TargetSpec back_and_forth = polyline;
+  back_and_forth.path.kind = PathKind::back_and_forth;
+  motions.emplace_back(back_and_forth, 3);
+  motions.emplace_back(square_target(0.2), 3);  // loop
+  TargetSpec circle;
+  circle.id = 4;
+  circle.path.kind = PathKind::circle;
+  circle.path.center = Vec2(20.0, 20.0);
+  circle.path.radius = 6.0;
+  circle.path.clockwise = true;
+  circle.speed = 0.3;
+  circle.speed_variation = 0.2;
+  motions.emplace_back(circle, 3);
+  const Scenario walk = walk_scenario(5);
+  motions.emplace_back(walk.targets[0], walk);
+  const Scenario roads = road_scenario(3);
+  motions.emplace_back(roads.targets[0], roads);
+  return motions;
+}
+
+TEST(TargetMotion, StateIsPositionAndVelocityBitForBit) {
+  // GIVEN one motion of every kind
+  // WHEN state(t) is asked at every tick of 500 s and at odd times between
+  // THEN it is exactly position(t) and velocity(t): the world's truth may use either.
+  for (const TargetMotion& m : one_of_each_kind()) {
+    for (int k = 0; k <= 5000; ++k) {
+      for (const double t : {0.1 * k, 0.1 * k + 0.0371}) {
+        const TargetMotion::State x = m.state(t);
+        ASSERT_EQ(x.position, m.position(t)) << "target " << m.id() << ", t = " << t;
+        ASSERT_EQ(x.velocity, m.velocity(t)) << "target " << m.id() << ", t = " << t;
+      }
+    }
+  }
+}
+
+TEST(TargetPath, PoseIsPositionAndDirectionBitForBit) {
+  // Vertices and their neighbourhoods included: the segment search must pick the same segment.
+  for (const TargetMotion& m : one_of_each_kind()) {
+    if (m.kind() == MotionKind::random_walk) continue;
+    const TargetPath& path = m.path();
+    for (int i = -50; i <= 4000; ++i) {
+      const double s = 0.05 * i;
+      const TargetPath::Pose pose = path.pose(s);
+      ASSERT_EQ(pose.position, path.position(s)) << "target " << m.id() << ", s = " << s;
+      ASSERT_EQ(pose.direction, path.direction(s)) << "target " << m.id() << ", s = " << s;
+    }
   }
 }
 

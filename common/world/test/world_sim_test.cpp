@@ -213,3 +213,76 @@ TEST(CameraFrames, NoiseDiffersBetweenTicksAndBetweenUavs) {
 
 }  // namespace
 }  // namespace uavcov
+
+// ---- the overloads that fill a caller's buffers (issue 19) -----------------------------------
+
+namespace uavcov {
+namespace {
+
+void expect_same_frames(const std::vector<CameraFrame>& a, const std::vector<CameraFrame>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].uav, b[i].uav);
+    EXPECT_EQ(a[i].tick, b[i].tick);
+    EXPECT_EQ(a[i].time, b[i].time);
+    EXPECT_EQ(a[i].occluded, b[i].occluded);
+    ASSERT_EQ(a[i].seen.size(), b[i].seen.size());
+    for (std::size_t n = 0; n < a[i].seen.size(); ++n) {
+      EXPECT_EQ(a[i].seen[n].target, b[i].seen[n].target);
+      EXPECT_EQ(a[i].seen[n].time, b[i].seen[n].time);
+      EXPECT_EQ(a[i].seen[n].position, b[i].seen[n].position);
+      EXPECT_EQ(a[i].seen[n].velocity, b[i].seen[n].velocity);
+    }
+  }
+}
+
+TEST(WorldSim, BuffersReusedFromTickToTickGiveWhatFreshCallsGive) {
+  // GIVEN one set of buffers carried over 300 ticks, with a UAV that comes and goes (so a
+  // buffer holds more frames, sightings and occlusions from an earlier tick than this one has)
+  // WHEN truth, coverage and frames are written into them
+  // THEN every tick equals the allocating calls exactly: nothing stale survives.
+  const WorldSim world(camera_scenario(), std::make_shared<WallTerrain>());
+  const WorldSim open_world(camera_scenario(), std::make_shared<FlatTerrain>());
+  std::vector<TargetTruth> truth;
+  TickCoverage coverage;
+  std::vector<CameraFrame> frames;
+  for (Tick k = 0; k < 300; ++k) {
+    const WorldSim& w = k % 3 == 0 ? world : open_world;  // occlusions every third tick only
+    const std::vector<UavPosition> uavs =
+        k % 2 == 0 ? kUavs : std::vector<UavPosition>{{2, Vec2(52.0, 50.0)}};
+    w.truth(k, truth);
+    const std::vector<TargetTruth> fresh_truth = w.truth(k);
+    ASSERT_EQ(truth.size(), fresh_truth.size());
+    for (std::size_t j = 0; j < truth.size(); ++j) {
+      EXPECT_EQ(truth[j].target, fresh_truth[j].target);
+      EXPECT_EQ(truth[j].tick, fresh_truth[j].tick);
+      EXPECT_EQ(truth[j].position, fresh_truth[j].position);
+      EXPECT_EQ(truth[j].velocity, fresh_truth[j].velocity);
+    }
+    compute_coverage(w.scenario().camera, w.terrain(), truth, uavs, coverage);
+    const TickCoverage fresh = compute_coverage(w.scenario().camera, w.terrain(), truth, uavs);
+    EXPECT_EQ(coverage.seen_by, fresh.seen_by) << "tick " << k;
+    EXPECT_EQ(coverage.occluded_for, fresh.occluded_for) << "tick " << k;
+    w.camera_frames(k, truth, uavs, coverage, frames);
+    expect_same_frames(frames, w.camera_frames(k, truth, uavs, fresh));
+  }
+}
+
+TEST(WorldSim, TruthUsesTheTerrainHeightUnderTheTarget) {
+  // A ramp z = x / 10: target 4 stands at x = 64, so 6.4 m up; the others likewise.
+  class Ramp final : public Terrain {
+   public:
+    double height(const Vec2& xy) const override { return xy.x() / 10.0; }
+    bool line_of_sight(const Vec3&, const Vec3&) const override { return true; }
+    double max_height() const override { return 10.0; }
+    double max_slope_angle() const override { return 0.1; }
+  };
+  const WorldSim world(camera_scenario(), std::make_shared<Ramp>());
+  std::vector<TargetTruth> truth;
+  world.truth(12, truth);
+  for (const TargetTruth& t : truth) EXPECT_EQ(t.position.z(), t.position.x() / 10.0);
+  EXPECT_DOUBLE_EQ(truth_of(truth, 4).position.z(), 6.4);
+}
+
+}  // namespace
+}  // namespace uavcov
