@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -14,10 +15,23 @@
 namespace uavcov {
 
 // Fixed formatting: byte-identical files for identical runs, readable by people and pandas.
+// std::to_chars prints what printf's "%.*f" prints (both exact, rounding half to even), about
+// ten times faster, which matters for the trajectory file's million numbers.
+void append_fixed(std::string& out, double value, int decimals) {
+  char buffer[400];  // DBL_MAX has 309 digits before the point
+  if (!std::isfinite(value) || decimals < 0 || decimals > 60) {
+    std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
+    out += buffer;
+    return;
+  }
+  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, decimals);
+  out.append(buffer, ec == std::errc() ? end : buffer);
+}
+
 std::string fixed(double value, int decimals) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
-  return buffer;
+  std::string text;
+  append_fixed(text, value, decimals);
+  return text;
 }
 
 namespace {
@@ -153,16 +167,32 @@ std::string losses_csv(const MissionReport& r) {
 }
 
 std::string trajectories_csv(const MissionReport& r) {
-  std::ostringstream out;
-  out << "time_s,entity,id,x_m,y_m,z_m,heading_rad,speed_mps,pursuit_target,mode\n";
+  std::string out = "time_s,entity,id,x_m,y_m,z_m,heading_rad,speed_mps,pursuit_target,mode\n";
+  out.reserve(out.size() + 64 * r.trajectories.size());
+  const auto field = [&out](double value, int decimals) {
+    append_fixed(out, value, decimals);
+    out += ',';
+  };
   for (const TrajectoryRow& t : r.trajectories) {
-    out << fixed(t.time, 3) << ',' << (t.is_uav ? "uav" : "target") << ',' << t.id << ','
-        << fixed(t.position.x(), 4) << ',' << fixed(t.position.y(), 4) << ','
-        << fixed(t.position.z(), 4) << ',' << fixed(t.heading, 5) << ',' << fixed(t.speed, 4)
-        << ',' << (t.is_uav ? std::to_string(t.pursuit) : std::string()) << ','
-        << (t.is_uav ? to_string(t.mode) : "") << '\n';
+    field(t.time, 3);
+    out += t.is_uav ? "uav," : "target,";
+    out += std::to_string(t.id);
+    out += ',';
+    field(t.position.x(), 4);
+    field(t.position.y(), 4);
+    field(t.position.z(), 4);
+    field(t.heading, 5);
+    field(t.speed, 4);
+    if (t.is_uav) {
+      out += std::to_string(t.pursuit);
+      out += ',';
+      out += to_string(t.mode);
+    } else {
+      out += ',';
+    }
+    out += '\n';
   }
-  return out.str();
+  return out;
 }
 
 std::string report_markdown(const MissionReport& r) {

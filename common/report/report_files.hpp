@@ -14,6 +14,8 @@ inline constexpr const char* kReportSchema = "uavcov.report/1";
 // The JSON summary as text (stable key order, so identical runs give identical files).
 // value with exactly `decimals` decimals, locale-independent (the report files' number format).
 std::string fixed(double value, int decimals);
+// The same appended to `out` (no string of its own: for files of many numbers).
+void append_fixed(std::string& out, double value, int decimals);
 
 std::string report_json(const MissionReport& report);
 
