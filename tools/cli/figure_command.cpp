@@ -214,14 +214,15 @@ void print_tau_line(const char* label, const TauSummary& s) {
 
 int snapshots_figure(const FigureSpec& f, const FigureRequest& r, const fs::path& scenario) {
   const std::vector<BatchJob> jobs = seed_jobs(scenario, r, r.out / "runs");
+  std::vector<std::string> args{"figure", "--out", (r.out / ("figure" + std::to_string(f.number))).string(),
+                                "--title", f.title};
+  for (const std::string& d : folders_of(jobs)) args.push_back(d);
+  PlotScript plot(args);  // loads matplotlib while the missions fly
   BatchProgressDisplay progress("figure " + std::to_string(f.number), r.quiet);
   const std::vector<BatchResult> results = run_batch(jobs, r.jobs, std::ref(progress));
   check_results(results);
   write_text(r.out / "tau.csv", tau_csv(results));
-  std::vector<std::string> args{"figure", "--out", (r.out / ("figure" + std::to_string(f.number))).string(),
-                                "--title", f.title};
-  for (const std::string& d : folders_of(jobs)) args.push_back(d);
-  run_plot_script(args);
+  plot.run();
   const std::string body = page_header(f, r) + "<h2>Revisit time by seed</h2>\n" +
                            seed_table(results, "runs") + "<h2>Figure</h2>\n" + figure_image(f.number);
   write_text(r.out / "report.html", html_page(f.title, body));
@@ -237,6 +238,12 @@ int coverage_figure(const FigureSpec& f, const FigureRequest& r, const fs::path&
   std::vector<BatchJob> jobs = seed_jobs(scenario, r, r.out / "runs");
   const std::vector<BatchJob> baseline = seed_jobs(baseline_file, r, r.out / "baseline");
   jobs.insert(jobs.end(), baseline.begin(), baseline.end());
+  std::vector<std::string> args{"coverage", "--out", (r.out / "figure7").string(), "--title", f.title,
+                                "--baseline-label", "Algorithm 1 (figure 6)", "--baseline"};
+  for (std::size_t i = 0; i < baseline.size(); ++i) args.push_back(baseline[i].folder.string());
+  args.push_back("--");
+  for (std::uint64_t i = 0; i < r.seeds; ++i) args.push_back(jobs[i].folder.string());
+  PlotScript plot(args);  // loads matplotlib while the missions fly
   BatchProgressDisplay progress("figure 7", r.quiet);
   std::vector<BatchResult> all = run_batch(jobs, r.jobs, std::ref(progress));
   check_results(all);
@@ -244,12 +251,7 @@ int coverage_figure(const FigureSpec& f, const FigureRequest& r, const fs::path&
   const std::vector<BatchResult> base_runs(all.begin() + static_cast<long>(r.seeds), all.end());
   write_text(r.out / "tau.csv", tau_csv(path_runs));
   write_text(r.out / "tau-baseline.csv", tau_csv(base_runs));
-  std::vector<std::string> args{"coverage", "--out", (r.out / "figure7").string(), "--title", f.title,
-                                "--baseline-label", "Algorithm 1 (figure 6)", "--baseline"};
-  for (std::size_t i = 0; i < baseline.size(); ++i) args.push_back(baseline[i].folder.string());
-  args.push_back("--");
-  for (std::uint64_t i = 0; i < r.seeds; ++i) args.push_back(jobs[i].folder.string());
-  run_plot_script(args);
+  plot.run();
   const TauSummary p = summarise(path_runs), b = summarise(base_runs);
   std::ostringstream body;
   body << page_header(f, r) << "<h2>Coverage path: revisit time by seed</h2>\n"
@@ -293,6 +295,8 @@ int limits_figure(const FigureSpec& f, const FigureRequest& r, const fs::path& s
   const SweepAxis vmax = parse_sweep_axis(kVmaxRange);
   const SweepAxis umax = parse_sweep_axis(kUmaxRange);
   const std::vector<std::string> fixed_overrides = run_overrides(r);
+  PlotScript plot({"tau-pair", "--out", (r.out / "figure12").string(), "--title", f.title,
+                   (r.out / "sweep-vmax.csv").string(), (r.out / "sweep-umax.csv").string()});
   BatchProgressDisplay progress_v("figure 12, Vmax", r.quiet);
   const auto v_runs = run_sweep(scenario.string(), fixed_overrides, {vmax}, r.seeds, r.jobs, std::ref(progress_v));
   BatchProgressDisplay progress_u("figure 12, Umax", r.quiet);
@@ -304,8 +308,7 @@ int limits_figure(const FigureSpec& f, const FigureRequest& r, const fs::path& s
   }
   write_text(r.out / "sweep-vmax.csv", sweep_csv({vmax}, v_runs));
   write_text(r.out / "sweep-umax.csv", sweep_csv({umax}, u_runs));
-  run_plot_script({"tau-pair", "--out", (r.out / "figure12").string(), "--title", f.title,
-                   (r.out / "sweep-vmax.csv").string(), (r.out / "sweep-umax.csv").string()});
+  plot.run();
   const double dv = median_spread(v_runs), du = median_spread(u_runs);
   std::ostringstream finding;
   finding << "Over Vmax " << vmax.values.front() << "&ndash;" << vmax.values.back()

@@ -4,6 +4,8 @@
 `uavcov figure`, `uavcov sweep` and `uavcov report` call this script; it can also be run by
 hand. Every plot is written as PNG and SVG.
 
+  uavcov_plot.py [--wait] COMMAND ...   (--wait: import, then wait for "go" on stdin)
+
   uavcov_plot.py run DIR
       snapshots.{png,svg} in a report folder: panels (a)-(e) trajectory snapshots, (f) gaps.
   uavcov_plot.py figure --out STEM --title TEXT RUN_DIR...
@@ -47,7 +49,8 @@ SNAPSHOTS = 5
 
 
 class Run:
-    """One report folder, loaded."""
+    """One report folder, loaded. The trajectories (the largest file, and only the snapshot
+    panels need them) are read on first use: a figure of ten seeds reads one run's."""
 
     def __init__(self, folder):
         self.folder = folder
@@ -57,17 +60,37 @@ class Run:
         with open(os.path.join(folder, "gaps.csv"), encoding="utf-8") as f:
             for row in csv.DictReader(f):
                 self.gaps[int(row["target_id"])].append(float(row["length_s"]))
-        self.uavs = defaultdict(list)     # id -> rows (t, x, y, z)
-        self.targets = defaultdict(list)  # id -> rows (t, x, y, z)
-        traj = os.path.join(folder, "trajectories.csv")
-        if os.path.exists(traj):
-            with open(traj, encoding="utf-8") as f:
-                for row in csv.DictReader(f):
-                    entry = (float(row["time_s"]), float(row["x_m"]), float(row["y_m"]),
-                             float(row["z_m"]))
-                    (self.uavs if row["entity"] == "uav" else self.targets)[int(row["id"])].append(entry)
-        self.uavs = {k: np.array(v) for k, v in sorted(self.uavs.items())}
-        self.targets = {k: np.array(v) for k, v in sorted(self.targets.items())}
+        self._tracks = None
+
+    @property
+    def uavs(self):
+        """UAV id -> array of rows (t, x, y, z), by id."""
+        return self._load_tracks()[0]
+
+    @property
+    def targets(self):
+        """Target id -> array of rows (t, x, y, z), by id."""
+        return self._load_tracks()[1]
+
+    def _load_tracks(self):
+        if self._tracks is None:
+            uavs = defaultdict(list)
+            targets = defaultdict(list)
+            path = os.path.join(self.folder, "trajectories.csv")
+            if os.path.exists(path):
+                with open(path, encoding="utf-8") as f:
+                    header = f.readline().rstrip("\n").split(",")
+                    # Split by hand rather than csv.DictReader: the writer never quotes, and a
+                    # run has a row per UAV and target per tick (five times faster).
+                    t, e, i, x, y, z = (header.index(c) for c in
+                                        ("time_s", "entity", "id", "x_m", "y_m", "z_m"))
+                    for line in f:
+                        p = line.split(",")
+                        (uavs if p[e] == "uav" else targets)[int(p[i])].append(
+                            (float(p[t]), float(p[x]), float(p[y]), float(p[z])))
+            self._tracks = ({k: np.array(v) for k, v in sorted(uavs.items())},
+                            {k: np.array(v) for k, v in sorted(targets.items())})
+        return self._tracks
 
     @property
     def tau(self):
@@ -89,10 +112,29 @@ class Run:
 
 
 def save(fig, stem):
-    """Writes stem.png and stem.svg."""
+    """Writes stem.png and stem.svg. The caller has laid the figure out (tight_layout), so no
+    bbox_inches="tight" here: that draws the whole figure once more per file."""
     os.makedirs(os.path.dirname(os.path.abspath(stem)), exist_ok=True)
-    fig.savefig(stem + ".png", dpi=130, bbox_inches="tight")
-    fig.savefig(stem + ".svg", bbox_inches="tight", metadata={"Date": None})
+    # Each file is a whole draw of the figure by its own renderer: a forked child draws the SVG
+    # while this process draws the PNG, so that two cores halve the wait.
+    child = os.fork() if hasattr(os, "fork") else -1
+    if child == 0:
+        code = 1
+        try:
+            fig.savefig(stem + ".svg", metadata={"Date": None})
+            code = 0
+        except Exception as e:  # noqa: BLE001 - reported by the parent's exit status
+            print(f"uavcov_plot: {stem}.svg: {e}", file=sys.stderr)
+        finally:
+            os._exit(code)  # never the parent's cleanup (or its buffered output) twice
+    # zlib level 1: a third of the encoding time, for a file about a fifth larger.
+    fig.savefig(stem + ".png", dpi=130, pil_kwargs={"compress_level": 1})
+    if child < 0:
+        fig.savefig(stem + ".svg", metadata={"Date": None})
+    else:
+        _, status = os.waitpid(child, 0)
+        if status != 0:
+            raise OSError(f"could not write {stem}.svg")
     plt.close(fig)
 
 
@@ -189,7 +231,7 @@ def snapshots_figure(runs, title, stem):
     taus = [r.tau for r in runs]
     seeds = f"{len(runs)} seed{'s' if len(runs) > 1 else ''}"
     gap_box_panel(axes.flat[5], {"": runs},
-                  f"(f) revisit gaps, {seeds}: tau median {np.median(taus):.1f} s, "
+                  f"(f) revisit gaps, {seeds}\ntau median {np.median(taus):.1f} s, "
                   f"range {min(taus):.1f}-{max(taus):.1f} s")
     fig.suptitle(f"{title}  (snapshots: seed {first.report.get('seed')})")
     fig.tight_layout()
@@ -313,6 +355,9 @@ def tau_pair_figure(csv_a, csv_b, title, stem):
 
 def main(argv):
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--wait", action="store_true",
+                        help="read no file until 'go' arrives on stdin (anything else: exit "
+                             "without drawing); uavcov starts the script so, before its runs end")
     sub = parser.add_subparsers(dest="command", required=True)
     p = sub.add_parser("run", help="plots of one report folder")
     p.add_argument("folder")
@@ -336,6 +381,8 @@ def main(argv):
     p.add_argument("csv_a")
     p.add_argument("csv_b")
     args = parser.parse_args(argv)
+    if args.wait and sys.stdin.readline().strip() != "go":
+        return 0
 
     try:
         if args.command == "run":
