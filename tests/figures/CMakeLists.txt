@@ -5,6 +5,8 @@ add_test(NAME figure_end_to_end
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/figure_test.sh ${UAVCOV_FIGURE_TEST_ARGS})
 add_test(NAME sweep_csv
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_test.sh ${UAVCOV_FIGURE_TEST_ARGS})
+add_test(NAME sweep_shard_merge
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_shard_test.sh ${UAVCOV_FIGURE_TEST_ARGS})
 add_test(NAME report_html_chromium
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/html_test.sh ${UAVCOV_FIGURE_TEST_ARGS})
-set_tests_properties(figure_end_to_end sweep_csv report_html_chromium PROPERTIES TIMEOUT 300)
+set_tests_properties(figure_end_to_end sweep_csv sweep_shard_merge report_html_chromium PROPERTIES TIMEOUT 300)

@@ -3,12 +3,16 @@
 #include "report_files.hpp"
 #include "scenario_loader.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <map>
-#include <ostream>
+#include <fstream>
 #include <limits>
+#include <map>
+#include <optional>
+#include <ostream>
 #include <set>
 #include <sstream>
 
@@ -102,15 +106,40 @@ std::vector<SweepPoint> sweep_points(const std::vector<SweepAxis>& axes, std::ui
   return points;
 }
 
+SweepShard parse_sweep_shard(const std::string& text) {
+  const auto fail = [&](const std::string& why) {
+    return SweepSyntaxError("--shard " + text + ": " + why);
+  };
+  const auto slash = text.find('/');
+  const auto number = [](const std::string& digits, std::uint64_t* value) {
+    if (digits.empty() || digits.size() > 9 ||
+        digits.find_first_not_of("0123456789") != std::string::npos) {
+      return false;
+    }
+    *value = std::stoull(digits);
+    return true;
+  };
+  SweepShard shard;
+  if (slash == std::string::npos || !number(text.substr(0, slash), &shard.index) ||
+      !number(text.substr(slash + 1), &shard.count)) {
+    throw fail("expected I/N, two whole numbers (shard I of N)");
+  }
+  if (shard.count < 1 || shard.index < 1 || shard.index > shard.count) {
+    throw fail("I must be from 1 to N");
+  }
+  return shard;
+}
+
 std::vector<SweepRun> run_sweep(const std::string& scenario_file,
                                 const std::vector<std::string>& fixed_overrides,
                                 const std::vector<SweepAxis>& axes, std::uint64_t seeds,
                                 unsigned threads, const BatchProgress& progress,
-                                const std::filesystem::path& folders) {
+                                const std::filesystem::path& folders, const SweepShard& shard) {
   const std::vector<SweepPoint> points = sweep_points(axes, seeds);
   std::vector<BatchJob> jobs;
-  jobs.reserve(points.size());
+  std::vector<SweepRun> runs;
   for (std::size_t i = 0; i < points.size(); ++i) {
+    if (!shard.holds(i + 1)) continue;
     std::vector<std::string> overrides = fixed_overrides;
     std::string name;
     for (std::size_t a = 0; a < axes.size(); ++a) {
@@ -121,11 +150,10 @@ std::vector<SweepRun> run_sweep(const std::string& scenario_file,
     name += "seed" + std::to_string(points[i].seed);
     jobs.push_back({load_scenario_file(scenario_file, overrides),
                     folders.empty() ? std::filesystem::path() : folders / name});
+    runs.push_back({points[i], i + 1, {}});
   }
   std::vector<BatchResult> results = run_batch(jobs, threads, progress);
-  std::vector<SweepRun> runs;
-  runs.reserve(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) runs.push_back({points[i], std::move(results[i])});
+  for (std::size_t i = 0; i < runs.size(); ++i) runs[i].result = std::move(results[i]);
   return runs;
 }
 
@@ -145,7 +173,7 @@ std::string sweep_csv(const std::vector<SweepAxis>& axes, const std::vector<Swee
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const SweepRun& run = runs[i];
     const MissionReport& r = run.result.report;
-    out << i + 1;
+    out << run.run;
     for (const std::string& v : run.point.values) out << ',' << v;
     out << ',' << run.point.seed;
     if (!run.result.error.empty()) {
@@ -201,7 +229,9 @@ void print_sweep_table(std::ostream& out, const std::vector<SweepAxis>& axes,
   std::vector<std::vector<std::string>> order;
   for (const SweepRun& r : runs) {
     if (!taus.contains(r.point.values)) order.push_back(r.point.values);
-    if (r.result.error.empty()) taus[r.point.values].push_back(r.result.report.max_revisit);
+    // As the CSV has it (3 decimals), so that a merged sweep, which has only its CSV, prints
+    // the same table.
+    if (r.result.error.empty()) taus[r.point.values].push_back(std::stod(fixed(r.result.report.max_revisit, 3)));
   }
   for (const SweepAxis& a : axes) out << "  " << a.key;
   out << "   runs  tau median  min     max (s)\n";
@@ -219,5 +249,278 @@ void print_sweep_table(std::ostream& out, const std::vector<SweepAxis>& axes,
   }
 }
 
+
+// ---- sweep.json and the merge of shards ------------------------------------------------------
+
+std::string file_digest(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + file.string());
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  char buffer[65536];
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+    for (std::streamsize i = 0; i < in.gcount(); ++i) {
+      h = (h ^ static_cast<unsigned char>(buffer[i])) * 0x100000001b3ULL;
+    }
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return hex;
+}
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+constexpr const char* kSweepSchema = "uavcov.sweep/1";
+
+std::vector<std::string> split_lines(const std::string& text) {
+  std::vector<std::string> lines = split(text, '\n');
+  if (!lines.empty() && lines.back().empty()) lines.pop_back();
+  return lines;
+}
+
+// A run number or seed of a CSV row. @throws SweepMergeError naming `where`.
+std::uint64_t whole_number(const std::string& text, const std::string& what, const std::string& where) {
+  if (text.empty() || text.size() > 18 || text.find_first_not_of("0123456789") != std::string::npos) {
+    throw SweepMergeError(where + ": " + what + " '" + text + "' is not a whole number");
+  }
+  return std::stoull(text);
+}
+
+bool is_target_column(const std::string& name) { return name.rfind("tau_target_", 0) == 0; }
+
+long target_of_column(const std::string& name, const std::string& source) {
+  // "tau_target_<id>_s"
+  const std::string id = name.substr(11, name.size() >= 13 ? name.size() - 13 : 0);
+  if (id.empty() || name.size() < 13 || name.compare(name.size() - 2, 2, "_s") != 0 ||
+      id.find_first_not_of("-0123456789") != std::string::npos) {
+    throw SweepMergeError(source + ": column " + name + " is not tau_target_<id>_s");
+  }
+  return std::stol(id);
+}
+
+}  // namespace
+
+std::string sweep_manifest_json(const SweepManifest& m) {
+  Json axes = Json::array();
+  for (const SweepAxis& a : m.axes) axes.push_back(Json{{"key", a.key}, {"values", a.values}});
+  Json timings = Json::array();
+  for (const SweepManifest::ShardTiming& t : m.timings) {
+    timings.push_back(Json{{"shard", t.index},
+                           {"runs", t.runs},
+                           {"wall_s", t.wall_s},
+                           {"threads", t.threads},
+                           {"missions_per_s", t.missions_per_s},
+                           {"host", t.host}});
+  }
+  Json j;
+  j["schema"] = kSweepSchema;
+  j["scenario"] = m.scenario;
+  j["scenario_digest"] = m.scenario_digest;
+  j["fixed"] = m.fixed_overrides;
+  j["axes"] = axes;
+  j["seeds"] = m.seeds;
+  j["grid_runs"] = m.grid_runs;
+  j["shard"] = Json{{"index", m.shard.index}, {"count", m.shard.count}};
+  j["timings"] = timings;
+  return j.dump(2) + "\n";
+}
+
+SweepManifest parse_sweep_manifest(const std::string& json_text, const std::string& source) {
+  SweepManifest m;
+  const char* key = "";
+  try {
+    const Json j = Json::parse(json_text);
+    key = "schema";
+    if (j.at(key).get<std::string>() != kSweepSchema) {
+      throw SweepMergeError(source + ": schema is " + j.at(key).dump() + ", expected \"" +
+                            kSweepSchema + "\"");
+    }
+    key = "scenario";
+    m.scenario = j.at(key).get<std::string>();
+    key = "scenario_digest";
+    m.scenario_digest = j.at(key).get<std::string>();
+    key = "fixed";
+    m.fixed_overrides = j.at(key).get<std::vector<std::string>>();
+    key = "axes";
+    for (const Json& a : j.at(key)) {
+      m.axes.push_back({a.at("key").get<std::string>(), a.at("values").get<std::vector<std::string>>()});
+    }
+    key = "seeds";
+    m.seeds = j.at(key).get<std::uint64_t>();
+    key = "grid_runs";
+    m.grid_runs = j.at(key).get<std::size_t>();
+    key = "shard";
+    m.shard.index = j.at(key).at("index").get<std::uint64_t>();
+    m.shard.count = j.at(key).at("count").get<std::uint64_t>();
+    if (m.shard.count < 1 || m.shard.index < 1 || m.shard.index > m.shard.count) {
+      throw SweepMergeError(source + ": shard " + std::to_string(m.shard.index) + "/" +
+                            std::to_string(m.shard.count) + " is not I/N with 1 <= I <= N");
+    }
+    key = "timings";
+    for (const Json& t : j.at(key)) {
+      m.timings.push_back({t.at("shard").get<std::uint64_t>(), t.at("runs").get<std::size_t>(),
+                           t.at("wall_s").get<double>(), t.at("threads").get<unsigned>(),
+                           t.at("missions_per_s").get<double>(), t.at("host").get<std::string>()});
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw SweepMergeError(source + (*key ? std::string(": key '") + key + "'" : std::string()) +
+                          ": " + e.what());
+  }
+  return m;
+}
+
+SweepManifest merge_sweep_manifests(const std::vector<SweepManifest>& shards,
+                                    const std::vector<std::string>& sources) {
+  if (shards.empty()) throw SweepMergeError("no shard to merge");
+  const SweepManifest& first = shards.front();
+  const auto differs = [&](std::size_t i, const std::string& what) {
+    return SweepMergeError(sources[i] + ": not a shard of the same sweep as " + sources.front() +
+                           " (" + what + " differ)");
+  };
+  std::vector<std::string> holder(first.shard.count);
+  SweepManifest merged = first;
+  merged.shard = {};
+  merged.timings.clear();
+  for (std::size_t i = 0; i < shards.size(); ++i) {
+    const SweepManifest& m = shards[i];
+    if (m.scenario_digest != first.scenario_digest) throw differs(i, "the scenario files");
+    if (m.fixed_overrides != first.fixed_overrides) throw differs(i, "the fixed --set values");
+    if (m.seeds != first.seeds) throw differs(i, "the seeds");
+    if (m.axes.size() != first.axes.size()) throw differs(i, "the swept keys");
+    for (std::size_t a = 0; a < m.axes.size(); ++a) {
+      if (m.axes[a].key != first.axes[a].key || m.axes[a].values != first.axes[a].values) {
+        throw differs(i, "the values of " + m.axes[a].key);
+      }
+    }
+    if (m.shard.count != first.shard.count) throw differs(i, "the shard counts");
+    std::string& who = holder[m.shard.index - 1];
+    if (!who.empty()) {
+      throw SweepMergeError("shard " + std::to_string(m.shard.index) + "/" +
+                            std::to_string(m.shard.count) + " given twice: " + who + " and " +
+                            sources[i]);
+    }
+    who = sources[i];
+    merged.timings.insert(merged.timings.end(), m.timings.begin(), m.timings.end());
+  }
+  for (std::size_t k = 0; k < holder.size(); ++k) {
+    if (holder[k].empty()) {
+      throw SweepMergeError("shard " + std::to_string(k + 1) + "/" + std::to_string(first.shard.count) +
+                            " is missing (give every shard's folder)");
+    }
+  }
+  std::stable_sort(merged.timings.begin(), merged.timings.end(),
+                   [](const auto& a, const auto& b) { return a.index < b.index; });
+  return merged;
+}
+
+std::string merge_sweep_csvs(const std::vector<std::string>& csvs,
+                             const std::vector<std::string>& sources, std::size_t grid_runs) {
+  struct Row {
+    std::string base;                        // the columns before the per-target ones, as written
+    std::map<long, std::string> per_target;  // target id -> tau_j text
+  };
+  std::vector<std::string> base_header;
+  std::string base_source;
+  std::set<long> targets;
+  std::vector<std::optional<Row>> rows(grid_runs);
+  std::vector<std::string> row_source(grid_runs);
+  for (std::size_t c = 0; c < csvs.size(); ++c) {
+    const std::vector<std::string> lines = split_lines(csvs[c]);
+    if (lines.empty()) throw SweepMergeError(sources[c] + ": empty, not a sweep CSV");
+    const std::vector<std::string> header = split(lines.front(), ',');
+    const auto first_target = std::find_if(header.begin(), header.end(), is_target_column);
+    const std::vector<std::string> base(header.begin(), first_target);
+    std::vector<long> columns;
+    for (auto it = first_target; it != header.end(); ++it) {
+      if (!is_target_column(*it)) throw SweepMergeError(sources[c] + ": column " + *it + " after the per-target ones");
+      columns.push_back(target_of_column(*it, sources[c]));
+      targets.insert(columns.back());
+    }
+    if (base.empty() || base.front() != "run") throw SweepMergeError(sources[c] + ": not a sweep CSV (no run column)");
+    if (base_header.empty()) {
+      base_header = base;
+      base_source = sources[c];
+    } else if (base != base_header) {
+      throw SweepMergeError(sources[c] + ": its columns are not those of " + base_source);
+    }
+    for (std::size_t l = 1; l < lines.size(); ++l) {
+      const std::vector<std::string> fields = split(lines[l], ',');
+      const std::string where = sources[c] + ", line " + std::to_string(l + 1);
+      if (fields.size() != header.size()) {
+        throw SweepMergeError(where + ": " + std::to_string(fields.size()) + " fields, the header has " +
+                              std::to_string(header.size()));
+      }
+      const std::uint64_t run = whole_number(fields.front(), "run", where);
+      if (run < 1 || run > grid_runs) {
+        throw SweepMergeError(where + ": run " + fields.front() + " is not in the grid of " +
+                              std::to_string(grid_runs) + " runs");
+      }
+      if (rows[run - 1]) {
+        throw SweepMergeError(where + ": run " + fields.front() + " is also in " + row_source[run - 1]);
+      }
+      Row row;
+      for (std::size_t f = 0; f < base.size(); ++f) row.base += (f ? "," : "") + fields[f];
+      for (std::size_t k = 0; k < columns.size(); ++k) row.per_target[columns[k]] = fields[base.size() + k];
+      rows[run - 1] = std::move(row);
+      row_source[run - 1] = where;
+    }
+  }
+  std::ostringstream out;
+  for (std::size_t f = 0; f < base_header.size(); ++f) out << (f ? "," : "") << base_header[f];
+  for (const long id : targets) out << ",tau_target_" << id << "_s";
+  out << '\n';
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    if (!rows[r]) {
+      throw SweepMergeError("run " + std::to_string(r + 1) + " of " + std::to_string(grid_runs) +
+                            " is in none of the shards' CSVs");
+    }
+    out << rows[r]->base;
+    for (const long id : targets) {
+      out << ',';
+      if (const auto it = rows[r]->per_target.find(id); it != rows[r]->per_target.end()) out << it->second;
+    }
+    out << '\n';
+  }
+  return out.str();
+}
+
+std::vector<SweepRun> sweep_runs_from_csv(const std::string& csv, const std::vector<SweepAxis>& axes,
+                                          const std::string& source) {
+  const std::vector<std::string> lines = split_lines(csv);
+  if (lines.empty()) throw SweepMergeError(source + ": empty, not a sweep CSV");
+  const std::vector<std::string> header = split(lines.front(), ',');
+  const auto column = [&](const std::string& name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    if (it == header.end()) throw SweepMergeError(source + ": no column " + name);
+    return static_cast<std::size_t>(it - header.begin());
+  };
+  std::vector<std::size_t> axis_columns;
+  for (const SweepAxis& a : axes) axis_columns.push_back(column(a.key));
+  const std::size_t seed = column("seed"), tau = column("tau_s"), error = column("error");
+  std::vector<SweepRun> runs;
+  for (std::size_t l = 1; l < lines.size(); ++l) {
+    const std::vector<std::string> fields = split(lines[l], ',');
+    const std::string where = source + ", line " + std::to_string(l + 1);
+    if (fields.size() != header.size()) {
+      throw SweepMergeError(where + ": " + std::to_string(fields.size()) + " fields, the header has " +
+                            std::to_string(header.size()));
+    }
+    SweepRun run;
+    for (const std::size_t c : axis_columns) run.point.values.push_back(fields[c]);
+    run.point.seed = whole_number(fields[seed], "seed", where);
+    run.run = whole_number(fields.front(), "run", where);
+    run.result.error = fields[error];
+    if (run.result.error.empty()) {
+      double value = 0.0;
+      if (!parse_double(fields[tau], &value)) {
+        throw SweepMergeError(where + ": tau_s '" + fields[tau] + "' is not a number");
+      }
+      run.result.report.max_revisit = value;
+    }
+    runs.push_back(std::move(run));
+  }
+  return runs;
+}
 
 }  // namespace uavcov::tools

@@ -35,6 +35,7 @@ struct SweepPoint {
 
 struct SweepRun {
   SweepPoint point;
+  std::size_t run = 0;  // 1-based number of the point in the whole grid (the CSV's run column)
   BatchResult result;
 };
 
@@ -42,20 +43,89 @@ struct SweepRun {
 // 1..seeds.
 std::vector<SweepPoint> sweep_points(const std::vector<SweepAxis>& axes, std::uint64_t seeds);
 
-// Loads the scenario for every point (so a bad value fails before anything runs), then runs
-// them. `folders`: when not empty, each run writes its report folder under it.
+// One share of a grid, so that machines can each run one (`--shard I/N`): shard `index` of
+// `count` holds the runs r (1-based, grid order) with (r - 1) mod count = index - 1. Dealt round
+// like cards rather than cut in blocks, so that each shard gets every region of the grid and
+// the shards take about as long.
+struct SweepShard {
+  std::uint64_t index = 1;  // 1 ... count
+  std::uint64_t count = 1;
+  bool holds(std::size_t run) const { return (run - 1) % count == index - 1; }
+  bool whole() const { return count == 1; }
+};
+
+// "I/N" with 1 <= I <= N. @throws SweepSyntaxError naming what is wrong.
+SweepShard parse_sweep_shard(const std::string& text);
+
+// Loads the scenario for every point of the shard (so a bad value fails before anything runs),
+// then runs them. `folders`: when not empty, each run writes its report folder under it.
 // @throws ScenarioError for the first point whose scenario does not validate.
 std::vector<SweepRun> run_sweep(const std::string& scenario_file,
                                 const std::vector<std::string>& fixed_overrides,
                                 const std::vector<SweepAxis>& axes, std::uint64_t seeds,
                                 unsigned threads, const BatchProgress& progress,
-                                const std::filesystem::path& folders = {});
+                                const std::filesystem::path& folders = {},
+                                const SweepShard& shard = {});
 
 // The CSV: run, one column per axis, seed, tau_s, then further metrics of the run (the columns
-// are documented in docs/figures.md).
+// are documented in docs/figures.md). A shard's CSV has the rows of its runs, numbered as in
+// the whole grid.
 std::string sweep_csv(const std::vector<SweepAxis>& axes, const std::vector<SweepRun>& runs);
 
-// Median, smallest and largest tau of every combination, one line each.
+// What a sweep was and how long it took, written beside its CSV as sweep.json
+// (docs/figures.md): enough to check that shards belong to one sweep, and to join them.
+struct SweepManifest {
+  struct ShardTiming {
+    std::uint64_t index = 1;
+    std::size_t runs = 0;
+    double wall_s = 0.0;
+    unsigned threads = 1;
+    double missions_per_s = 0.0;
+    std::string host;
+  };
+  std::string scenario;         // the file as given on the command line
+  std::string scenario_digest;  // FNV-1a 64 of the file's bytes, hex: the same file elsewhere
+  std::vector<std::string> fixed_overrides;
+  std::vector<SweepAxis> axes;
+  std::uint64_t seeds = 0;
+  SweepShard shard;             // {1, 1}: the whole grid
+  std::size_t grid_runs = 0;    // runs in the whole grid
+  // The run(s) that made the CSV: one for a sweep or a shard, one per shard after a merge.
+  std::vector<ShardTiming> timings;
+};
+
+// FNV-1a 64 of a file's bytes, as 16 hex digits. @throws std::runtime_error when unreadable.
+std::string file_digest(const std::filesystem::path& file);
+
+std::string sweep_manifest_json(const SweepManifest& manifest);
+
+class SweepMergeError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// @throws SweepMergeError naming `source` and what is wrong.
+SweepManifest parse_sweep_manifest(const std::string& json_text, const std::string& source);
+
+// Joins shards' CSVs (any order) into the CSV the whole sweep writes, byte for byte: rows by
+// run number, the per-target columns of every shard. `sources` name them in errors.
+// @throws SweepMergeError when a run is missing or given twice, or the columns do not agree.
+std::string merge_sweep_csvs(const std::vector<std::string>& csvs,
+                             const std::vector<std::string>& sources, std::size_t grid_runs);
+
+// The shards' manifests, checked to be the N shards of one sweep, each once.
+// @throws SweepMergeError naming the folder that does not fit.
+SweepManifest merge_sweep_manifests(const std::vector<SweepManifest>& shards,
+                                    const std::vector<std::string>& sources);
+
+// The runs of a sweep CSV as print_sweep_table needs them (point, seed, tau, error): for the
+// table of a merged sweep, whose runs are only in its CSV. tau is the CSV's, to 3 decimals.
+// @throws SweepMergeError when the CSV does not have the axes' columns.
+std::vector<SweepRun> sweep_runs_from_csv(const std::string& csv, const std::vector<SweepAxis>& axes,
+                                          const std::string& source);
+
+// Median, smallest and largest tau of every combination, one line each, from the taus as the
+// CSV has them (3 decimals).
 void print_sweep_table(std::ostream& out, const std::vector<SweepAxis>& axes,
                        const std::vector<SweepRun>& runs);
 
