@@ -2,7 +2,7 @@
 // (issue 19: the loop at 1 000 000 ticks/s). `MissionLoop` is run_in_process as `uavcov sim`
 // calls it, without writing the report files; the kernels replay a tape of figure 9's mission
 // (truth, UAV positions and states of every tick), so each is measured on the inputs the loop
-// really gives it. docs/benchmarks.md has the figures.
+// really gives it (a window of it: see kWindow). docs/benchmarks.md has the figures.
 #include "briefing.hpp"
 #include "mission_report.hpp"
 #include "mission_runner.hpp"
@@ -95,15 +95,26 @@ void MissionLoop(benchmark::State& state) {
 }
 BENCHMARK(MissionLoop)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
+// The kernels replay a window of the tape, 256 ticks from t = 200 s on, over and over: inputs
+// that fit in the cache, as the loop's own (written the moment before) do. Replaying the whole
+// mission instead measures mostly cache misses on the tape.
+constexpr std::size_t kWindowStart = 2000;
+constexpr std::size_t kWindow = 256;
+
+struct Window {
+  std::size_t i = 0;
+  std::size_t tick() const { return kWindowStart + i; }
+  void next() { i = i + 1 == kWindow ? 0 : i + 1; }
+};
+
 // Ground truth of every target at one tick.
 void WorldTruth(benchmark::State& state) {
   const Tape& t = tape(kScenarios[state.range(0)]);
   const WorldSim world(t.scenario, t.terrain);
-  const Tick last = t.scenario.tick_count();
-  Tick k = 0;
+  Window w;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(world.truth(k));
-    k = k == last ? 0 : k + 1;
+    benchmark::DoNotOptimize(world.truth(static_cast<Tick>(w.tick())));
+    w.next();
   }
   set_ticks_rate(state, static_cast<std::int64_t>(state.iterations()));
   state.SetLabel(kScenarios[state.range(0)]);
@@ -113,10 +124,11 @@ BENCHMARK(WorldTruth)->Arg(0)->Arg(1)->Arg(2);
 // Who sees which target at one tick (the world's camera and the recorder both ask).
 void Coverage(benchmark::State& state) {
   const Tape& t = tape(kScenarios[state.range(0)]);
-  std::size_t k = 0;
+  Window w;
   for (auto _ : state) {
+    const std::size_t k = w.tick();
     benchmark::DoNotOptimize(compute_coverage(t.scenario.camera, *t.terrain, t.truth[k], t.positions[k]));
-    k = k + 1 == t.truth.size() ? 0 : k + 1;
+    w.next();
   }
   set_ticks_rate(state, static_cast<std::int64_t>(state.iterations()));
   state.SetLabel(kScenarios[state.range(0)]);
@@ -127,26 +139,28 @@ BENCHMARK(Coverage)->Arg(0)->Arg(1)->Arg(2);
 void CameraFrames(benchmark::State& state) {
   const Tape& t = tape(kScenarios[state.range(0)]);
   const WorldSim world(t.scenario, t.terrain);
-  std::size_t k = 0;
+  Window w;
   for (auto _ : state) {
+    const std::size_t k = w.tick();
     benchmark::DoNotOptimize(world.camera_frames(static_cast<Tick>(k), t.truth[k], t.positions[k], t.coverage[k]));
-    k = k + 1 == t.truth.size() ? 0 : k + 1;
+    w.next();
   }
   set_ticks_rate(state, static_cast<std::int64_t>(state.iterations()));
   state.SetLabel(kScenarios[state.range(0)]);
 }
 BENCHMARK(CameraFrames)->Arg(0)->Arg(1)->Arg(2);
 
-// The world's part of a tick as the loop calls it: truth, coverage, camera frames.
+// The world's part of a tick as today's loop calls it: truth, coverage, camera frames.
 void WorldTick(benchmark::State& state) {
   const Tape& t = tape(kScenarios[state.range(0)]);
   const WorldSim world(t.scenario, t.terrain);
-  std::size_t k = 0;
+  Window w;
   for (auto _ : state) {
+    const std::size_t k = w.tick();
     const auto truth = world.truth(static_cast<Tick>(k));
     const auto coverage = compute_coverage(t.scenario.camera, *t.terrain, truth, t.positions[k]);
     benchmark::DoNotOptimize(world.camera_frames(static_cast<Tick>(k), truth, t.positions[k], coverage));
-    k = k + 1 == t.truth.size() ? 0 : k + 1;
+    w.next();
   }
   set_ticks_rate(state, static_cast<std::int64_t>(state.iterations()));
   state.SetLabel(kScenarios[state.range(0)]);
@@ -160,54 +174,65 @@ void WorldTickInto(benchmark::State& state) {
   std::vector<TargetTruth> truth;
   TickCoverage coverage;
   std::vector<CameraFrame> frames;
-  std::size_t k = 0;
+  Window w;
   for (auto _ : state) {
+    const std::size_t k = w.tick();
     world.truth(static_cast<Tick>(k), truth);
     compute_coverage(t.scenario.camera, *t.terrain, truth, t.positions[k], coverage);
     world.camera_frames(static_cast<Tick>(k), truth, t.positions[k], coverage, frames);
     benchmark::DoNotOptimize(frames.data());
-    k = k + 1 == t.truth.size() ? 0 : k + 1;
+    w.next();
   }
   set_ticks_rate(state, static_cast<std::int64_t>(state.iterations()));
   state.SetLabel(kScenarios[state.range(0)]);
 }
 BENCHMARK(WorldTickInto)->Arg(0)->Arg(1)->Arg(2);
 
-// The recorder's tick: coverage again (the monitor's own count), revisit, claim and loss
-// trackers, per-UAV sums, separation and the trajectory rows. A whole mission per pass, so the
-// trackers and rows grow as they do in a run.
+// The recorder's tick over a whole mission (so that its trackers and rows grow as in a run),
+// fed from the window: coverage again (the monitor's own count), revisit, claim and loss
+// trackers, per-UAV sums, separation and the trajectory rows.
 void RecorderRecord(benchmark::State& state) {
   const Tape& t = tape(kScenarios[state.range(0)]);
+  const Tick last = t.scenario.tick_count();
   std::int64_t ticks = 0;
   for (auto _ : state) {
     MissionRecorder recorder(t.scenario, t.terrain);
-    for (std::size_t k = 0; k < t.truth.size(); ++k) recorder.record(static_cast<Tick>(k), t.truth[k], t.states[k]);
+    Window w;
+    for (Tick k = 0; k <= last; ++k, w.next()) recorder.record(k, t.truth[w.tick()], t.states[w.tick()]);
     benchmark::DoNotOptimize(recorder.ticks_recorded());
-    ticks += static_cast<std::int64_t>(t.truth.size());
+    ticks += last + 1;
   }
   set_ticks_rate(state, ticks);
   state.SetLabel(kScenarios[state.range(0)]);
 }
 BENCHMARK(RecorderRecord)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
-// The same given the world's coverage of each tick, which the recorder then does not count again.
+// The same given the world's coverage of each tick, which the recorder then does not count
+// again; with the second argument 1 also without trajectory rows (a sweep's runs).
 void RecorderRecordGivenCoverage(benchmark::State& state) {
   const Tape& t = tape(kScenarios[state.range(0)]);
+  RecorderOptions options;
+  options.trajectories = state.range(1) == 0;
+  const Tick last = t.scenario.tick_count();
   std::int64_t ticks = 0;
   for (auto _ : state) {
-    MissionRecorder recorder(t.scenario, t.terrain);
-    for (std::size_t k = 0; k < t.truth.size(); ++k) {
-      recorder.record(static_cast<Tick>(k), t.truth[k], t.states[k], t.coverage[k]);
+    MissionRecorder recorder(t.scenario, t.terrain, 0, options);
+    Window w;
+    for (Tick k = 0; k <= last; ++k, w.next()) {
+      recorder.record(k, t.truth[w.tick()], t.states[w.tick()], t.coverage[w.tick()]);
     }
     benchmark::DoNotOptimize(recorder.ticks_recorded());
-    ticks += static_cast<std::int64_t>(t.truth.size());
+    ticks += last + 1;
   }
   set_ticks_rate(state, ticks);
-  state.SetLabel(kScenarios[state.range(0)]);
+  state.SetLabel(std::string(kScenarios[state.range(0)]) + (options.trajectories ? "" : ", no rows"));
 }
-BENCHMARK(RecorderRecordGivenCoverage)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(RecorderRecordGivenCoverage)
+    ->Args({0, 0})->Args({1, 0})->Args({2, 0})->Args({0, 1})->Args({1, 1})->Args({2, 1})
+    ->Unit(benchmark::kMillisecond);
 
-// The recorder's close: statistics, visits, gaps, losses and the report.
+// The recorder's close: statistics, visits, gaps, losses and the report, after a whole mission
+// of the tape.
 void RecorderFinish(benchmark::State& state) {
   const Tape& t = tape(kScenarios[state.range(0)]);
   for (auto _ : state) {
@@ -219,7 +244,7 @@ void RecorderFinish(benchmark::State& state) {
   }
   state.SetLabel(kScenarios[state.range(0)]);
 }
-BENCHMARK(RecorderFinish)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
+BENCHMARK(RecorderFinish)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->Iterations(200);
 
 // Ground height under a target (the truth asks it of every target every tick): fig11's
 // 1001 x 1001 grid, at the targets' positions of the tape.

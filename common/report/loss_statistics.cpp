@@ -8,8 +8,8 @@ void LossTracker::record(const std::vector<UavState>& states) {
   std::vector<const UavState*>& sorted = sorted_;
   sorted.clear();
   for (const UavState& s : states) sorted.push_back(&s);
-  std::sort(sorted.begin(), sorted.end(),
-            [](const UavState* a, const UavState* b) { return a->uav < b->uav; });
+  const auto by_id = [](const UavState* a, const UavState* b) { return a->uav < b->uav; };
+  if (!std::is_sorted(sorted.begin(), sorted.end(), by_id)) std::sort(sorted.begin(), sorted.end(), by_id);
   // Sightings first: a target seen in this batch is not lost by a searching state of it.
   for (const UavState* s : sorted) {
     for (const Observation& o : s->observed) {

@@ -18,7 +18,7 @@ std::vector<TargetId> target_ids(const Scenario& s) {
 }  // namespace
 
 MissionRecorder::MissionRecorder(const Scenario& scenario, std::shared_ptr<const Terrain> terrain,
-                                 Tick first_tick)
+                                 Tick first_tick, RecorderOptions options)
     : scenario_(scenario),
       terrain_(std::move(terrain)),
       first_tick_(first_tick),
@@ -26,12 +26,14 @@ MissionRecorder::MissionRecorder(const Scenario& scenario, std::shared_ptr<const
       truth_tracker_(target_ids(scenario), scenario.time_of(first_tick)),
       claim_tracker_(target_ids(scenario), scenario.time_of(first_tick)),
       loss_tracker_(scenario.dt),
-      occluded_ticks_(scenario.targets.size(), 0) {
+      occluded_ticks_(scenario.targets.size(), 0),
+      keep_trajectories_(options.trajectories) {
   if (scenario.output.trajectory_period > 0.0) {
     trajectory_every_ =
         std::max<Tick>(1, std::llround(scenario.output.trajectory_period / scenario.dt));
   }
   for (const UavSpec& u : scenario.uavs) track_of(u.id);
+  if (!keep_trajectories_) return;
   // The rows of a whole mission at once, rather than the doublings of a growing vector.
   const Tick ticks = std::max<Tick>(0, scenario.tick_count() - first_tick);
   trajectories_.reserve(static_cast<std::size_t>(ticks / trajectory_every_ + 1) *
@@ -110,7 +112,7 @@ void MissionRecorder::record(Tick tick, const std::vector<TargetTruth>& truth,
     }
   }
 
-  if ((tick - first_tick_) % trajectory_every_ == 0) {
+  if (keep_trajectories_ && (tick - first_tick_) % trajectory_every_ == 0) {
     for (const UavState& s : states) {
       trajectories_.push_back({time, true, s.uav,
                                Vec3(s.position.x(), s.position.y(), scenario_.camera.altitude),

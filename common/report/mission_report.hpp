@@ -86,10 +86,17 @@ struct MissionReport {
   std::map<std::string, double> counters;  // e.g. barrier timeouts, wall time
 };
 
+struct RecorderOptions {
+  // The trajectory rows (trajectories.csv, the plots' tracks): a run that keeps only the
+  // statistics, as a sweep without report folders, need not pay for them (an atan2 per UAV and
+  // target per tick, and 70 bytes each).
+  bool trajectories = true;
+};
+
 class MissionRecorder {
  public:
   MissionRecorder(const Scenario& scenario, std::shared_ptr<const Terrain> terrain,
-                  Tick first_tick = 0);
+                  Tick first_tick = 0, RecorderOptions options = {});
 
   // One tick: the ground truth and the UAVs' states whose pose is at this tick. Ticks come in
   // increasing order; missing ones are reported as missed. Allocates nothing per tick but the
@@ -134,6 +141,7 @@ class MissionRecorder {
   std::vector<UavTrack> uavs_;  // sorted by id
   std::optional<double> min_separation_;
   std::vector<TrajectoryRow> trajectories_;
+  bool keep_trajectories_;
   Tick trajectory_every_ = 1;
   // Per-tick scratch, kept so that its capacity carries over from tick to tick.
   std::vector<UavPosition> positions_;

@@ -32,8 +32,17 @@ struct Sighting {
 Sighting camera_sighting(const CameraSpec& camera, const Terrain& terrain, const Vec2& uav_xy,
                          const Vec3& target);
 // The same with the target's footprint radius already known (footprint_radius(camera,
-// target.z())), for loops over every UAV-target pair.
-Sighting camera_sighting(const CameraSpec& camera, const Terrain& terrain, const Vec2& uav_xy,
-                         const Vec3& target, double radius);
+// target.z())), for loops over every UAV-target pair: inline, since it runs for each of them
+// every tick and mostly ends at the distance test.
+inline Sighting camera_sighting(const CameraSpec& camera, const Terrain& terrain,
+                                const Vec2& uav_xy, const Vec3& target, double radius) {
+  Sighting sighting;
+  // Compared squared: no square root per pair.
+  sighting.in_footprint = radius > 0.0 && (target.head<2>() - uav_xy).squaredNorm() <= radius * radius;
+  if (sighting.in_footprint) {
+    sighting.occluded = !terrain.line_of_sight(Vec3(uav_xy.x(), uav_xy.y(), camera.altitude), target);
+  }
+  return sighting;
+}
 
 }  // namespace uavcov

@@ -7,6 +7,19 @@
 
 namespace uavcov {
 
+namespace {
+
+// std::fmod(x, y) for y > 0, without its division where x is in [0, 2y), which is where a
+// mission's arc mostly is: fmod is exact, and there it is x or x - y, which is exact too
+// (Sterbenz: y <= x < 2y), so the value is the same bit for bit.
+double wrap(double x, double y) {
+  if (x >= 0.0 && x < y) return x;
+  if (x >= y && x < 2.0 * y) return x - y;
+  return std::fmod(x, y);
+}
+
+}  // namespace
+
 TargetPath::TargetPath(const PathSpec& spec)
     : kind_(spec.kind), center_(spec.center), radius_(spec.radius), clockwise_(spec.clockwise) {
   if (kind_ == PathKind::circle) {
@@ -39,12 +52,12 @@ double TargetPath::fold(double s, double* sign) const {
       return std::clamp(s, 0.0, length_);
     case PathKind::loop:
     case PathKind::circle: {
-      double f = std::fmod(s, length_);
+      double f = wrap(s, length_);
       if (f < 0.0) f += length_;
       return f;
     }
     case PathKind::back_and_forth: {
-      double w = std::fmod(s, 2.0 * length_);
+      double w = wrap(s, 2.0 * length_);
       if (w < 0.0) w += 2.0 * length_;
       if (w <= length_) return w;
       *sign = -1.0;

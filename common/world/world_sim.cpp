@@ -5,12 +5,25 @@
 #include "paper_analysis.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <initializer_list>
 
 namespace uavcov {
 
 namespace {
 constexpr std::uint64_t kPositionNoise = 0x504F53ULL;  // "POS"
 constexpr std::uint64_t kVelocityNoise = 0x56454CULL;  // "VEL"
+
+// truth + uniform_in_disc(seed, parts, radius). With radius 0 the draw is (+-0, +-0), which
+// changes no component but a -0.0 (to +0.0, for a +0 draw): so the draw is skipped exactly
+// when that cannot happen, and the result is the same bit for bit (the paper's scenarios
+// measure positions without error).
+Vec2 with_error(const Vec2& truth, std::uint64_t seed, std::initializer_list<std::uint64_t> parts,
+                double radius) {
+  const auto negative_zero = [](double v) { return v == 0.0 && std::signbit(v); };
+  if (radius == 0.0 && !negative_zero(truth.x()) && !negative_zero(truth.y())) return truth;
+  return truth + uniform_in_disc(seed, parts, radius);
+}
 }  // namespace
 
 TickCoverage compute_coverage(const CameraSpec& camera, const Terrain& terrain,
@@ -105,12 +118,10 @@ void WorldSim::camera_frames(Tick k, const std::vector<TargetTruth>& truth,
       Observation o;
       o.target = truth[j].target;
       o.time = t;
-      o.position = truth[j].position.head<2>() +
-                   uniform_in_disc(scenario_.seed, {kPositionNoise, tick, u, target},
-                                   e.position_error);
-      o.velocity = truth[j].velocity +
-                   uniform_in_disc(scenario_.seed, {kVelocityNoise, tick, u, target},
-                                   e.speed_error);
+      o.position = with_error(truth[j].position.head<2>(), scenario_.seed,
+                              {kPositionNoise, tick, u, target}, e.position_error);
+      o.velocity = with_error(truth[j].velocity, scenario_.seed,
+                              {kVelocityNoise, tick, u, target}, e.speed_error);
       frames[i].seen.push_back(o);
     }
   }

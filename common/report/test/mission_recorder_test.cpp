@@ -51,11 +51,11 @@ std::vector<UavState> states_at(Tick k) {
   return {a, b};
 }
 
-MissionReport record_all(bool give_coverage) {
+MissionReport record_all(bool give_coverage, RecorderOptions options = {}) {
   const Scenario s = two_by_two();
   const auto terrain = std::make_shared<FlatTerrain>();
   const WorldSim world(s, terrain);
-  MissionRecorder recorder(s, terrain);
+  MissionRecorder recorder(s, terrain, 0, options);
   const Tick last = s.tick_count();
   for (Tick k = 0; k <= last; ++k) {
     const std::vector<TargetTruth> truth = world.truth(k);
@@ -115,6 +115,22 @@ TEST(MissionRecorder, TheWorldsCoverageGivesTheSameReport) {
   for (std::size_t i = 0; i < own.gaps.size(); ++i) {
     EXPECT_EQ(own.gaps[i].start, given.gaps[i].start);
     EXPECT_EQ(own.gaps[i].end, given.gaps[i].end);
+  }
+}
+
+TEST(MissionRecorder, WithoutTrajectoriesOnlyTheRowsAreMissing) {
+  RecorderOptions no_rows;
+  no_rows.trajectories = false;
+  const MissionReport all = record_all(false);
+  const MissionReport lean = record_all(false, no_rows);
+  EXPECT_TRUE(lean.trajectories.empty());
+  EXPECT_EQ(lean.max_revisit, all.max_revisit);
+  EXPECT_EQ(lean.visits.size(), all.visits.size());
+  EXPECT_EQ(lean.gaps.size(), all.gaps.size());
+  ASSERT_EQ(lean.uavs.size(), all.uavs.size());
+  for (std::size_t i = 0; i < lean.uavs.size(); ++i) {
+    EXPECT_EQ(lean.uavs[i].distance, all.uavs[i].distance);
+    EXPECT_EQ(lean.uavs[i].pursuit_switches, all.uavs[i].pursuit_switches);
   }
 }
 

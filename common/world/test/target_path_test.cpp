@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <stdexcept>
+#include <vector>
 
 namespace uavcov {
 namespace {
@@ -187,6 +189,38 @@ TEST(TargetPathProject, Circle) {
   // (40, 50) at angle pi: s = 10 pi both ways round.
   EXPECT_NEAR(ccw.project(Vec2(38.0, 50.0), Vec2::Zero()), 10.0 * kPi, 1e-12);
   EXPECT_NEAR(cw.project(Vec2(38.0, 50.0), Vec2::Zero()), 10.0 * kPi, 1e-12);
+}
+
+}  // namespace
+}  // namespace uavcov
+
+namespace uavcov {
+namespace {
+
+TEST(TargetPath, TheFoldIsTheRemainderBitForBit) {
+  // GIVEN a loop (period L), a back-and-forth (period 2L) and a circle of lengths that are not
+  // round in binary
+  const std::vector<Vec2> crooked = {Vec2(0.3, 0.1), Vec2(10.7, 0.9), Vec2(6.1, 7.7)};
+  for (const TargetPath& p : {TargetPath(polyline(crooked, PathKind::loop)),
+                              TargetPath(polyline(crooked, PathKind::back_and_forth)),
+                              TargetPath(circle(Vec2(3.0, 4.0), 2.7, false))}) {
+    const double period = p.period();
+    // WHEN asked at arcs over several periods, on both sides of every multiple of the period
+    // (negative arcs go to std::fmod itself)
+    std::vector<double> arcs;
+    for (int i = 0; i <= 1000; ++i) arcs.push_back(period * i / 200.0 + 0.013 * i);
+    for (int n = 1; n <= 5; ++n) {
+      const double at = n * period;
+      arcs.insert(arcs.end(), {at, std::nextafter(at, 0.0), std::nextafter(at, 1e300)});
+    }
+    // THEN the position is that of the arc's remainder by the period, as std::fmod gives it:
+    // the fold's shortcut for the first two periods changes no bit
+    for (const double s : arcs) {
+      const double r = std::fmod(s, period);
+      ASSERT_EQ(p.position(s), p.position(r)) << "s = " << s << ", period " << period;
+      ASSERT_EQ(p.direction(s), p.direction(r)) << "s = " << s << ", period " << period;
+    }
+  }
 }
 
 }  // namespace
