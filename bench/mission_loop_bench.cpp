@@ -95,6 +95,95 @@ void MissionLoop(benchmark::State& state) {
 }
 BENCHMARK(MissionLoop)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
+// run_in_process's loop again, on the kernels' buffer overloads and with the world's coverage
+// handed to the recorder: what the kernels allow today's agents, for the loop's rewrite to
+// measure itself against. Checked once against run_in_process (visits, gaps, trajectories
+// equal), or the benchmark reports an error instead of a number.
+MissionReport loop_on_buffers(const Scenario& scenario, const std::shared_ptr<const Terrain>& terrain,
+                              RecorderOptions options) {
+  const Mission mission = make_mission(scenario);
+  const WorldSim world(scenario, terrain);
+  MissionRecorder recorder(scenario, terrain, 0, options);
+  std::vector<UavAgent> agents;
+  for (const UavSpec& u : scenario.uavs) agents.emplace_back(mission, u.id);
+  std::sort(agents.begin(), agents.end(),
+            [](const UavAgent& a, const UavAgent& b) { return a.id() < b.id(); });
+  std::vector<UavState> states, next;
+  for (const UavAgent& a : agents) states.push_back(a.initial_state());
+  std::vector<TargetTruth> truth;
+  std::vector<UavPosition> positions(states.size());
+  TickCoverage coverage;
+  std::vector<CameraFrame> frames;
+  std::vector<BeliefSnapshot> snapshots;
+  const Tick last = scenario.tick_count();
+  const Tick snapshot_every = snapshot_interval(scenario);
+  for (Tick k = 0; k <= last; ++k) {
+    world.truth(k, truth);
+    for (std::size_t i = 0; i < states.size(); ++i) positions[i] = {states[i].uav, states[i].position};
+    compute_coverage(scenario.camera, *terrain, truth, positions, coverage);
+    recorder.record(k, truth, states, coverage);
+    if (k == last) break;
+    world.camera_frames(k, truth, positions, coverage, frames);
+    if (k > 0 && k % snapshot_every == 0) {
+      snapshots.clear();
+      for (const UavAgent& a : agents) snapshots.push_back(a.snapshot());
+      for (UavAgent& a : agents) {
+        for (const BeliefSnapshot& b : snapshots) a.merge_snapshot(b, scenario.time_of(k - 1));
+      }
+    }
+    next.clear();
+    for (std::size_t i = 0; i < agents.size(); ++i) next.push_back(agents[i].step(frames[i], states));
+    std::swap(states, next);
+  }
+  return recorder.finish(last, "in-process");
+}
+
+bool same_report(const MissionReport& a, const MissionReport& b) {
+  if (a.visits.size() != b.visits.size() || a.gaps.size() != b.gaps.size() ||
+      a.trajectories.size() != b.trajectories.size() || a.max_revisit != b.max_revisit) {
+    return false;
+  }
+  for (std::size_t i = 0; i < a.visits.size(); ++i) {
+    if (a.visits[i].target != b.visits[i].target || a.visits[i].start != b.visits[i].start ||
+        a.visits[i].end != b.visits[i].end || a.visits[i].uavs != b.visits[i].uavs) {
+      return false;
+    }
+  }
+  for (std::size_t i = 0; i < a.gaps.size(); ++i) {
+    if (a.gaps[i].start != b.gaps[i].start || a.gaps[i].end != b.gaps[i].end) return false;
+  }
+  for (std::size_t i = 0; i < a.trajectories.size(); ++i) {
+    const TrajectoryRow& x = a.trajectories[i];
+    const TrajectoryRow& y = b.trajectories[i];
+    if (x.position != y.position || x.heading != y.heading || x.speed != y.speed || x.id != y.id) return false;
+  }
+  return true;
+}
+
+// Second argument 1: without trajectory rows (what a sweep keeps).
+void MissionLoopOnBuffers(benchmark::State& state) {
+  const Scenario scenario = shipped(kScenarios[state.range(0)]);
+  const auto terrain = make_terrain(scenario);
+  RecorderOptions options;
+  options.trajectories = state.range(1) == 0;
+  MissionReport reference = run_in_process(scenario, terrain);
+  if (!options.trajectories) reference.trajectories.clear();
+  if (!same_report(loop_on_buffers(scenario, terrain, options), reference)) {
+    state.SkipWithError("the loop on buffers does not give run_in_process's report");
+    return;
+  }
+  std::int64_t ticks = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(loop_on_buffers(scenario, terrain, options));
+    ticks += scenario.tick_count();
+  }
+  set_ticks_rate(state, ticks);
+  state.SetLabel(std::string(kScenarios[state.range(0)]) + (options.trajectories ? "" : ", no rows"));
+}
+BENCHMARK(MissionLoopOnBuffers)
+    ->Args({0, 0})->Args({1, 0})->Args({2, 0})->Args({0, 1})->Args({1, 1})->Args({2, 1})
+    ->Unit(benchmark::kMillisecond);
+
 // The kernels replay a window of the tape, 256 ticks from t = 200 s on, over and over: inputs
 // that fit in the cache, as the loop's own (written the moment before) do. Replaying the whole
 // mission instead measures mostly cache misses on the tape.
