@@ -112,7 +112,7 @@ class Run:
 
 
 def save(fig, stem):
-    """Writes stem.png and stem.svg. The caller has laid the figure out (tight_layout), so no
+    """Writes stem.png and stem.svg. The caller has laid the figure out (tight_layout or fixed margins), so no
     bbox_inches="tight" here: that draws the whole figure once more per file."""
     os.makedirs(os.path.dirname(os.path.abspath(stem)), exist_ok=True)
     # Each file is a whole draw of the figure by its own renderer: a forked child draws the SVG
@@ -234,7 +234,9 @@ def snapshots_figure(runs, title, stem):
                   f"(f) revisit gaps, {seeds}\ntau median {np.median(taus):.1f} s, "
                   f"range {min(taus):.1f}-{max(taus):.1f} s")
     fig.suptitle(f"{title}  (snapshots: seed {first.report.get('seed')})")
-    fig.tight_layout()
+    # The margins tight_layout finds for this grid (fixed fonts, region panels, 3-4 digit gap
+    # ticks), set directly: measuring every label for it was a sixth of drawing the figure.
+    fig.subplots_adjust(left=0.035, right=0.981, bottom=0.069, top=0.929, wspace=0.2, hspace=0.203)
     save(fig, stem)
 
 
