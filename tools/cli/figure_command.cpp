@@ -9,6 +9,7 @@
 #include "scenario_options.hpp"
 
 #include <iostream>
+#include <optional>
 
 namespace po = boost::program_options;
 namespace fs = std::filesystem;
@@ -90,8 +91,11 @@ int figure_command(const std::vector<std::string>& args) {
   try {
     const FigurePlan plan = plan_figure(*spec, r);
     std::cout << spec->title << "\n";
+    std::optional<PlotScript> plot;
+    if (r.plots) plot.emplace(plan.plot_args);  // loads matplotlib while the missions fly
     BatchProgressDisplay progress("figure " + std::to_string(number), r.quiet);
-    const FigureResults results = finish_figure(plan, r, run_batch(plan.jobs, jobs, std::ref(progress)));
+    const FigureResults results = finish_figure(plan, r, run_batch(plan.jobs, jobs, std::ref(progress)),
+                                                plot ? &*plot : nullptr);
     print_figure_summary(*spec, results);
     std::cout << "  paper: " << spec->paper << "\n  figure: " << (r.out / ("figure" + std::to_string(number) + ".png")).string()
               << "\n  page: " << (r.out / "report.html").string() << "\n";

@@ -4,6 +4,7 @@
 // lists a figure's missions, finish_figure turns their results into the figure's CSVs, plot and
 // page. `uavcov figure N` runs one figure; `uavcov paper` runs them all.
 #include "batch_runner.hpp"
+#include "plot_script.hpp"
 #include "sweep.hpp"
 
 #include <cstdint>
@@ -68,6 +69,7 @@ struct FigurePlan {
   std::vector<BatchJob> jobs;
   std::size_t first_part = 0;  // figure 7: the coverage path's jobs; figure 12: the Vmax sweep's
   SweepPlan vmax, umax;        // figure 12
+  std::vector<std::string> plot_args;  // the plotting script's arguments for this figure
 };
 
 // @throws ScenarioError for a scenario that does not validate; MissingScenarioError.
@@ -80,10 +82,12 @@ struct FigureResults {
 };
 
 // Splits the results of plan.jobs (in job order), writes the figure's CSVs, and with plots its
-// figure and page; prints the figure's summary lines unless quiet.
+// figure and page; prints the figure's summary lines unless quiet. `plot`: the script already
+// started with plan.plot_args (so that matplotlib loads while the missions fly); without it the
+// script is started here.
 // @throws std::runtime_error when a run failed or a file cannot be written; PlotError.
 FigureResults finish_figure(const FigurePlan& plan, const FigureRequest& request,
-                            std::vector<BatchResult> results);
+                            std::vector<BatchResult> results, PlotScript* plot = nullptr);
 
 double median_of(std::vector<double> values);
 
