@@ -1,8 +1,29 @@
 cmake_minimum_required(VERSION 3.25)
 project(uavcov VERSION 0.1.0 LANGUAGES CXX)
+include(GNUInstallDirs)
 
-# Every executable lands in <build>/bin so that the launcher finds its siblings.
+# Every executable lands in <build>/bin so that the launcher finds its siblings, and the shipped
+# files in <build>/share/uavcov, as they are installed (tools/resources, tools/package).
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+file(RELATIVE_PATH UAVCOV_DATA_FROM_BIN ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR}/uavcov)
+cmake_path(SET UAVCOV_BUILD_DATA_DIR NORMALIZE ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/${UAVCOV_DATA_FROM_BIN})
+
+# uavcov_ship(SOURCE DESTINATION): the file or folder SOURCE is shipped as
+# share/uavcov/DESTINATION: installed there, and linked into the build tree's share/uavcov/ so
+# that an executable finds it the same way built and installed.
+function(uavcov_ship source destination)
+  set(link ${UAVCOV_BUILD_DATA_DIR}/${destination})
+  cmake_path(GET link PARENT_PATH link_folder)
+  file(MAKE_DIRECTORY ${link_folder})
+  file(CREATE_LINK ${source} ${link} SYMBOLIC)
+  cmake_path(GET destination PARENT_PATH folder)
+  if(IS_DIRECTORY ${source})
+    install(DIRECTORY ${source}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/uavcov/${destination})
+  else()
+    cmake_path(GET destination FILENAME name)
+    install(FILES ${source} DESTINATION ${CMAKE_INSTALL_DATADIR}/uavcov/${folder} RENAME ${name})
+  endif()
+endfunction()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)

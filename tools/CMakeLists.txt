@@ -1,12 +1,15 @@
 # The front door and what it is built from, one folder a job:
-#   cli      `uavcov`: sim, run, check, figure, sweep, report, certs
-#   launch   the launcher of `uavcov run`: child processes, their output, the console
-#   sweep    many in-process missions at once, and the sweep grid
-#   plot     the plotting script and how it is called
-#   certs    DDS Security certificates for a team
-#   shell    the skeleton of the node executables' mains (bus options, signals)
-#   monitor  `uavcov-monitor`
+#   cli        `uavcov`: sim, run, check, figure, sweep, report, certs
+#   launch     the launcher of `uavcov run`: child processes, their output, the console
+#   sweep      many in-process missions at once, and the sweep grid
+#   plot       the plotting script and how it is called
+#   certs      DDS Security certificates for a team
+#   shell      the skeleton of the node executables' mains (bus options, signals)
+#   monitor    `uavcov-monitor`
+#   resources  where the executables find the shipped files (share/uavcov/ beside bin/)
+#   package    the install rules, the man pages and the Debian package (CPack)
 # setup.sh and isolated are scripts (README).
+add_subdirectory(resources)
 add_subdirectory(shell)
 add_subdirectory(launch)
 add_subdirectory(sweep)
@@ -14,3 +17,4 @@ add_subdirectory(plot)
 add_subdirectory(certs)
 add_subdirectory(cli)
 add_subdirectory(monitor)
+add_subdirectory(package)

@@ -13,6 +13,4 @@ add_executable(uavcov
 )
 target_link_libraries(uavcov PRIVATE
   uavcov_nodes uavcov_input uavcov_sweep uavcov_plot uavcov_certs uavcov_launch uavcov_shell
-  uavcov_warnings Boost::program_options nlohmann_json::nlohmann_json)
-# `uavcov figure` finds the shipped scenarios in the source tree unless told otherwise.
-target_compile_definitions(uavcov PRIVATE UAVCOV_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+  uavcov_resources uavcov_warnings Boost::program_options nlohmann_json::nlohmann_json)

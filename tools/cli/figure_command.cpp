@@ -5,6 +5,7 @@
 #include "plot_script.hpp"
 #include "report_files.hpp"
 #include "report_html.hpp"
+#include "resources.hpp"
 #include "scenario_loader.hpp"
 #include "scenario_options.hpp"
 #include "sweep.hpp"
@@ -20,10 +21,6 @@
 
 namespace po = boost::program_options;
 namespace fs = std::filesystem;
-
-#ifndef UAVCOV_SCENARIO_DIR
-#define UAVCOV_SCENARIO_DIR "scenarios"
-#endif
 
 namespace uavcov::tools {
 
@@ -74,15 +71,6 @@ struct FigureRequest {
   unsigned jobs = 1;
   bool quiet = false;
 };
-
-fs::path default_scenario_dir() {
-  if (const char* d = std::getenv("UAVCOV_SCENARIOS"); d != nullptr && *d != '\0') return d;
-  // Installed layout first (<prefix>/bin/uavcov, <prefix>/share/uavcov/scenarios), then the
-  // source tree the binary was built from.
-  const fs::path installed = executable_folder() / ".." / "share" / "uavcov" / "scenarios";
-  if (fs::is_directory(installed)) return installed;
-  return UAVCOV_SCENARIO_DIR;
-}
 
 std::vector<std::string> run_overrides(const FigureRequest& r) {
   std::vector<std::string> o = r.overrides;
@@ -343,7 +331,8 @@ int figure_command(const std::vector<std::string>& args) {
       ("set", po::value(&r.overrides)->composing(), "override a scenario key in every run (repeatable)")
       ("jobs,j", po::value(&r.jobs), "worker threads (default: the number of cores)")
       ("scenarios", po::value(&scenario_dir),
-       "folder of fig6.yaml ... fig12.yaml (default: $UAVCOV_SCENARIOS, else the source tree's)")
+       "folder of fig6.yaml ... fig12.yaml (default: $UAVCOV_SCENARIOS, else the shipped ones "
+       "in share/uavcov/scenarios beside uavcov's bin/)")
       ("quiet,q", po::bool_switch(&r.quiet), "no progress, only the summary");
   bool help = false;
   if (!parse_command_line(args, options, "figure", &help)) return kExitUsage;
@@ -368,7 +357,13 @@ int figure_command(const std::vector<std::string>& args) {
     std::cerr << "uavcov figure: --duration must be positive\n";
     return kExitUsage;
   }
-  r.scenario_dir = scenario_dir.empty() ? default_scenario_dir() : fs::path(scenario_dir);
+  try {
+    r.scenario_dir = scenario_dir.empty() ? shipped_path("scenarios", "UAVCOV_SCENARIOS")
+                                          : fs::path(scenario_dir);
+  } catch (const ResourceError& e) {
+    std::cerr << "uavcov figure: scenarios: " << e.what() << "; or pass --scenarios DIR\n";
+    return kExitUsage;
+  }
   const fs::path scenario = r.scenario_dir / spec->scenario;
   if (!fs::is_regular_file(scenario)) {
     std::cerr << "uavcov figure " << r.number << ": scenario " << scenario.string()

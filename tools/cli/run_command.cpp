@@ -5,6 +5,7 @@
 #include "certificates.hpp"
 #include "commands.hpp"
 #include "launcher.hpp"
+#include "resources.hpp"
 #include "run_summary.hpp"
 #include "scenario_loader.hpp"
 #include "scenario_options.hpp"
@@ -21,7 +22,6 @@
 #include <memory>
 #include <optional>
 #include <string>
-#include <system_error>
 #include <vector>
 
 namespace po = boost::program_options;
@@ -34,9 +34,7 @@ namespace {
 // UAVCOV_BIN_DIR says otherwise (tests point it at fake children).
 std::filesystem::path sibling_folder() {
   if (const char* dir = std::getenv("UAVCOV_BIN_DIR"); dir != nullptr && *dir != '\0') return dir;
-  std::error_code ec;
-  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
-  return ec ? std::filesystem::path(".") : self.parent_path();
+  return executable_folder();
 }
 
 bool positive_number(const std::string& text) {

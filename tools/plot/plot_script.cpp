@@ -1,5 +1,7 @@
 #include "plot_script.hpp"
 
+#include "resources.hpp"
+
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -14,21 +16,12 @@ namespace uavcov::tools {
 
 namespace fs = std::filesystem;
 
-fs::path executable_folder() {
-  std::error_code ec;
-  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-  return ec ? fs::path(".") : self.parent_path();
-}
-
 fs::path plot_script() {
-  if (const char* p = std::getenv("UAVCOV_PLOT_SCRIPT"); p != nullptr && *p != '\0') return p;
-  const fs::path script = executable_folder() / "plot" / "uavcov_plot.py";
-  if (!fs::exists(script)) {
-    throw PlotError("plot script " + script.string() +
-                    " not found (the build copies tools/plot/uavcov_plot.py there; or set "
-                    "UAVCOV_PLOT_SCRIPT)");
+  try {
+    return shipped_path("plot/uavcov_plot.py", "UAVCOV_PLOT_SCRIPT");
+  } catch (const ResourceError& e) {
+    throw PlotError(std::string("plot script: ") + e.what());
   }
-  return script;
 }
 
 void run_plot_script(const std::vector<std::string>& args) {

@@ -1,7 +1,7 @@
 #pragma once
-// Runs tools/plot/uavcov_plot.py (matplotlib). CMake copies it to <bin>/plot/ beside uavcov;
-// UAVCOV_PLOT_SCRIPT overrides the path and UAVCOV_PYTHON the interpreter (default: Debian's
-// /usr/bin/python3, which has python3-matplotlib, else python3 on the PATH).
+// Runs tools/plot/uavcov_plot.py (matplotlib), shipped as share/uavcov/plot/uavcov_plot.py
+// (tools/resources); UAVCOV_PLOT_SCRIPT overrides the path and UAVCOV_PYTHON the interpreter
+// (default: Debian's /usr/bin/python3, which has python3-matplotlib, else python3 on the PATH).
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -20,8 +20,5 @@ std::filesystem::path plot_script();
 // Runs the script with `args`, its output going to this process's stderr.
 // @throws PlotError when it cannot be started or does not exit 0.
 void run_plot_script(const std::vector<std::string>& args);
-
-// The folder of the running uavcov executable.
-std::filesystem::path executable_folder();
 
 }  // namespace uavcov::tools
