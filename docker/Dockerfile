@@ -1,26 +1,40 @@
-# uavcov on Debian 12: a build stage with the -dev packages, and a runtime stage with only the
-# shared libraries and the executables (world, UAV, monitor, uavcov, fastdds discovery server).
-#   docker build -f docker/Dockerfile -t uavcov .
-FROM debian:12 AS build
+# uavcov's runtime image: Debian 12 with the uavcov Debian package installed by apt, so that it
+# holds what `apt install ./uavcov_*.deb` puts on a machine (the executables, fastdds for the
+# discovery server, the scenarios, python3-matplotlib for the plots) and nothing of a build.
+# The package comes from a build stage (the default) or from the build folder:
+#   docker build -f docker/Dockerfile -t uavcov .                         build it from source
+#   cmake --build build --target package &&
+#     docker build -f docker/Dockerfile --build-arg PACKAGE=built -t uavcov .   build/uavcov_*.deb
+# (podman: the same with `podman build`; docker/README.md)
+ARG PACKAGE=source
+
+# The package built from the sources in the context (.dockerignore keeps build/ and .git out).
+FROM debian:12 AS package-source
 RUN apt-get update && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
-      build-essential cmake pkg-config libeigen3-dev libyaml-cpp-dev libboost-program-options-dev \
-      nlohmann-json3-dev libfastrtps-dev libfastcdr-dev fastddsgen libgdal-dev \
+      build-essential cmake pkg-config file help2man libeigen3-dev libyaml-cpp-dev \
+      libboost-program-options-dev nlohmann-json3-dev libfastrtps-dev libfastcdr-dev fastddsgen \
+      libgdal-dev \
     && rm -rf /var/lib/apt/lists/*
 COPY . /src
 RUN cmake -S /src -B /build -DCMAKE_BUILD_TYPE=Release -DUAVCOV_BUILD_TESTS=OFF \
       -DUAVCOV_BUILD_BENCHMARKS=OFF \
-    && cmake --build /build -j"$(nproc)" --target uavcov uavcov-world uavcov-uav uavcov-monitor
+    && cmake --build /build -j"$(nproc)" \
+    && cd /build && cpack -G DEB && mkdir /package && mv /build/uavcov_*.deb /package/
 
+# The package the host built (`cmake --build build --target package`).
+FROM debian:12 AS package-built
+COPY build/uavcov_*.deb /package/
+
+FROM package-${PACKAGE} AS package
+
+# Unsafe I/O: dpkg skips its fsyncs, which buy nothing in a layer written once (minutes saved).
 FROM debian:12
-RUN apt-get update && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
-      libfastrtps2.9 libfastcdr1 libtinyxml2-9 libyaml-cpp0.7 libboost-program-options1.74.0 \
-      libgdal32 fastdds-tools \
-      openssl python3 \
-    && rm -rf /var/lib/apt/lists/*
-COPY --from=build /build/bin/ /opt/uavcov/bin/
-COPY scenarios/ /opt/uavcov/scenarios/
-ENV PATH=/opt/uavcov/bin:$PATH
-WORKDIR /opt/uavcov
-# Containers never share memory: every process talks UDP (see docker/README.md).
-ENTRYPOINT []
+COPY --from=package /package/ /tmp/package/
+RUN apt-get update \
+    && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
+         -o Dpkg::Options::=--force-unsafe-io /tmp/package/uavcov_*.deb \
+    && rm -rf /var/lib/apt/lists/* /tmp/package
+# The monitor's report folder (compose mounts the host's runs/ here).
+WORKDIR /runs
+# Containers share no memory: every process talks UDP (docker/README.md).
 CMD ["uavcov", "--help"]
