@@ -1,9 +1,10 @@
 # The front door and what it is built from, one folder a job:
-#   cli        `uavcov`: sim, run, check, figure, sweep, report, certs
+#   cli        `uavcov`: sim, run, check, figure, sweep, report, certs, compose
 #   launch     the launcher of `uavcov run`: child processes, their output, the console
 #   sweep      many in-process missions at once, and the sweep grid
 #   plot       the plotting script and how it is called
 #   certs      DDS Security certificates for a team
+#   compose    the compose file of a swarm, one container per process
 #   shell      the skeleton of the node executables' mains (bus options, signals)
 #   monitor    `uavcov-monitor`
 #   resources  where the executables find the shipped files (share/uavcov/ beside bin/)
@@ -15,6 +16,7 @@ add_subdirectory(launch)
 add_subdirectory(sweep)
 add_subdirectory(plot)
 add_subdirectory(certs)
+add_subdirectory(compose)
 add_subdirectory(cli)
 add_subdirectory(monitor)
 add_subdirectory(package)

@@ -1,7 +1,8 @@
-# uavcov: the front door (sim, check, run, figure, sweep, report, certs).
+# uavcov: the front door (sim, check, run, figure, sweep, report, certs, compose).
 add_executable(uavcov
   certs_command.cpp
   check_command.cpp
+  compose_command.cpp
   figure_command.cpp
   main.cpp
   report_command.cpp
@@ -13,4 +14,4 @@ add_executable(uavcov
 )
 target_link_libraries(uavcov PRIVATE
   uavcov_nodes uavcov_input uavcov_sweep uavcov_plot uavcov_certs uavcov_launch uavcov_shell
-  uavcov_resources uavcov_warnings Boost::program_options nlohmann_json::nlohmann_json)
+  uavcov_compose uavcov_resources uavcov_warnings Boost::program_options nlohmann_json::nlohmann_json)

@@ -15,5 +15,6 @@ int figure_command(const std::vector<std::string>& args);
 int sweep_command(const std::vector<std::string>& args);
 int report_command(const std::vector<std::string>& args);
 int certs_command(const std::vector<std::string>& args);
+int compose_command(const std::vector<std::string>& args);
 
 }  // namespace uavcov::tools

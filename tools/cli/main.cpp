@@ -27,6 +27,8 @@ const std::map<std::string, Command>& commands() {
       {"report", {uavcov::tools::report_command, "(re)draw the plots and report.html of a report folder"}},
       {"certs", {uavcov::tools::certs_command,
                  "make the certificates and permissions of a secured team (DDS Security)"}},
+      {"compose", {uavcov::tools::compose_command,
+                   "write the compose file of a scenario's swarm, one container per process"}},
   };
   return table;
 }

@@ -34,7 +34,7 @@ if(UAVCOV_MAN_PAGES)
       VERBATIM)
     list(APPEND pages ${man_folder}/${name}.1.gz)
   endmacro()
-  uavcov_man_page(uavcov "sim,check,run,figure,sweep,report,certs"
+  uavcov_man_page(uavcov "sim,check,run,figure,sweep,report,certs,compose"
                   "fly, simulate, check and report UAV missions over moving targets")
   uavcov_man_page(uavcov-world ""
                   "the world of a uavcov mission: clock, targets, terrain and cameras")
