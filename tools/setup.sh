@@ -14,7 +14,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   libgdal-dev
-  help2man file mmdebstrap
+  help2man file mmdebstrap podman runc containernetworking-plugins python3-yaml
   iproute2 nftables openssl tshark
   python3 python3-matplotlib python3-numpy chromium
 )
