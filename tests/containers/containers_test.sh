@@ -117,6 +117,17 @@ sys.exit(1 if problems else 0)
 EOF
 }
 
+# same_as_one_host MISSION: the swarm's report of MISSION against the one-host run's.
+same_as_one_host() {
+  if [[ -f $work/runs/$1/report.json ]]; then
+    same_mission "$work/one" "$work/runs/$1" >"$work/compare.log" 2>&1 ||
+      fail "the swarm's report and the one-host run's differ: $(grep MISMATCH "$work/compare.log")"
+    result "$(head -1 "$work/compare.log")"
+  else
+    fail "the monitor wrote no report (runs/$1/report.json)"
+  fi
+}
+
 # fly NAME SCENARIO [compose options] -- [swarm.py options]: the scenario's compose swarm in real
 # time, its report in $work/runs/<mission>, the one-host run of it in $work/one; the swarm's
 # output in $work/NAME.log.
@@ -272,13 +283,7 @@ EOF
       fly "$name" "$src/scenarios/fig9.yaml"
       every_node_healthy discovery monitor uav1 uav2 world
     fi
-    if [[ -f $work/runs/fig9/report.json ]]; then
-      same_mission "$work/one" "$work/runs/fig9" >"$work/compare.log" 2>&1 ||
-        fail "the swarm's report and the one-host run's differ: $(grep MISMATCH "$work/compare.log")"
-      result "$(head -1 "$work/compare.log")"
-    else
-      fail "the monitor wrote no report (runs/fig9/report.json)"
-    fi
+    same_as_one_host fig9
     ;;
 
   team4)
@@ -286,13 +291,7 @@ EOF
     fly "$name" "$src/scenarios/team4.yaml" --uavs 4
     [[ $(grep -c '^  uav[0-9]*:$' "$work/compose.yaml") == 4 ]] || fail "the compose file has not 4 UAV services"
     every_node_healthy discovery monitor uav1 uav2 uav3 uav4 world
-    if [[ -f $work/runs/team4/report.json ]]; then
-      same_mission "$work/one" "$work/runs/team4" >"$work/compare.log" 2>&1 ||
-        fail "the swarm's report and the one-host run's differ: $(grep MISMATCH "$work/compare.log")"
-      result "$(head -1 "$work/compare.log")"
-    else
-      fail "the monitor wrote no report (runs/team4/report.json)"
-    fi
+    same_as_one_host team4
     ;;
 
   *) echo "unknown case $case" >&2; exit 2 ;;
