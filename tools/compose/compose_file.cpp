@@ -116,7 +116,8 @@ services:
   if (spec.scenario_mount) {
     out << "    volumes: [" << quoted(*spec.scenario_mount + ":" + kScenarioMount + ":ro") << "]\n";
   }
-  std::vector<std::string> world = quoted_all({"uavcov-world", spec.scenario});
+  std::vector<std::string> world = {quoted("uavcov-world")};
+  if (!spec.scenario.empty()) world.push_back(quoted(spec.scenario));
   world.push_back(quoted("--mode"));
   world.push_back(quoted("${MODE:-realtime}", false));
   world.push_back(quoted("--rate"));

@@ -13,7 +13,8 @@ struct ComposeSpec {
   std::string project;       // compose project name (lowercase letters, digits, '-', '_')
   std::string made_by;       // the command that wrote the file, for its header comment
   std::string mission;       // the scenario's name: the header, the report folder /runs/<name>
-  std::string scenario;      // the scenario file as the world's container sees it
+  std::string scenario;      // the scenario file as the world's container sees it; empty: the
+                             // world's embedded default mission
   std::optional<std::string> scenario_mount;  // host folder mounted read-only at kScenarioMount
   std::vector<int> uav_ids;  // one service uav<id> each
   std::vector<std::string> world_arguments;  // after the scenario: --seed, --set ...

@@ -116,6 +116,15 @@ TEST(ComposeFile, WorldGetsTheScenarioItsOptionsAndTheVariables) {
   EXPECT_EQ(strings(world["volumes"]), std::vector<std::string>{"/home/me/missions:/scenario:ro"});
 }
 
+TEST(ComposeFile, NoScenarioFileMeansTheWorldsEmbeddedMission) {
+  ComposeSpec spec = team_of({1, 2});
+  spec.scenario.clear();
+  const std::vector<std::string> cmd = strings(YAML::Load(compose_file(spec))["services"]["world"]["command"]);
+  ASSERT_GE(cmd.size(), 2u);
+  EXPECT_EQ(cmd[0], "uavcov-world");
+  EXPECT_EQ(cmd[1], "--mode");
+}
+
 TEST(ComposeFile, ReportGoesToTheRunsVolumeUnderTheMissionsName) {
   const YAML::Node monitor = YAML::Load(compose_file(team_of({1})))["services"]["monitor"];
   EXPECT_TRUE(has_pair(strings(monitor["command"]), "--out", "/runs/team-4"));
