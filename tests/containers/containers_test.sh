@@ -190,7 +190,7 @@ case $case in
     podman rm -f "$id" >/dev/null; podman rmi -f uavcov-context-test >/dev/null
     grep -qx 'context/CMakeLists.txt' "$work/context.txt" || fail "the context lacks the sources"
     grep -qx 'context/docker/Dockerfile' "$work/context.txt" || fail "the context lacks docker/"
-    leaked=$(grep -E '^context/(\.git|runs|figures)/|^context/build[^/]*/.' "$work/context.txt" |
+    leaked=$(grep -E '^context/(\.git|runs|docker/runs|figures)/|^context/build[^/]*/.' "$work/context.txt" |
              grep -vE '^context/build/uavcov_[^/]*\.deb$' | head -5)
     [[ -z $leaked ]] || fail ".dockerignore lets through: $leaked"
     result "context_files=$(wc -l <"$work/context.txt")"
