@@ -5,7 +5,8 @@
 #   docker build -f docker/Dockerfile -t uavcov .                         build it from source
 #   cmake --build build --target package &&
 #     docker build -f docker/Dockerfile --build-arg PACKAGE=built -t uavcov .   build/uavcov_*.deb
-# (podman: the same with `podman build`; docker/README.md)
+# (podman: the same with `podman build`, but podman 4.3 needs --build-arg PACKAGE=source given:
+# its skipping of unused stages ignores an ARG's default; docker/README.md)
 ARG PACKAGE=source
 
 # The package built from the sources in the context (.dockerignore keeps build/ and .git out).

@@ -20,11 +20,13 @@ no DNS here). This script runs the healthchecks itself (`podman healthcheck run`
 each service is first healthy. --loss SERVICE=P drops P % of the packets in and out of SERVICE's
 container at random (nftables in its network namespace): a lossy link of its own.
 
-The swarm ends when the exit service does, or when another service fails (exits non-zero): the
-rest are stopped (their stop_signal, SIGKILL after their stop_grace_period, 10 s by default),
-their logs kept (--logs), the containers and networks removed. Exit status: the exit service's;
-1 when another service failed first or the file is bad; 124 on --timeout; 130 or 143 when
-interrupted.
+The swarm ends when the exit service does, or --failure-grace seconds (30) after another service
+failed (exited non-zero) if the exit service has not ended by then: a world that crashed would
+leave the monitor waiting, while a UAV that failed only in its teardown, after the mission, must
+not fail the swarm. The rest are then stopped (their stop_signal, SIGKILL after their
+stop_grace_period, 10 s by default), their logs kept (--logs), the containers and networks
+removed. Exit status: the exit service's; 1 when the failure grace ran out or the file is bad;
+124 on --timeout; 130 or 143 when interrupted.
 """
 
 import argparse
@@ -376,10 +378,11 @@ class Swarm:
             raise SwarmError(f"{dep} exited with {code} before it was healthy")
         return s.healthy_at is not None
 
-    def up_and_wait(self, exit_service, deadline):
+    def up_and_wait(self, exit_service, deadline, failure_grace):
         order = start_order(self.services)
         self.create_networks()
         pending = list(order)
+        failed = {}  # service -> when it was seen to have failed
         while True:
             now = time.monotonic()
             if now > deadline:
@@ -402,9 +405,13 @@ class Swarm:
                 if name == exit_service and state == "exited":
                     say(f"{name} exited with {code}")
                     return code
-                if state == "exited" and code != 0:
-                    say(f"{name} failed (exit {code}): stopping the swarm")
-                    return 1
+                if state == "exited" and code != 0 and name not in failed:
+                    say(f"{name} failed (exit {code})")
+                    failed[name] = now
+            if failed and now - min(failed.values()) > failure_grace:
+                say(f"{exit_service} has not ended {failure_grace:g} s after {min(failed, key=failed.get)} "
+                    "failed: stopping the swarm")
+                return 1
             time.sleep(0.2)
 
     def down(self, logs):
@@ -444,6 +451,8 @@ def main():
     parser.add_argument("--exit-code-from", default="monitor", metavar="SERVICE",
                         help="the service whose end ends the swarm (default: monitor)")
     parser.add_argument("--timeout", type=float, default=900, help="seconds before giving up (default 900)")
+    parser.add_argument("--failure-grace", type=float, default=30, metavar="SECONDS",
+                        help="how long the exit service may go on after another failed (default 30)")
     parser.add_argument("--loss", action="append", default=[], metavar="SERVICE=PERCENT",
                         help="drop PERCENT %% of SERVICE's packets each way (repeatable; needs nft)")
     parser.add_argument("--logs", metavar="DIR", help="keep every container's output in DIR/SERVICE.log")
@@ -471,7 +480,7 @@ def main():
         return e.status
     status = 1
     try:
-        status = swarm.up_and_wait(args.exit_code_from, started_at + args.timeout)
+        status = swarm.up_and_wait(args.exit_code_from, started_at + args.timeout, args.failure_grace)
     except SwarmError as e:
         say(str(e))
         status = 1

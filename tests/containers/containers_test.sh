@@ -229,29 +229,41 @@ EOF
     healthy=$(grep -n '\] a healthy after' "$work/driver.log" | cut -d: -f1)
     started=$(grep -n '\] b started' "$work/driver.log" | cut -d: -f1)
     [[ -n $healthy && -n $started ]] && ((healthy < started)) || fail "b did not wait for a to be healthy"
-    # a fails after it was healthy, while b, the exit service, still runs: the swarm stops, 1.
-    cat >"$work/failing.yaml" <<EOF
+    # a fails after it was healthy: while b, the exit service, goes on past the failure grace the
+    # swarm stops, 1; when b ends within it (a UAV that failed leaving the bus after the mission),
+    # the swarm's status is b's.
+    failing() {  # failing B_COMMAND
+      cat <<EOF
 name: uavcov-driver
 services:
   a:
     image: $image
     networks: [net]
-    command: ["sh", "-c", "touch /tmp/ready; sleep 2; exit 5"]
+    command: ["sh", "-c", "touch /tmp/ready; sleep 2; exit 4"]
     healthcheck: {test: ["CMD", "test", "-e", "/tmp/ready"], interval: 1s}
   b:
     image: $image
     networks: [net]
     depends_on: {a: {condition: service_healthy}}
-    command: ["sleep", "60"]
+    command: $1
     stop_grace_period: 1s
 networks:
   net: {internal: true}
 EOF
+    }
+    failing '["sleep", "60"]' >"$work/failing.yaml"
     isolated 120 python3 "$swarm" -f "$work/failing.yaml" --exit-code-from b --timeout 90 \
-      >"$work/failing.log" 2>&1
+      --failure-grace 3 >"$work/failing.log" 2>&1
     rc=$?
-    ((rc == 1)) && grep -q '\] a failed (exit 5)' "$work/failing.log" ||
-      fail "a service failing first: exit $rc, not 1 with 'a failed (exit 5)'"
+    ((rc == 1)) && grep -q '\] a failed (exit 4)' "$work/failing.log" &&
+      grep -q '\] b has not ended 3 s after a failed' "$work/failing.log" ||
+      fail "b going on after a failed: exit $rc, not 1 after the failure grace"
+    failing '["sh", "-c", "sleep 5; exit 0"]' >"$work/late.yaml"
+    isolated 120 python3 "$swarm" -f "$work/late.yaml" --exit-code-from b --timeout 90 \
+      --failure-grace 20 >"$work/late.log" 2>&1
+    rc=$?
+    ((rc == 0)) && grep -q '\] a failed (exit 4)' "$work/late.log" ||
+      fail "b ending 0 within the failure grace after a failed: exit $rc, not b's 0"
     printf 'services:\n  a: {image: %s, command: [sleep, "60"], stop_grace_period: 1s}\n' $image \
       >"$work/timeout.yaml"
     isolated 120 python3 "$swarm" -f "$work/timeout.yaml" --exit-code-from a --timeout 4 \
