@@ -3,6 +3,7 @@
 #include "plot_script.hpp"
 #include "report_files.hpp"
 #include "report_html.hpp"
+#include "resources.hpp"
 #include "scenario_loader.hpp"
 
 #include <algorithm>
@@ -16,10 +17,6 @@
 #include <stdexcept>
 
 namespace fs = std::filesystem;
-
-#ifndef UAVCOV_SCENARIO_DIR
-#define UAVCOV_SCENARIO_DIR "scenarios"
-#endif
 
 namespace uavcov::tools {
 
@@ -54,14 +51,7 @@ const FigureSpec* find_figure(int number) {
   return nullptr;
 }
 
-fs::path default_scenario_dir() {
-  if (const char* d = std::getenv("UAVCOV_SCENARIOS"); d != nullptr && *d != '\0') return d;
-  // Installed layout first (<prefix>/bin/uavcov, <prefix>/share/uavcov/scenarios), then the
-  // source tree the binary was built from.
-  const fs::path installed = executable_folder() / ".." / "share" / "uavcov" / "scenarios";
-  if (fs::is_directory(installed)) return installed;
-  return UAVCOV_SCENARIO_DIR;
-}
+fs::path default_scenario_dir() { return shipped_path("scenarios", "UAVCOV_SCENARIOS"); }
 
 std::vector<std::string> run_overrides(const FigureRequest& r) {
   std::vector<std::string> o = r.overrides;

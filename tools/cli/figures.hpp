@@ -47,8 +47,8 @@ struct FigureRequest {
   bool quiet = false;
 };
 
-// $UAVCOV_SCENARIOS, else <prefix>/share/uavcov/scenarios beside an installed binary, else the
-// source tree's scenarios/.
+// $UAVCOV_SCENARIOS, else share/uavcov/scenarios beside uavcov's bin/ folder (installed, or the
+// build tree's links to the sources). @throws ResourceError when neither exists.
 std::filesystem::path default_scenario_dir();
 
 // The overrides every run of the request gets (--set, and --duration).
