@@ -20,5 +20,3 @@ add_executable(uavcov
 target_link_libraries(uavcov PRIVATE
   uavcov_nodes uavcov_input uavcov_sweep uavcov_plot uavcov_certs uavcov_launch uavcov_shell
   uavcov_compose uavcov_resources uavcov_warnings Boost::program_options nlohmann_json::nlohmann_json)
-# `uavcov paper` updates docs/results.md in the source tree it was built from unless told otherwise.
-target_compile_definitions(uavcov PRIVATE UAVCOV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

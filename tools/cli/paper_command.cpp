@@ -17,10 +17,6 @@
 namespace po = boost::program_options;
 namespace fs = std::filesystem;
 
-#ifndef UAVCOV_SOURCE_DIR
-#define UAVCOV_SOURCE_DIR "."
-#endif
-
 namespace uavcov::tools {
 
 namespace {
@@ -136,13 +132,14 @@ std::optional<int> parse_request(const std::vector<std::string>& args, PaperRequ
       ("help,h", "show this help")
       ("out", po::value(&out), "output folder (default: paper)")
       ("results", po::value(&results_doc),
-       "the Markdown document whose generated blocks to fill (default: the source tree's "
-       "docs/results.md)")
+       "the Markdown document whose generated blocks to fill (default: docs/results.md, from "
+       "the clone's top folder)")
       ("update", po::bool_switch(&r.update), "rewrite the --results document in place")
       ("no-plots", po::bool_switch(&no_plots), "tables only: no figures, pages or run folders")
       ("jobs,j", po::value(&r.threads), "worker threads (default: the number of cores)")
       ("scenarios", po::value(&scenario_dir),
-       "folder of the shipped scenarios (default: $UAVCOV_SCENARIOS, else the source tree's)")
+       "folder of the shipped scenarios (default: $UAVCOV_SCENARIOS, else the shipped ones in "
+       "share/uavcov/scenarios beside uavcov's bin/)")
       ("quiet,q", po::bool_switch(&r.figures.quiet), "no progress, only the summary");
   // clang-format on
   bool help = false;
@@ -164,8 +161,8 @@ With --update the --results document itself is rewritten.
     return kExitUsage;
   }
   r.out = out;
-  r.doc = results_doc.empty() ? fs::path(UAVCOV_SOURCE_DIR) / "docs" / "results.md"
-                              : fs::path(results_doc);
+  // Not a path compiled in: an installed uavcov must not point into the tree it was built from.
+  r.doc = results_doc.empty() ? fs::path("docs") / "results.md" : fs::path(results_doc);
   if (!fs::is_regular_file(r.doc)) {
     std::cerr << "uavcov paper: " << r.doc.string()
               << " does not exist (--results names the document whose tables to generate)\n";
