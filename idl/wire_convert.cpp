@@ -151,6 +151,24 @@ wire::Mission to_wire(const MissionSample& sample) {
   m.terrain_kind(static_cast<std::uint8_t>(s.terrain.kind));
   m.z_safe_m(s.terrain.z_safe);
   m.terrain_max_height_m(s.terrain.max_height);
+  wire::LinkModel& comm = m.comm();
+  comm.enabled(s.comm.enabled);
+  comm.loss(s.comm.loss);
+  comm.burst_mean_length(s.comm.burst.mean_length);
+  comm.burst_bad_fraction(s.comm.burst.bad_fraction);
+  comm.burst_loss_good(s.comm.burst.loss_good);
+  comm.burst_loss_bad(s.comm.burst.loss_bad);
+  comm.range_kind(static_cast<std::uint8_t>(s.comm.range.kind));
+  comm.range_radius_m(s.comm.range.radius);
+  comm.tx_power_dbm(s.comm.range.tx_power_dbm);
+  comm.reference_loss_db(s.comm.range.reference_loss_db);
+  comm.path_loss_exponent(s.comm.range.exponent);
+  comm.shadowing_db(s.comm.range.shadowing_db);
+  comm.threshold_dbm(s.comm.range.threshold_dbm);
+  comm.latency_fixed_ticks(s.comm.latency.fixed_ticks);
+  comm.latency_jitter_ticks(s.comm.latency.jitter_ticks);
+  comm.max_age_s(s.comm.max_age);
+  comm.dead_reckoning(s.comm.dead_reckoning);
   for (const UavSpec& u : s.uavs) {
     wire::UavBrief b;
     b.id(u.id);
@@ -220,6 +238,27 @@ std::optional<MissionSample> from_wire(const wire::Mission& m, std::string* why)
   enum_from_octet(c, m.terrain_kind(), &s.terrain.kind, "terrain kind out of range");
   c.non_negative(m.z_safe_m(), "z_safe is negative");
   c.non_negative(m.terrain_max_height_m(), "terrain max height is negative");
+  const wire::LinkModel& comm = m.comm();
+  const auto probability = [](double p) { return std::isfinite(p) && p >= 0.0 && p <= 1.0; };
+  c.that(probability(comm.loss()) && probability(comm.burst_loss_good()) &&
+             probability(comm.burst_loss_bad()),
+         "comm loss probability outside [0, 1]");
+  c.that(std::isfinite(comm.burst_mean_length()) &&
+             (comm.burst_mean_length() == 0.0 || comm.burst_mean_length() >= 1.0) &&
+             std::isfinite(comm.burst_bad_fraction()) && comm.burst_bad_fraction() >= 0.0 &&
+             comm.burst_bad_fraction() <= comm.burst_mean_length() / (1.0 + comm.burst_mean_length()),
+         "comm burst out of range");
+  enum_from_octet(c, comm.range_kind(), &s.comm.range.kind, "comm range kind out of range");
+  c.non_negative(comm.range_radius_m(), "comm radius negative");
+  c.that(std::isfinite(comm.tx_power_dbm()) && std::isfinite(comm.threshold_dbm()) &&
+             std::isfinite(comm.reference_loss_db()),
+         "comm power not finite");
+  c.positive(comm.path_loss_exponent(), "comm path loss exponent not positive");
+  c.non_negative(comm.shadowing_db(), "comm shadowing negative");
+  c.that(comm.latency_fixed_ticks() >= 0 && comm.latency_fixed_ticks() <= 1000 &&
+             comm.latency_jitter_ticks() >= 0 && comm.latency_jitter_ticks() <= 1000,
+         "comm latency out of range");
+  c.positive(comm.max_age_s(), "comm max age not positive");
   c.that(!m.team().empty() && m.team().size() <= kMaxTeam, "team empty or too large");
   c.that(!m.targets().empty() && m.targets().size() <= kMaxTargets, "targets empty or too many");
   if (!c.ok()) return std::nullopt;
@@ -244,6 +283,19 @@ std::optional<MissionSample> from_wire(const wire::Mission& m, std::string* why)
   s.output.trajectory_period = m.trajectory_period_s();
   s.terrain.z_safe = m.z_safe_m();
   s.terrain.max_height = m.terrain_max_height_m();
+  s.comm.enabled = comm.enabled();
+  s.comm.loss = comm.loss();
+  s.comm.burst = {comm.burst_mean_length(), comm.burst_bad_fraction(), comm.burst_loss_good(),
+                  comm.burst_loss_bad()};
+  s.comm.range.radius = comm.range_radius_m();
+  s.comm.range.tx_power_dbm = comm.tx_power_dbm();
+  s.comm.range.reference_loss_db = comm.reference_loss_db();
+  s.comm.range.exponent = comm.path_loss_exponent();
+  s.comm.range.shadowing_db = comm.shadowing_db();
+  s.comm.range.threshold_dbm = comm.threshold_dbm();
+  s.comm.latency = {comm.latency_fixed_ticks(), comm.latency_jitter_ticks()};
+  s.comm.max_age = comm.max_age_s();
+  s.comm.dead_reckoning = comm.dead_reckoning();
 
   std::set<UavId> uav_ids;
   for (const wire::UavBrief& b : m.team()) {
@@ -348,6 +400,7 @@ wire::UavState state_to_wire(const uavcov::UavState& s, const std::string& missi
   w.mode(static_cast<std::uint8_t>(s.mode));
   w.observed().reserve(s.observed.size());
   for (const uavcov::Observation& o : s.observed) w.observed().push_back(to_wire(o));
+  w.sequence(s.sequence);
   return w;
 }
 
@@ -381,6 +434,7 @@ std::optional<uavcov::UavState> state_from_wire(const wire::UavState& w, const E
   s.pursuit = w.pursuit_target();
   s.pursuit_since = w.pursuit_since_s();
   s.mode = static_cast<UavMode>(w.mode());
+  s.sequence = w.sequence();
   if (!observations_from_wire(w.observed(), e, c, &s.observed)) return std::nullopt;
   return s;
 }
@@ -414,6 +468,17 @@ wire::BeliefSnapshot to_wire(const BeliefSample& sample) {
     t.observer(e.observer);
     w.targets().push_back(t);
   }
+  w.links().reserve(b.links.size());
+  for (const LinkReceipt& r : b.links) {
+    wire::LinkReceipt l;
+    l.from_uav(r.from);
+    l.first_sequence(r.first_sequence);
+    l.newest_sequence(r.newest_sequence);
+    l.received(r.received);
+    l.longest_outage_ticks(r.longest_outage);
+    l.age_ticks().assign(r.age_ticks.begin(), r.age_ticks.end());
+    w.links().push_back(l);
+  }
   return w;
 }
 
@@ -437,6 +502,21 @@ std::optional<BeliefSample> from_wire(const wire::BeliefSnapshot& w, const Expec
                 "unknown observer id"))
       return std::nullopt;
     b.targets.push_back({t.target_id(), t.last_seen_s(), *m, t.observer()});
+  }
+  if (!c.that(w.links().size() <= kMaxTeam, "too many links")) return std::nullopt;
+  std::set<UavId> senders;
+  for (const wire::LinkReceipt& l : w.links()) {
+    if (!c.that(l.from_uav() > 0 && l.from_uav() != w.uav_id() && senders.insert(l.from_uav()).second &&
+                    (e.mission == nullptr || known_uav(*e.mission, l.from_uav())),
+                "link from an unknown, repeated or own UAV id") ||
+        !c.that(l.first_sequence() <= l.newest_sequence() &&
+                    l.received() <= l.newest_sequence() - l.first_sequence() + 1 &&
+                    l.longest_outage_ticks() >= 0 && l.age_ticks().size() <= kAgeBins,
+                "link counts inconsistent"))
+      return std::nullopt;
+    b.links.push_back({l.from_uav(), l.first_sequence(), l.newest_sequence(), l.received(),
+                       l.longest_outage_ticks(),
+                       std::vector<std::uint32_t>(l.age_ticks().begin(), l.age_ticks().end())});
   }
   return BeliefSample{w.mission_id(), std::move(b)};
 }

@@ -224,6 +224,7 @@ constexpr Bounds kPositive{0.0, kInf, true, true};
 constexpr Bounds kNonNegative{0.0, kInf, false, true};
 constexpr Bounds kFraction{0.0, 1.0, false, true};  // [0, 1)
 constexpr Bounds kFovDeg{0.0, 180.0, true, true};
+constexpr Bounds kProbability{0.0, 1.0, false, false};  // [0, 1]
 
 bool inside(double x, const Bounds& b) {
   if (!std::isfinite(x)) return false;
@@ -305,6 +306,7 @@ class Reader {
                  {"estimation", [&](const Entry& e) { s.estimation = read_estimation(e); }},
                  {"coverage_path", [&](const Entry& e) { s.coverage_path = read_coverage(e); }},
                  {"output", [&](const Entry& e) { s.output = read_output(e); }},
+                 {"comm", [&](const Entry& e) { s.comm = read_comm(e); }},
                  {"team", [&](const Entry& e) { s.uavs = read_team(e); },
                   "a non-empty sequence of UAVs (required)"},
                  {"targets", [&](const Entry& e) { s.targets = read_targets(e); },
@@ -582,6 +584,88 @@ class Reader {
                                  o.trajectory_period = number(f, kNonNegative, "s, 0 = every tick");
                                }}});
     return o;
+  }
+
+  CommSpec read_comm(const Entry& e) const {
+    CommSpec c;
+    c.enabled = true;
+    read_map(
+        e.value, e.loc,
+        {{"loss", [&](const Entry& f) { c.loss = number(f, kProbability, "probability"); }},
+         {"burst", [&](const Entry& f) { c.burst = read_burst(f); }},
+         {"range", [&](const Entry& f) { c.range = read_range(f); }},
+         {"latency", [&](const Entry& f) { c.latency = read_latency(f); }},
+         {"max_age", [&](const Entry& f) { c.max_age = number(f, kPositive, "s"); }},
+         {"dead_reckoning", [&](const Entry& f) { c.dead_reckoning = boolean(f); }}});
+    return c;
+  }
+
+  BurstSpec read_burst(const Entry& e) const {
+    BurstSpec b;
+    Loc length_at = absent(e.loc, "mean_length");
+    Loc fraction_at = absent(e.loc, "bad_fraction");
+    read_map(e.value, e.loc,
+             {{"mean_length",
+               [&](const Entry& f) {
+                 b.mean_length = number(f, kNonNegative, "ticks, 0 = no bursts");
+                 length_at = f.loc;
+               }},
+              {"bad_fraction",
+               [&](const Entry& f) {
+                 b.bad_fraction = number(f, kFraction, "fraction of ticks");
+                 fraction_at = f.loc;
+               }},
+              {"loss_good", [&](const Entry& f) { b.loss_good = number(f, kProbability, "probability"); }},
+              {"loss_bad", [&](const Entry& f) { b.loss_bad = number(f, kProbability, "probability"); }}});
+    if (b.mean_length > 0.0 && b.mean_length < 1.0) {
+      fail(length_at, "0 (no bursts) or at least 1 tick: a bad spell lasts one tick or more",
+           num(b.mean_length));
+    }
+    if (b.bad_fraction > 0.0 && b.mean_length == 0.0) {
+      fail(length_at, "a mean bad-spell length of at least 1 tick, since bad_fraction is " +
+                          num(b.bad_fraction),
+           num(b.mean_length), {fraction_at.path});
+    }
+    // P(good -> bad) = f / (L (1 - f)) must be a probability.
+    if (b.mean_length >= 1.0 && b.bad_fraction > b.mean_length / (1.0 + b.mean_length)) {
+      fail(fraction_at,
+           "at most L / (1 + L) = " + num(b.mean_length / (1.0 + b.mean_length)) +
+               " for mean_length L = " + num(b.mean_length) + " (a longer spell allows more)",
+           num(b.bad_fraction), {length_at.path});
+    }
+    return b;
+  }
+
+  RangeSpec read_range(const Entry& e) const {
+    RangeSpec r;
+    if (const auto kind = find_kind(e)) r.kind = choice<RangeKind>(*kind);
+    std::vector<Field> fields = {{"kind", [](const Entry&) {}, "kind: none, disk or log_distance (required)"}};
+    if (r.kind == RangeKind::disk) {
+      fields.push_back({"radius", [&](const Entry& f) { r.radius = number(f, kPositive, "m"); },
+                        "a radius in m for range kind disk (required)"});
+    } else if (r.kind == RangeKind::log_distance) {
+      fields.push_back({"tx_power_dbm", [&](const Entry& f) { r.tx_power_dbm = number(f, kAnyNumber, "dBm"); }});
+      fields.push_back({"reference_loss_db",
+                        [&](const Entry& f) { r.reference_loss_db = number(f, kNonNegative, "dB at 1 m"); }});
+      fields.push_back({"exponent", [&](const Entry& f) { r.exponent = number(f, kPositive, ""); }});
+      fields.push_back(
+          {"shadowing_db", [&](const Entry& f) { r.shadowing_db = number(f, kNonNegative, "dB"); }});
+      fields.push_back(
+          {"threshold_dbm", [&](const Entry& f) { r.threshold_dbm = number(f, kAnyNumber, "dBm"); }});
+    }
+    read_map(e.value, e.loc, fields, child(e.loc, "kind", 0).path);
+    return r;
+  }
+
+  LatencySpec read_latency(const Entry& e) const {
+    LatencySpec l;
+    const auto ticks = [&](const Entry& f) {
+      return static_cast<int>(integer(f, 0, 1000, "a whole number of ticks in [0, 1000]"));
+    };
+    read_map(e.value, e.loc,
+             {{"fixed_ticks", [&](const Entry& f) { l.fixed_ticks = ticks(f); }},
+              {"jitter_ticks", [&](const Entry& f) { l.jitter_ticks = ticks(f); }}});
+    return l;
   }
 
   void require_sequence(const Entry& e, const char* expected) const {

@@ -1,5 +1,6 @@
 # The scenario model, the mission briefing and the messages the parts exchange: plain data.
 add_library(uavcov_model STATIC
+  link_model.cpp
   mission.cpp
   scenario.cpp
 )

@@ -65,6 +65,9 @@ struct UavState {
   double pursuit_since = 0.0;    // s, when the pursuit target was chosen
   UavMode mode = UavMode::idle;
   std::vector<Observation> observed;
+  // States this UAV has written, each tick's counted once (a state sent again keeps its
+  // number): a receiver tells the states it missed from the ticks its sender skipped.
+  std::uint64_t sequence = 0;
 
   bool operator==(const UavState&) const = default;
 };
@@ -79,12 +82,31 @@ struct TargetBeliefEntry {
   bool operator==(const TargetBeliefEntry&) const = default;
 };
 
+// Bins of LinkReceipt::age_ticks: ages 0 ... kAgeBins - 2 ticks, and the last bin for all older.
+inline constexpr std::size_t kAgeBins = 32;
+
+// What one UAV measured of the states one teammate sent it (the directed link from -> this
+// UAV), counted from the first state received: what reached its decisions, after the network
+// and the scenario's link model.
+struct LinkReceipt {
+  UavId from = 0;
+  std::uint64_t first_sequence = 0;   // of the first state received
+  std::uint64_t newest_sequence = 0;  // of the newest state received
+  std::uint64_t received = 0;         // distinct states received
+  std::int64_t longest_outage = 0;    // ticks: the longest wait for a new state
+  // [a]: own ticks at which the newest state received was a ticks old (see kAgeBins).
+  std::vector<std::uint32_t> age_ticks;
+
+  bool operator==(const LinkReceipt&) const = default;
+};
+
 // A periodic snapshot of a UAV's whole belief (UAV -> team, monitor), so that a teammate that
 // missed messages or joined late resynchronises.
 struct BeliefSnapshot {
   UavId uav = 0;
   double time = 0.0;
   std::vector<TargetBeliefEntry> targets;
+  std::vector<LinkReceipt> links;  // what this UAV received from each teammate so far
 
   bool operator==(const BeliefSnapshot&) const = default;
 };

@@ -218,6 +218,64 @@ struct OutputSpec {
   bool operator==(const OutputSpec&) const = default;
 };
 
+// How a teammate's distance decides delivery (comm.range).
+enum class RangeKind {
+  none,          // distance plays no part
+  disk,          // delivered within `radius`, never beyond
+  log_distance,  // received power from a log-distance path loss with shadowing, against a threshold
+};
+template <>
+struct EnumTable<RangeKind> {
+  static constexpr std::array table = {
+      EnumName<RangeKind>{RangeKind::none, "none"},
+      EnumName<RangeKind>{RangeKind::disk, "disk"},
+      EnumName<RangeKind>{RangeKind::log_distance, "log_distance"},
+  };
+};
+
+// Gilbert-Elliott bursts: a two-state chain per directed link, one step per tick.
+struct BurstSpec {
+  double mean_length = 0.0;   // ticks a bad spell lasts on average (1 / P(bad -> good)); 0: no bursts
+  double bad_fraction = 0.0;  // long-run fraction of ticks in the bad state, [0, 1)
+  double loss_good = 0.0;     // loss probability in the good state
+  double loss_bad = 1.0;      // loss probability in the bad state
+
+  bool operator==(const BurstSpec&) const = default;
+};
+
+struct RangeSpec {
+  RangeKind kind = RangeKind::none;
+  double radius = 0.0;              // disk, m
+  double tx_power_dbm = 20.0;       // log_distance: transmitted power
+  double reference_loss_db = 40.0;  // path loss at the reference distance of 1 m
+  double exponent = 3.0;            // path loss exponent n
+  double shadowing_db = 0.0;        // standard deviation of the log-normal shadowing
+  double threshold_dbm = -80.0;     // received power below this is lost
+
+  bool operator==(const RangeSpec&) const = default;
+};
+
+struct LatencySpec {
+  int fixed_ticks = 0;   // every state is held this many ticks
+  int jitter_ticks = 0;  // plus a uniform 0 ... jitter_ticks more
+
+  bool operator==(const LatencySpec&) const = default;
+};
+
+// What the links between UAVs do to the states and belief snapshots they exchange (docs/scenario.md
+// "comm", common/model/link_model.hpp). Absent: the paper's perfect links, as before.
+struct CommSpec {
+  bool enabled = false;   // a comm: section was given
+  double loss = 0.0;      // independent loss probability per message and directed link
+  BurstSpec burst;
+  RangeSpec range;
+  LatencySpec latency;
+  double max_age = 1.5;         // s: a teammate's state older than this is not used
+  bool dead_reckoning = true;   // a teammate's old state is flown forward to now
+
+  bool operator==(const CommSpec&) const = default;
+};
+
 struct Scenario {
   std::string name;
   std::string description;
@@ -234,6 +292,7 @@ struct Scenario {
   EstimationSpec estimation;
   CoveragePathSpec coverage_path;
   OutputSpec output;
+  CommSpec comm;
   std::vector<UavSpec> uavs;
   std::vector<TargetSpec> targets;
   RoadNetwork roads;
@@ -252,5 +311,6 @@ inline const char* to_string(PathKind k) { return enum_name(k); }
 inline const char* to_string(MotionKind k) { return enum_name(k); }
 inline const char* to_string(AvoidanceMode m) { return enum_name(m); }
 inline const char* to_string(TerrainKind k) { return enum_name(k); }
+inline const char* to_string(RangeKind k) { return enum_name(k); }
 
 }  // namespace uavcov

@@ -110,6 +110,13 @@ void MonitorNode::on_state(const std::shared_ptr<const StateSample>& sample) {
 void MonitorNode::on_belief(const std::shared_ptr<const BeliefSample>& sample) {
   if (sample->mission_id != mission_->mission_id) return;
   ++topics_["team_belief"].received;
+  const BeliefSnapshot& b = sample->snapshot;
+  const auto [it, fresh] = newest_links_.try_emplace(b.uav);
+  if (fresh || b.time >= it->second.time) {
+    it->second.uav = b.uav;
+    it->second.time = b.time;
+    it->second.links = b.links;
+  }
 }
 
 // The tick's data, when complete: the clock (with the states the world used) and the truth.
@@ -239,6 +246,12 @@ std::optional<MissionReport> MonitorNode::report(double wall_seconds) {
   count_dropped("target_truth", truth_reader_);
   count_dropped("uav_state", state_reader_);
   count_dropped("team_belief", belief_reader_);
+  for (const auto& [to, snapshot] : newest_links_) {
+    for (const LinkReceipt& receipt : snapshot.links) report.links.push_back(link_report(receipt, to, s.dt));
+  }
+  std::sort(report.links.begin(), report.links.end(), [](const LinkReport& a, const LinkReport& b) {
+    return a.from != b.from ? a.from < b.from : a.to < b.to;
+  });
   report.counters["barrier_timeouts"] = static_cast<double>(barrier_timeouts_);
   report.counters["worst_state_age_s"] = worst_state_age_;
   report.counters["wall_time_s"] = wall_seconds;

@@ -90,6 +90,7 @@ class MonitorNode final : public Node {
   std::uint64_t barrier_timeouts_ = 0;
   std::map<std::string, TopicAccount> topics_;
   std::map<UavId, Tick> last_counted_state_;
+  std::map<UavId, BeliefSnapshot> newest_links_;  // each UAV's newest snapshot: its receipts
   double worst_state_age_ = 0.0;
   std::size_t uavs_alive_ = 0;
   double last_progress_ = 0.0;

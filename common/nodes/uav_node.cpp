@@ -149,6 +149,7 @@ void UavNode::go_live() {
     belief_writer_ = bus_.belief_writer();
   }
   agent_.emplace(mission_->mission, config_.id, config_.agent);
+  inbox_.emplace(mission_->mission.scenario, config_.id);
   // Before the first clock: the world puts our frame in no clock before it has our first state.
   state_ = State::briefed;
   publish(agent_->initial_state());
@@ -169,7 +170,14 @@ void UavNode::check_id() {
 }
 
 void UavNode::publish(const UavState& state) {
-  state_writer_->write(StateSample{mission_->mission_id, config_.session, state});
+  // A state sent again keeps its number: only a new tick's state is a new message.
+  if (state.tick != sequenced_tick_ || sequence_ == 0) {
+    ++sequence_;
+    sequenced_tick_ = state.tick;
+  }
+  StateSample sample{mission_->mission_id, config_.session, state};
+  sample.state.sequence = sequence_;
+  state_writer_->write(std::move(sample));
   last_write_ = last_state_ = time_.now();
 }
 
@@ -234,15 +242,26 @@ void UavNode::step(const ClockSample& clock, const CameraFrame& frame) {
   const double up_to = lockstep() ? s.time_of(frame.tick - 1) : frame.time;
   for (const BeliefSnapshot& b : snapshots_) agent_->merge_snapshot(b, up_to);
   snapshots_.clear();
+  // Lockstep: the teammates' states reach the UAV inside the clock. Without a link model the
+  // decisions see them as they came (the paper's perfect links), and the inbox only measures.
   std::vector<UavState> heard;
-  if (!lockstep()) {
+  if (lockstep()) {
+    for (const UavState& teammate : clock.states) {
+      inbox_->offer(teammate, frame.tick, agent_->state().position);
+    }
+  } else {
     for (const auto& [id, t] : team_) heard.push_back(t.latest);
   }
-  const UavState& next = agent_->step(frame, lockstep() ? clock.states : heard);
+  std::vector<UavState> modelled = inbox_->team_at(frame.tick);
+  const std::vector<UavState>& team =
+      inbox_->modelled() ? modelled : lockstep() ? clock.states : heard;
+  const UavState& next = agent_->step(frame, team);
   last_stepped_ = frame.tick;
   publish(next);
   if (next.tick % snapshot_interval(s) == 0) {
-    belief_writer_->write(BeliefSample{mission_->mission_id, agent_->snapshot()});
+    BeliefSample snapshot{mission_->mission_id, agent_->snapshot()};
+    snapshot.snapshot.links = inbox_->receipts();
+    belief_writer_->write(std::move(snapshot));
   }
 }
 
@@ -263,9 +282,16 @@ void UavNode::on_state(const std::shared_ptr<const StateSample>& sample, bus::Wr
   }
   if (lockstep() || sample->mission_id != mission_->mission_id) return;
   if (!in_roster(mission_->mission.scenario, s.uav)) return;
+  const auto known = team_.find(s.uav);
+  if (known != team_.end() && known->second.writer == writer && s.tick <= known->second.latest.tick) {
+    return;  // an older state
+  }
+  // Real time: the link model applies on receipt, on top of what the network lost.
+  if (inbox_ && !inbox_->offer(s, std::max<Tick>(last_stepped_, 0), agent_->state().position)) {
+    return;
+  }
   const auto [it, fresh] = team_.try_emplace(s.uav);
   Teammate& t = it->second;
-  if (!fresh && t.writer == writer && s.tick <= t.latest.tick) return;  // an older state
   if (fresh && state_writer_) {
     log_.info("teammate " + std::to_string(s.uav) + " joined: partition over " +
               std::to_string(team_.size() + 1) + " UAVs");
@@ -277,6 +303,7 @@ void UavNode::on_state(const std::shared_ptr<const StateSample>& sample, bus::Wr
 
 void UavNode::forget_teammate(UavId id, const std::string& why) {
   if (team_.erase(id) == 0) return;
+  if (inbox_) inbox_->forget(id);
   log_.info("teammate " + std::to_string(id) + " lost (" + why + "): partition over " +
             std::to_string(team_.size() + 1) + " UAVs");
 }
@@ -305,6 +332,7 @@ void UavNode::watch_teammates() {
 
 void UavNode::on_belief(const std::shared_ptr<const BeliefSample>& sample) {
   if (sample->snapshot.uav == config_.id || sample->mission_id != mission_->mission_id) return;
+  if (inbox_ && !inbox_->offer_snapshot(sample->snapshot, agent_->state().position)) return;
   snapshots_.push_back(sample->snapshot);
   if (state_ == State::joining) brief_late_joiner();
 }

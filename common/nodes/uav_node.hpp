@@ -5,6 +5,7 @@
 // mission in flight, noticing teammates and the world come and go, and the end.
 #include "bus.hpp"
 #include "node.hpp"
+#include "team_inbox.hpp"
 #include "uav_agent.hpp"
 
 #include <deque>
@@ -55,6 +56,8 @@ class UavNode final : public Node {
   // The mission being flown (null while waiting).
   const MissionSample* mission() const { return mission_.get(); }
   const UavAgent* agent() const { return agent_ ? &*agent_ : nullptr; }
+  // What the UAV received from whom so far (null before it is briefed).
+  const TeamInbox* inbox() const { return inbox_ ? &*inbox_ : nullptr; }
   // Teammates the UAV hears directly (real time), by id.
   std::vector<UavId> teammates() const;
   // Whether the mission's last clock came (not only a stop signal).
@@ -97,6 +100,9 @@ class UavNode final : public Node {
   int exit_status_ = 0;
   std::shared_ptr<const MissionSample> mission_;
   std::optional<UavAgent> agent_;
+  std::optional<TeamInbox> inbox_;  // the link model and the measured delivery
+  std::uint64_t sequence_ = 0;       // of the newest state written
+  Tick sequenced_tick_ = -1;         // its tick
   std::unique_ptr<bus::Reader> mission_reader_;
   std::unique_ptr<bus::Reader> clock_reader_;
   std::unique_ptr<bus::Reader> state_reader_;   // real time, and the duplicate-id check

@@ -2,6 +2,7 @@
 // Everything a run reports, and the recorder that computes it tick by tick from ground truth and
 // the UAVs' published states. The in-process runner and uavcov-monitor both fill it, so the two
 // write the same report for the same run.
+#include "link_statistics.hpp"
 #include "loss_statistics.hpp"
 #include "messages.hpp"
 #include "revisit_statistics.hpp"
@@ -86,6 +87,9 @@ struct MissionReport {
   std::vector<TargetLoss> losses;
   std::vector<TrajectoryRow> trajectories;
   std::map<std::string, TopicAccount> topics;
+  // What each directed UAV-to-UAV link delivered, by (from, to), as the receivers measured it
+  // up to their last belief snapshot the monitor received.
+  std::vector<LinkReport> links;
   // Named *_s: seconds (wall time, ages of data); any other name: a count.
   std::map<std::string, double> counters;
   bool operator==(const MissionReport&) const = default;

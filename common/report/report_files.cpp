@@ -108,6 +108,18 @@ std::string report_json(const MissionReport& report) {
                         {"dropped_malformed", a.dropped_malformed}};
   }
   j["topics"] = topics;
+  Json links = Json::array();
+  for (const LinkReport& l : r.links) {
+    links.push_back(Json{{"from", l.from},
+                         {"to", l.to},
+                         {"sent", l.sent},
+                         {"received", l.received},
+                         {"delivery_ratio", l.delivery_ratio},
+                         {"longest_outage_s", l.longest_outage},
+                         {"median_age_s", l.median_age},
+                         {"ticks", l.ticks}});
+  }
+  j["links"] = links;
   Json counters = Json::object();
   for (const auto& [name, value] : r.counters) {
     if (counter_is_seconds(name)) {
@@ -218,6 +230,16 @@ std::string report_markdown(const MissionReport& report) {
     for (const auto& [name, a] : r.topics) {
       out << "| " << name << " | " << a.expected << " | " << a.received << " | "
           << a.dropped_malformed << " |\n";
+    }
+  }
+  if (!r.links.empty()) {
+    out << "\n## Links\n\nWhat each UAV received of each teammate's states (after the network and the "
+           "scenario's link model).\n\n| from | to | sent | received | delivery | longest outage (s) "
+           "| median age (s) |\n|---:|---:|---:|---:|---:|---:|---:|\n";
+    for (const LinkReport& l : r.links) {
+      out << "| " << l.from << " | " << l.to << " | " << l.sent << " | " << l.received << " | "
+          << fixed(l.delivery_ratio, d::kRatio) << " | " << fixed(l.longest_outage, d::kLinkSeconds)
+          << " | " << fixed(l.median_age, d::kLinkSeconds) << " |\n";
     }
   }
   if (!r.counters.empty()) {

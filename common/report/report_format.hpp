@@ -22,6 +22,8 @@ inline constexpr int kDistance = 1;    // distance flown, m
 inline constexpr int kSeparation = 2;  // smallest separation, m: a safety margin, to the cm
 inline constexpr int kGeometry = 2;    // camera altitude, region, m
 inline constexpr int kAngle = 4;       // camera field of view, rad
+inline constexpr int kRatio = 4;        // delivery ratio of a link
+inline constexpr int kLinkSeconds = 3;  // outage and age of a link: whole ticks, of dt_s's decimals
 inline constexpr int kCounterSeconds = 3;  // counters named *_s: wall-clock and data ages, s
 // The CSVs, which keep every tick's instant and the recorded poses.
 inline constexpr int kCsvTime = 3;       // s

@@ -229,6 +229,19 @@ std::string run_report_html(const MissionReport& report, const RunPageFiles& fil
     }
     b << "</table>\n";
   }
+  if (!r.links.empty()) {
+    b << "<h2>Links</h2>\n<p>What each UAV received of each teammate's states, after the network "
+         "and the scenario's link model.</p>\n<table id=\"links\">\n<tr><th>from</th><th>to</th>"
+         "<th>sent</th><th>received</th><th>delivery (%)</th><th>longest outage (s)</th>"
+         "<th>median age (s)</th></tr>\n";
+    for (const LinkReport& l : r.links) {
+      b << "<tr><td>" << l.from << "</td><td>" << l.to << "</td><td>" << l.sent << "</td><td>"
+        << l.received << "</td><td>" << fixed(100.0 * l.delivery_ratio, 1) << "</td><td>"
+        << fixed(l.longest_outage, d::kLinkSeconds) << "</td><td>"
+        << fixed(l.median_age, d::kLinkSeconds) << "</td></tr>\n";
+    }
+    b << "</table>\n";
+  }
   if (!r.counters.empty()) {
     b << "<h2>Counters</h2>\n<table id=\"counters\">\n<tr><th>counter</th><th>value</th></tr>\n";
     for (const auto& [name, value] : r.counters) {

@@ -203,6 +203,23 @@ void read_json(const fs::path& file, MissionReport& r) {
     const Fields a(file, value, topics.name(name));
     r.topics[name] = {a.integer("expected"), a.integer("received"), a.integer("dropped_malformed")};
   }
+  // Reports from before the links table have none.
+  if (top.json().contains("links")) {
+    const auto& links = top.array("links");
+    for (std::size_t i = 0; i < links.size(); ++i) {
+      const Fields l = top.element("links", i, links[i]);
+      LinkReport link;
+      link.from = l.small_integer("from");
+      link.to = l.small_integer("to");
+      link.sent = l.integer("sent");
+      link.received = l.integer("received");
+      link.delivery_ratio = l.number("delivery_ratio");
+      link.longest_outage = l.number("longest_outage_s");
+      link.median_age = l.number("median_age_s");
+      link.ticks = l.integer("ticks");
+      r.links.push_back(link);
+    }
+  }
   const Fields counters = top.object("counters");
   for (const auto& [name, value] : counters.json().items()) {
     if (counter_is_seconds(name) ? !value.is_number() : !value.is_number_integer()) {

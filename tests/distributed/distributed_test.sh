@@ -67,6 +67,43 @@ case $case in
     same_files "$dir/sim-rollout-uneven" "$dir/rollout-uneven" visits.csv gaps.csv trajectories.csv
     ;;
 
+  determinism-comm)
+    # The link model (docs/scenario.md "comm") loses the same states over the bus as in
+    # process: independent loss, bursts, and range with latency, on figure 9 and team4. The
+    # monitor's links table measures what was delivered.
+    team4=$src/scenarios/team4.yaml
+    models=(
+      "loss:--set comm.loss=0.3"
+      "burst:--set comm.burst.mean_length=8 --set comm.burst.bad_fraction=0.3"
+      "range:--set comm.range.kind=disk --set comm.range.radius=60 --set comm.latency.fixed_ticks=1 --set comm.latency.jitter_ticks=2"
+    )
+    for scenario in "$fig9" "$team4"; do
+      name=$(basename "$scenario" .yaml)
+      for entry in "${models[@]}"; do
+        model=${entry%%:*}
+        read -r -a sets <<<"${entry#*:}"
+        "$bin/uavcov" sim "$scenario" --seed 3 "${sets[@]}" --out "$dir/sim-$name-$model" -q --no-plots \
+          >/dev/null || fail "uavcov sim ($name, $model) failed"
+        timeout 200 "$bin/uavcov" run "$scenario" --seed 3 "${sets[@]}" --barrier-timeout 20 \
+          --out "$dir/run-$name-$model" -q --no-plots >"$dir/run-$name-$model.log" 2>&1 ||
+          fail "uavcov run ($name, $model) exited with $?"
+        same_files "$dir/sim-$name-$model" "$dir/run-$name-$model" visits.csv gaps.csv trajectories.csv
+      done
+      # The same seed without loss flies otherwise: the model is not a no-op.
+      "$bin/uavcov" sim "$scenario" --seed 3 --out "$dir/sim-$name-clean" -q --no-plots >/dev/null
+      cmp -s "$dir/sim-$name-clean/visits.csv" "$dir/sim-$name-loss/visits.csv" &&
+        fail "$name: comm.loss=0.3 flew exactly as the perfect links"
+      # 30 % loss measured as about 70 % delivered on every directed link, in both reports.
+      for report in "$dir/sim-$name-loss" "$dir/run-$name-loss"; do
+        n=$(json "$report/report.json" "len(r['uavs']) * (len(r['uavs']) - 1)")
+        [[ $(json "$report/report.json" "len(r['links'])") == "$n" ]] ||
+          fail "$report: $(json "$report/report.json" "len(r['links'])") links, expected $n"
+        [[ $(json "$report/report.json" "all(abs(l['delivery_ratio'] - 0.7) < 0.03 for l in r['links'])") == True ]] ||
+          fail "$report: delivery ratios $(json "$report/report.json" "[l['delivery_ratio'] for l in r['links']]")"
+      done
+    done
+    ;;
+
   unknown-paths)
     # Targets on a random walk the UAVs do not know: the Kalman filters, the lost-target search
     # and the loss accounting give the same result over the bus as in process (seed 3 has a

@@ -42,6 +42,7 @@ uavcov::UavState state(UavId uav, Tick tick) {
   s.pursuit_since = 1.5;
   s.mode = UavMode::avoiding;
   s.observed = {observation(2, s.time - 0.1), observation(5, s.time - 0.1)};
+  s.sequence = static_cast<std::uint64_t>(tick) + 3;
   return s;
 }
 
@@ -89,6 +90,52 @@ TEST(WireConvert, BeliefSnapshotRoundTripsWhole) {
   std::string why;
   const auto back = from_wire(to_wire(sent), kExpect, &why);
   ASSERT_TRUE(back) << why;
+  EXPECT_EQ(*back, sent);
+}
+
+TEST(WireConvert, BeliefSnapshotCarriesWhatItsUavReceivedFromWhom) {
+  BeliefSample sent{"m", {1, 3.0, {{2, 2.5, observation(2, 2.5), 2}}, {}}};
+  std::vector<std::uint32_t> ages(kAgeBins, 0);
+  ages[0] = 20;
+  ages[3] = 7;
+  ages[kAgeBins - 1] = 1;
+  sent.snapshot.links = {{2, 4, 30, 19, 6, ages}};
+  std::string why;
+  const auto back = from_wire(to_wire(sent), kExpect, &why);
+  ASSERT_TRUE(back) << why;
+  EXPECT_EQ(*back, sent);
+}
+
+TEST(WireConvert, InconsistentLinkReceiptsAreDropped) {
+  const auto dropped = [](const LinkReceipt& r) {
+    const BeliefSample sent{"m", {1, 3.0, {}, {r}}};
+    std::string why;
+    const bool refused = !from_wire(to_wire(sent), kExpect, &why).has_value();
+    return refused && !why.empty();
+  };
+  EXPECT_TRUE(dropped({1, 0, 5, 3, 0, {}}));    // from itself
+  EXPECT_TRUE(dropped({9, 0, 5, 3, 0, {}}));    // not in the roster
+  EXPECT_TRUE(dropped({2, 6, 5, 0, 0, {}}));    // newest before first
+  EXPECT_TRUE(dropped({2, 1, 5, 9, 0, {}}));    // more received than sent
+  EXPECT_TRUE(dropped({2, 1, 5, 3, -1, {}}));   // negative outage
+  EXPECT_FALSE(dropped({2, 1, 5, 5, 0, {}}));
+}
+
+TEST(WireConvert, TheLinkModelTravelsWithTheBriefing) {
+  Scenario s = load_scenario_text(default_mission_yaml(), kDefaultMissionName,
+                                  {"comm.loss=0.25", "comm.burst.mean_length=4",
+                                   "comm.burst.bad_fraction=0.2", "comm.burst.loss_good=0.01",
+                                   "comm.range.kind=log_distance", "comm.range.shadowing_db=3.5",
+                                   "comm.range.threshold_dbm=-77", "comm.latency.fixed_ticks=2",
+                                   "comm.latency.jitter_ticks=3", "comm.max_age=2.5",
+                                   "comm.dead_reckoning=false"});
+  const MissionSample sent{"mission-7", TimeMode::lockstep, 1.0,
+                           as_briefed(make_mission(s), "mission-7")};
+  ASSERT_TRUE(sent.mission.scenario.comm.enabled);
+  std::string why;
+  const auto back = from_wire(to_wire(sent), &why);
+  ASSERT_TRUE(back) << why;
+  EXPECT_EQ(back->mission.scenario.comm, s.comm);
   EXPECT_EQ(*back, sent);
 }
 

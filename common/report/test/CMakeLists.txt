@@ -1,5 +1,6 @@
 # Unit tests of uavcov_report. Every source listed, no globbing.
 add_executable(uavcov_report_tests
+  link_statistics_test.cpp
   loss_statistics_test.cpp
   report_folder_test.cpp
   revisit_statistics_test.cpp

@@ -1,0 +1,128 @@
+#include "team_inbox.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace uavcov::nodes {
+
+namespace {
+// Sequence numbers remembered per teammate to tell a state relayed twice from a new one.
+constexpr std::uint64_t kSequencesKept = 256;
+}  // namespace
+
+TeamInbox::TeamInbox(const Scenario& scenario, UavId self)
+    : dt_(scenario.dt), region_(scenario.region), comm_(scenario.comm), self_(self) {
+  if (comm_.enabled) model_.emplace(comm_, scenario.seed);
+}
+
+TeamInbox::Peer& TeamInbox::peer(UavId id) {
+  const auto [it, fresh] = peers_.try_emplace(id);
+  if (fresh) {
+    it->second.receipt.from = id;
+    it->second.receipt.age_ticks.assign(kAgeBins, 0);
+    if (model_) it->second.channel.emplace(*model_, id, self_);
+  }
+  return it->second;
+}
+
+bool TeamInbox::offer(const UavState& state, Tick now, const Vec2& own) {
+  if (state.uav == self_) return true;
+  Peer& p = peer(state.uav);
+  // The same state again (a clock that relays it twice, a state sent again): one message.
+  if (state.sequence != 0 && !p.offered.insert(state.sequence).second) return true;
+  while (p.offered.size() > kSequencesKept) p.offered.erase(p.offered.begin());
+  Tick due = now;
+  if (p.channel) {
+    const auto delivered =
+        p.channel->deliver(state.tick, LinkTraffic::state, (state.position - own).norm());
+    if (!delivered) return false;
+    due = now + (*delivered - std::max<Tick>(state.tick, 0));
+  }
+  p.held.emplace(due, state);
+  return true;
+}
+
+bool TeamInbox::offer_snapshot(const BeliefSnapshot& snapshot, const Vec2& own) {
+  if (!model_ || snapshot.uav == self_) return true;
+  Peer& p = peer(snapshot.uav);
+  const Tick tick = std::llround(snapshot.time / dt_);
+  // The sender's position is that of its newest state here (the snapshot carries none).
+  const Vec2 from = p.newest ? p.newest->position : own;
+  return p.channel->deliver(tick, LinkTraffic::snapshot, (from - own).norm()).has_value();
+}
+
+void TeamInbox::deliver(Peer& p, const UavState& state) {
+  LinkReceipt& r = p.receipt;
+  if (state.sequence != 0) {
+    if (r.received == 0) {
+      r.first_sequence = r.newest_sequence = state.sequence;
+    } else {
+      r.first_sequence = std::min(r.first_sequence, state.sequence);
+      r.newest_sequence = std::max(r.newest_sequence, state.sequence);
+    }
+    ++r.received;
+  }
+  p.unmerged.insert(p.unmerged.end(), state.observed.begin(), state.observed.end());
+  if (!p.newest || state.tick > p.newest->tick) {
+    p.newest = state;
+    p.newest->observed.clear();
+    p.news = true;
+  }
+}
+
+UavState TeamInbox::flown_forward(const UavState& state, Tick to) const {
+  UavState s = state;
+  // The teammate keeps its speed and turn rate: a unicycle flown on, one tick at a time.
+  for (Tick t = state.tick; t < to; ++t) {
+    const double turn = s.turn_rate * dt_;
+    const Vec2 h = s.heading;
+    s.heading = Vec2(h.x() * std::cos(turn) - h.y() * std::sin(turn),
+                     h.x() * std::sin(turn) + h.y() * std::cos(turn))
+                    .normalized();
+    s.position += s.speed * dt_ * s.heading;
+  }
+  s.position.x() = std::clamp(s.position.x(), 0.0, region_.width);
+  s.position.y() = std::clamp(s.position.y(), 0.0, region_.height);
+  return s;
+}
+
+std::vector<UavState> TeamInbox::team_at(Tick k) {
+  std::vector<UavState> team;
+  for (auto& [id, p] : peers_) {
+    for (auto due = p.held.begin(); due != p.held.end() && due->first <= k;) {
+      deliver(p, due->second);
+      due = p.held.erase(due);
+    }
+    if (!p.newest) continue;
+    if (p.news) p.last_news = k;
+    p.news = false;
+    LinkReceipt& r = p.receipt;
+    r.longest_outage = std::max<std::int64_t>(r.longest_outage, k - p.last_news);
+    const Tick age = std::max<Tick>(0, k - p.newest->tick);
+    ++r.age_ticks[std::min<std::size_t>(static_cast<std::size_t>(age), kAgeBins - 1)];
+    if (static_cast<double>(age) * dt_ > comm_.max_age) continue;  // too old to act on
+    UavState s = comm_.dead_reckoning && age > 0 ? flown_forward(*p.newest, k) : *p.newest;
+    s.observed = std::move(p.unmerged);
+    p.unmerged.clear();
+    team.push_back(std::move(s));
+  }
+  return team;
+}
+
+void TeamInbox::forget(UavId id) {
+  const auto it = peers_.find(id);
+  if (it == peers_.end()) return;
+  it->second.held.clear();
+  it->second.unmerged.clear();
+  it->second.newest.reset();
+}
+
+std::vector<LinkReceipt> TeamInbox::receipts() const {
+  std::vector<LinkReceipt> out;
+  for (const auto& [id, p] : peers_) {
+    if (p.receipt.received > 0) out.push_back(p.receipt);
+  }
+  return out;
+}
+
+}  // namespace uavcov::nodes

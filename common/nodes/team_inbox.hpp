@@ -1,0 +1,70 @@
+#pragma once
+// What a UAV receives from its teammates, as its decisions see it: the scenario's link model
+// (common/model/link_model.hpp) applied where a teammate's state reaches the UAV, the states it
+// holds back for their latency, the staleness limit, dead reckoning, and the measured delivery
+// of every directed link into this UAV (counts, sequence gaps, ages), which rides in the belief
+// snapshots to the monitor's links table. Lockstep and real time use it alike.
+#include "link_model.hpp"
+#include "messages.hpp"
+#include "scenario.hpp"
+
+#include <map>
+#include <optional>
+#include <set>
+#include <vector>
+
+namespace uavcov::nodes {
+
+class TeamInbox {
+ public:
+  TeamInbox(const Scenario& scenario, UavId self);
+
+  // Whether the scenario has a comm: section (without one, every state is delivered at once and
+  // only measured: the paper's perfect links).
+  bool modelled() const { return model_.has_value(); }
+
+  // A teammate's state reached this UAV at its tick `now`: in lockstep inside clock `now`, in
+  // real time on receipt (`now` is the newest tick the UAV has a frame of). `own` is this UAV's
+  // position (the geometry of the range model). Returns false when the link model lost it; a
+  // delivered state is held for its latency, counted from `now`.
+  bool offer(const UavState& state, Tick now, const Vec2& own);
+  // A teammate's belief snapshot: whether the link model lets it through.
+  bool offer_snapshot(const BeliefSnapshot& snapshot, const Vec2& own);
+
+  // This UAV's tick k: the held states that are due come in, every link's age and outage are
+  // counted, and the team is returned as the decisions should see it: each teammate's newest
+  // state no older than max_age (flown forward to tick k with dead reckoning), carrying the
+  // sightings of every state of it delivered since the last call. Call once per tick stepped.
+  std::vector<UavState> team_at(Tick k);
+
+  // A teammate that left (real time: liveliness lost): its held states go; its counts stay.
+  void forget(UavId id);
+
+  // What this UAV received from each teammate so far, by sender id.
+  std::vector<LinkReceipt> receipts() const;
+
+ private:
+  struct Peer {
+    std::optional<LinkChannel> channel;
+    std::multimap<Tick, UavState> held;     // by the tick they are due
+    std::optional<UavState> newest;         // newest delivered (by pose tick)
+    std::vector<Observation> unmerged;      // sightings delivered, not handed on yet
+    std::set<std::uint64_t> offered;        // recent sequence numbers seen (duplicates)
+    LinkReceipt receipt;
+    Tick last_news = -1;                    // own tick at which the newest state came
+    bool news = false;
+  };
+
+  Peer& peer(UavId id);
+  void deliver(Peer& p, const UavState& state);
+  UavState flown_forward(const UavState& state, Tick to) const;
+
+  double dt_;
+  RegionSpec region_;
+  CommSpec comm_;
+  UavId self_;
+  std::optional<LinkModel> model_;
+  std::map<UavId, Peer> peers_;
+};
+
+}  // namespace uavcov::nodes
