@@ -169,6 +169,7 @@ wire::Mission to_wire(const MissionSample& sample) {
   comm.latency_jitter_ticks(s.comm.latency.jitter_ticks);
   comm.max_age_s(s.comm.max_age);
   comm.dead_reckoning(s.comm.dead_reckoning);
+  comm.radio(static_cast<std::uint8_t>(s.comm.radio));
   for (const UavSpec& u : s.uavs) {
     wire::UavBrief b;
     b.id(u.id);
@@ -259,6 +260,7 @@ std::optional<MissionSample> from_wire(const wire::Mission& m, std::string* why)
              comm.latency_jitter_ticks() >= 0 && comm.latency_jitter_ticks() <= 1000,
          "comm latency out of range");
   c.positive(comm.max_age_s(), "comm max age not positive");
+  enum_from_octet(c, comm.radio(), &s.comm.radio, "comm radio delivery out of range");
   c.that(!m.team().empty() && m.team().size() <= kMaxTeam, "team empty or too large");
   c.that(!m.targets().empty() && m.targets().size() <= kMaxTargets, "targets empty or too many");
   if (!c.ok()) return std::nullopt;

@@ -596,7 +596,8 @@ class Reader {
          {"range", [&](const Entry& f) { c.range = read_range(f); }},
          {"latency", [&](const Entry& f) { c.latency = read_latency(f); }},
          {"max_age", [&](const Entry& f) { c.max_age = number(f, kPositive, "s"); }},
-         {"dead_reckoning", [&](const Entry& f) { c.dead_reckoning = boolean(f); }}});
+         {"dead_reckoning", [&](const Entry& f) { c.dead_reckoning = boolean(f); }},
+         {"radio", [&](const Entry& f) { c.radio = choice<RadioDelivery>(f); }}});
     return c;
   }
 

@@ -115,6 +115,7 @@ Tick LinkModel::latency(UavId from, UavId to, Tick tick, LinkTraffic what) const
 }
 
 bool LinkChannel::bad_at(Tick tick) {
+  if (model_->p_good_to_bad() <= 0.0) return false;  // no bursts: always good
   if (tick < chain_tick_ || chain_tick_ < 0) {
     chain_tick_ = 0;
     bad_ = model_->initial_bad(from_, to_);

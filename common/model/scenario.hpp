@@ -255,6 +255,19 @@ struct RangeSpec {
   bool operator==(const RangeSpec&) const = default;
 };
 
+// What the radio does with a UAV state it could not deliver at once (real time; DDS QoS).
+enum class RadioDelivery {
+  reliable,     // repaired: a lost packet comes late (the default)
+  best_effort,  // not repaired: a lost packet is lost
+};
+template <>
+struct EnumTable<RadioDelivery> {
+  static constexpr std::array table = {
+      EnumName<RadioDelivery>{RadioDelivery::reliable, "reliable"},
+      EnumName<RadioDelivery>{RadioDelivery::best_effort, "best_effort"},
+  };
+};
+
 struct LatencySpec {
   int fixed_ticks = 0;   // every state is held this many ticks
   int jitter_ticks = 0;  // plus a uniform 0 ... jitter_ticks more
@@ -272,6 +285,7 @@ struct CommSpec {
   LatencySpec latency;
   double max_age = 1.5;         // s: a teammate's state older than this is not used
   bool dead_reckoning = true;   // a teammate's old state is flown forward to now
+  RadioDelivery radio = RadioDelivery::reliable;  // real time: the QoS of the UAV states
 
   bool operator==(const CommSpec&) const = default;
 };

@@ -257,7 +257,8 @@ class MemoryParticipant final : public Bus {
   std::unique_ptr<Writer<TruthSample>> truth_writer(TimeMode) override {
     return writer<TruthSample>(Topic::truth);
   }
-  std::unique_ptr<Writer<StateSample>> state_writer(TimeMode) override {
+  // Every sample is delivered here, however the radio would treat it.
+  std::unique_ptr<Writer<StateSample>> state_writer(TimeMode, Delivery) override {
     return writer<StateSample>(Topic::state, true);
   }
   std::unique_ptr<Writer<BeliefSample>> belief_writer() override {

@@ -68,6 +68,7 @@ void MonitorNode::begin_recording() {
   options.uavs = static_cast<std::int32_t>(mission_->mission.scenario.uavs.size());
   options.targets = static_cast<std::int32_t>(mission_->mission.scenario.targets.size());
   options.mission = &mission_->mission;
+  options.states = mission_->mission.scenario.comm.radio;
   clock_reader_ = bus_.read_clock(options, [this](const auto& c, bus::WriterId) { on_clock(c); });
   belief_reader_ =
       bus_.read_beliefs(options, [this](const auto& b, bus::WriterId) { on_belief(b); });

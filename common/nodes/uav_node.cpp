@@ -120,6 +120,7 @@ void UavNode::make_readers() {
   options.uavs = static_cast<std::int32_t>(mission_->mission.scenario.uavs.size());
   options.targets = static_cast<std::int32_t>(mission_->mission.scenario.targets.size());
   options.mission = &mission_->mission;
+  options.states = mission_->mission.scenario.comm.radio;
   // Lockstep: the clock brings the teammates' states, and a teammates' reader would make every
   // UAV discover every other (through a discovery server too, which passes on only the
   // participants a client shares a topic with): it is made only for the duplicate-id check.
@@ -145,7 +146,7 @@ void UavNode::make_readers() {
 void UavNode::go_live() {
   if (lockstep()) state_reader_.reset();  // the check is over; the clock brings the team
   if (!state_writer_) {
-    state_writer_ = bus_.state_writer(mission_->mode);
+    state_writer_ = bus_.state_writer(mission_->mode, mission_->mission.scenario.comm.radio);
     belief_writer_ = bus_.belief_writer();
   }
   agent_.emplace(mission_->mission, config_.id, config_.agent);

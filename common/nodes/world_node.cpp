@@ -46,6 +46,7 @@ void WorldNode::start() {
   options.uavs = static_cast<std::int32_t>(config_.scenario.uavs.size());
   options.targets = static_cast<std::int32_t>(config_.scenario.targets.size());
   options.mission = &briefing_.mission;
+  options.states = config_.scenario.comm.radio;
   state_reader_ = bus_.read_states(
       options, [this](const auto& s, bus::WriterId w) { on_state(s, w); },
       [this](bus::WriterId w) { on_lost(w); });

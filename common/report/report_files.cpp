@@ -109,15 +109,15 @@ std::string report_json(const MissionReport& report) {
   }
   j["topics"] = topics;
   Json links = Json::array();
-  for (const LinkReport& l : r.links) {
-    links.push_back(Json{{"from", l.from},
-                         {"to", l.to},
-                         {"sent", l.sent},
-                         {"received", l.received},
-                         {"delivery_ratio", l.delivery_ratio},
-                         {"longest_outage_s", l.longest_outage},
-                         {"median_age_s", l.median_age},
-                         {"ticks", l.ticks}});
+  for (const LinkReport& link : r.links) {
+    links.push_back(Json{{"from", link.from},
+                         {"to", link.to},
+                         {"sent", link.sent},
+                         {"received", link.received},
+                         {"delivery_ratio", link.delivery_ratio},
+                         {"longest_outage_s", link.longest_outage},
+                         {"median_age_s", link.median_age},
+                         {"ticks", link.ticks}});
   }
   j["links"] = links;
   Json counters = Json::object();
@@ -236,10 +236,10 @@ std::string report_markdown(const MissionReport& report) {
     out << "\n## Links\n\nWhat each UAV received of each teammate's states (after the network and the "
            "scenario's link model).\n\n| from | to | sent | received | delivery | longest outage (s) "
            "| median age (s) |\n|---:|---:|---:|---:|---:|---:|---:|\n";
-    for (const LinkReport& l : r.links) {
-      out << "| " << l.from << " | " << l.to << " | " << l.sent << " | " << l.received << " | "
-          << fixed(l.delivery_ratio, d::kRatio) << " | " << fixed(l.longest_outage, d::kLinkSeconds)
-          << " | " << fixed(l.median_age, d::kLinkSeconds) << " |\n";
+    for (const LinkReport& link : r.links) {
+      out << "| " << link.from << " | " << link.to << " | " << link.sent << " | " << link.received << " | "
+          << fixed(link.delivery_ratio, d::kRatio) << " | " << fixed(link.longest_outage, d::kLinkSeconds)
+          << " | " << fixed(link.median_age, d::kLinkSeconds) << " |\n";
     }
   }
   if (!r.counters.empty()) {

@@ -90,10 +90,10 @@ MissionReport as_written(const MissionReport& report) {
       t.mode = UavMode::idle;
     }
   }
-  for (LinkReport& l : r.links) {
-    round_in_place(l.delivery_ratio, d::kRatio);
-    round_in_place(l.longest_outage, d::kLinkSeconds);
-    round_in_place(l.median_age, d::kLinkSeconds);
+  for (LinkReport& link : r.links) {
+    round_in_place(link.delivery_ratio, d::kRatio);
+    round_in_place(link.longest_outage, d::kLinkSeconds);
+    round_in_place(link.median_age, d::kLinkSeconds);
   }
   for (auto& [name, value] : r.counters) {
     // A count is an integer; anything else is seconds.

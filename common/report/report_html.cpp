@@ -234,11 +234,11 @@ std::string run_report_html(const MissionReport& report, const RunPageFiles& fil
          "and the scenario's link model.</p>\n<table id=\"links\">\n<tr><th>from</th><th>to</th>"
          "<th>sent</th><th>received</th><th>delivery (%)</th><th>longest outage (s)</th>"
          "<th>median age (s)</th></tr>\n";
-    for (const LinkReport& l : r.links) {
-      b << "<tr><td>" << l.from << "</td><td>" << l.to << "</td><td>" << l.sent << "</td><td>"
-        << l.received << "</td><td>" << fixed(100.0 * l.delivery_ratio, 1) << "</td><td>"
-        << fixed(l.longest_outage, d::kLinkSeconds) << "</td><td>"
-        << fixed(l.median_age, d::kLinkSeconds) << "</td></tr>\n";
+    for (const LinkReport& link : r.links) {
+      b << "<tr><td>" << link.from << "</td><td>" << link.to << "</td><td>" << link.sent << "</td><td>"
+        << link.received << "</td><td>" << fixed(100.0 * link.delivery_ratio, 1) << "</td><td>"
+        << fixed(link.longest_outage, d::kLinkSeconds) << "</td><td>"
+        << fixed(link.median_age, d::kLinkSeconds) << "</td></tr>\n";
     }
     b << "</table>\n";
   }

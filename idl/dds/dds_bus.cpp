@@ -271,9 +271,10 @@ std::unique_ptr<bus::Writer<TruthSample>> DdsBus::truth_writer(TimeMode mode) {
       topics::kTargetTruth, truth_writer_qos(mode));
 }
 
-std::unique_ptr<bus::Writer<StateSample>> DdsBus::state_writer(TimeMode mode) {
+std::unique_ptr<bus::Writer<StateSample>> DdsBus::state_writer(TimeMode mode,
+                                                              bus::Delivery delivery) {
   return make_writer<wire::UavState, wire::UavStatePubSubType, StateSample>(
-      topics::kUavState, state_writer_qos(mode));
+      topics::kUavState, state_writer_qos(mode, delivery));
 }
 
 std::unique_ptr<bus::Writer<BeliefSample>> DdsBus::belief_writer() {
@@ -308,9 +309,9 @@ std::unique_ptr<bus::Reader> DdsBus::read_truth(const bus::ReaderOptions& option
 std::unique_ptr<bus::Reader> DdsBus::read_states(const bus::ReaderOptions& options,
                                                  bus::Handler<StateSample> on_sample,
                                                  bus::LostHandler on_lost) {
-  const dds::DataReaderQos qos = options.every_sample
-                                     ? monitor_state_reader_qos(sizing_of(options))
-                                     : state_reader_qos(options.mode, sizing_of(options));
+  const dds::DataReaderQos qos =
+      options.every_sample ? monitor_state_reader_qos(sizing_of(options), options.states)
+                           : state_reader_qos(options.mode, sizing_of(options), options.states);
   // Lost writers are watched whether or not the node listens for them (the liveliness status).
   if (!on_lost) on_lost = [](bus::WriterId) {};
   return make_reader<wire::UavState, wire::UavStatePubSubType, StateSample>(

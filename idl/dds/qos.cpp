@@ -126,26 +126,42 @@ dds::DataReaderQos clock_reader_qos(TimeMode mode) {
   return q;
 }
 
-dds::DataWriterQos state_writer_qos(TimeMode mode) {
+namespace {
+
+// Real-time states over a best-effort radio: a lost packet is not repaired (no resend, no
+// acknowledgement), so it does not come late either. Best effort cannot be durable; the next
+// state follows a tick later anyway.
+template <typename Qos>
+void best_effort_states(Qos& q, TimeMode mode, bus::Delivery delivery) {
+  if (mode != TimeMode::realtime || delivery != bus::Delivery::best_effort) return;
+  q.reliability().kind = dds::BEST_EFFORT_RELIABILITY_QOS;
+  q.durability().kind = dds::VOLATILE_DURABILITY_QOS;
+}
+
+}  // namespace
+
+dds::DataWriterQos state_writer_qos(TimeMode mode, bus::Delivery delivery) {
   dds::DataWriterQos q = dds::DATAWRITER_QOS_DEFAULT;
   // Durable, so that a world or monitor that starts later gets each UAV's latest pose.
   base(q);
   keep_last(q, mode == TimeMode::lockstep ? kLockstepStateDepth : kRealtimeStateDepth, 1);
   if (mode == TimeMode::lockstep) repair_quickly(q);
   liveliness(q);
+  best_effort_states(q, mode, delivery);
   return q;
 }
 
-dds::DataReaderQos state_reader_qos(TimeMode mode, const QosSizing& s) {
+dds::DataReaderQos state_reader_qos(TimeMode mode, const QosSizing& s, bus::Delivery delivery) {
   dds::DataReaderQos q = dds::DATAREADER_QOS_DEFAULT;
   base(q);
   keep_last(q, mode == TimeMode::lockstep ? kLockstepStateDepth : kRealtimeStateDepth, s.uavs);
   liveliness(q);
+  best_effort_states(q, mode, delivery);
   return q;
 }
 
-dds::DataReaderQos monitor_state_reader_qos(const QosSizing& s) {
-  dds::DataReaderQos q = state_reader_qos(TimeMode::realtime, s);
+dds::DataReaderQos monitor_state_reader_qos(const QosSizing& s, bus::Delivery delivery) {
+  dds::DataReaderQos q = state_reader_qos(TimeMode::realtime, s, delivery);
   // The monitor takes its samples in batches (every 20 ms or so) only to count them: room for
   // a batch at high rates, or it would count overwritten states as lost.
   keep_last(q, kLockstepStateDepth, s.uavs);

@@ -1,9 +1,13 @@
 # Faults over a real network of namespaces (net_test.sh; needs root, nftables and iproute2).
-set(net_cases kill-rejoin partition monitor-restart world-restart lockstep-loss)
+set(net_cases kill-rejoin partition monitor-restart world-restart lockstep-loss realtime-world-loss)
 foreach(scenario fig9 team4)
   foreach(loss 0 10 30 50)
     list(APPEND net_cases loss-${scenario}-${loss})
   endforeach()
+endforeach()
+# The same losses with best-effort UAV states (comm.radio), on the larger team.
+foreach(loss 10 30 50)
+  list(APPEND net_cases loss-team4-${loss}-be)
 endforeach()
 foreach(case IN LISTS net_cases)
   add_test(NAME net_${case}

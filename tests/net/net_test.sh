@@ -101,13 +101,25 @@ expect_sane_report() {
     fail "tau out of range (0, $bound): $(json "$report" "r['max_revisit_s']")"
 }
 
+# links_result REPORT: the links table summed up, as RESULT fields: the mean and smallest
+# delivery ratio over the directed links, the longest outage and the largest median age.
+links_result() {
+  json "$1" "'links=%d delivery_mean=%.3f delivery_min=%.3f longest_outage_s=%.1f median_age_max_s=%.2f' % (
+    len(r['links']), sum(l['delivery_ratio'] for l in r['links']) / max(1, len(r['links'])),
+    min([l['delivery_ratio'] for l in r['links']] or [0]), max([l['longest_outage_s'] for l in r['links']] or [0]),
+    max([l['median_age_s'] for l in r['links']] or [0]))"
+}
+
 scenario_of() { case $1 in fig9) echo "$src/scenarios/fig9.yaml 2" ;; team4) echo "$src/scenarios/team4.yaml 4" ;; esac; }
 
 case $case in
   loss-*)
-    # loss-SCENARIO-PERCENT: each UAV drops PERCENT % of what its teammates send it (the radio);
-    # the world's links (camera, physics) are clean. UAVs fly on the last shared data.
-    IFS=- read -r _ name percent <<<"$case"
+    # loss-SCENARIO-PERCENT[-be]: each UAV drops PERCENT % of what its teammates send it (the
+    # radio); the world's links (camera, physics) are clean. UAVs fly on the last shared data.
+    # With -be the UAV states go best effort (comm.radio), so a lost packet stays lost instead of
+    # coming late.
+    IFS=- read -r _ name percent qos <<<"$case"
+    radio=reliable; [[ ${qos:-} == be ]] && radio=best_effort
     read -r scenario n <<<"$(scenario_of "$name")"
     mapfile -t uavs < <(uav_hosts "$n")
     net_up world "${uavs[@]}" || { fail "namespaces"; exit 1; }
@@ -116,15 +128,27 @@ case $case in
         [[ $a == "$b" ]] || loss "$a" "$b" "$percent" || fail "loss rule on $a"
       done; done
     fi
-    fly "$scenario" "$n" --mode realtime --rate "$rate"
+    radio_set=(); [[ $radio == best_effort ]] && radio_set=(--set comm.radio=best_effort)
+    fly "$scenario" "$n" --mode realtime --rate "$rate" "${radio_set[@]}"
     finish 200
     expect_sane_report "$dir/report" 400
+    r=$dir/report/report.json
+    if [[ -f $r ]]; then
+      # Every directed link is in the links table; what it delivered follows the loss: reliable
+      # states come late rather than not at all, best-effort ones are lost about as often as
+      # the rule drops them.
+      [[ $(json "$r" "len(r['links'])") == $((n * (n - 1))) ]] || fail "links table: $(json "$r" "r['links']")"
+      if [[ $radio == best_effort ]]; then
+        [[ $(json "$r" "all(abs(l['delivery_ratio'] - (1 - $percent / 100)) < 0.1 for l in r['links'])") == True ]] ||
+          fail "best-effort delivery not about $((100 - percent)) %: $(json "$r" "[l['delivery_ratio'] for l in r['links']]")"
+      fi
+    fi
     drops=0
     for a in "${uavs[@]}"; do drops=$((drops + $(dropped "$a"))); done
     if ((percent > 0 && drops == 0)); then fail "the loss rules dropped nothing"; fi
     r=$dir/report/report.json
-    [[ -f $r ]] && result "scenario=$name loss=$percent tau=$(json "$r" "round(r['max_revisit_s'], 1)")" \
-      "dropped_packets=$drops ticks_missed=$(json "$r" "r['ticks_missed']")"
+    [[ -f $r ]] && result "scenario=$name loss=$percent radio=$radio tau=$(json "$r" "round(r['max_revisit_s'], 1)")" \
+      "dropped_packets=$drops ticks_missed=$(json "$r" "r['ticks_missed']") $(links_result "$r")"
     ;;
 
   kill-rejoin)
@@ -260,6 +284,31 @@ EOF
     expect_sane_report "$dir/report" 200
     [[ $(json "$dir/report/report.json" "r['observed_from_s']") == 0.0 ]] || fail "the new mission's report starts late"
     result "hold_after_kill_s=$(elapsed "$t_kill" "$t_hold") restart_to_flying_s=$(elapsed "$t_restart" "$t_fly")"
+    ;;
+
+  realtime-world-loss)
+    # Real time with 30 % loss both ways on UAV 2's link to the world (its clock and camera, its
+    # states to the world and the monitor): late ticks are skipped, UAV 2 never holds for want
+    # of a clock, stays in the world's team, and the mission covers every target.
+    net_up world uav1 uav2 || { fail "namespaces"; exit 1; }
+    loss uav2 world 30 && loss world uav2 30 || fail "loss rules"
+    fly "$src/scenarios/fig9.yaml" 2 --mode realtime --rate "$rate"
+    finish 200
+    expect_sane_report "$dir/report" 400
+    grep -q "holding" "$dir/uav2.log" && fail "UAV 2 held: its clocks stopped for 2 s"
+    grep -q "UAV 2 lost" "$dir/world.log" && fail "the world lost UAV 2"
+    r=$dir/report/report.json
+    [[ -f $r ]] && {
+      drops=$(($(dropped uav2) + $(dropped world)))
+      ((drops > 0)) || fail "the loss rules dropped nothing"
+      # The world used a state of UAV 2 at nearly every tick (reliable states come late, not never).
+      [[ $(json "$r" "r['ticks_missed'] <= 0.05 * r['ticks_recorded']") == True ]] ||
+        fail "ticks missed: $(json "$r" "r['ticks_missed']")"
+      result "tau=$(json "$r" "round(r['max_revisit_s'], 1)") dropped_packets=$drops" \
+        "ticks_missed=$(json "$r" "r['ticks_missed']") worst_state_age_s=$(json "$r" "r['counters']['worst_state_age_s']")" \
+        "uav2_states=$(json "$r" "r['topics']['uav_state/uav2']['received']")/$(json "$r" "r['topics']['uav_state/uav2']['expected']")" \
+        "$(links_result "$r")"
+    }
     ;;
 
   lockstep-loss)

@@ -128,7 +128,7 @@ TEST(WireConvert, TheLinkModelTravelsWithTheBriefing) {
                                    "comm.range.kind=log_distance", "comm.range.shadowing_db=3.5",
                                    "comm.range.threshold_dbm=-77", "comm.latency.fixed_ticks=2",
                                    "comm.latency.jitter_ticks=3", "comm.max_age=2.5",
-                                   "comm.dead_reckoning=false"});
+                                   "comm.dead_reckoning=false", "comm.radio=best_effort"});
   const MissionSample sent{"mission-7", TimeMode::lockstep, 1.0,
                            as_briefed(make_mission(s), "mission-7")};
   ASSERT_TRUE(sent.mission.scenario.comm.enabled);

@@ -15,6 +15,9 @@ hand. Every plot is written as PNG and SVG.
       the second parameter when there is one).
   uavcov_plot.py tau-pair --out STEM --title TEXT CSV_A CSV_B
       figure 12: tau against Vmax and tau against Umax on the same tau axis.
+  uavcov_plot.py boxes --out STEM [--title TEXT] [--label TEXT ...] CSV...
+      tau against the first swept parameter as box plots, one panel per CSV (the loss curves
+      of docs/reliability.md), with the median at the parameter's first value as a dashed line.
 
 Input files are those of common/report_files.cpp: report.json, gaps.csv, trajectories.csv,
 and the sweep CSV of tools/sweep_command.cpp.
@@ -299,7 +302,11 @@ def read_sweep(path):
 
 # Axis labels with units for the keys the figures sweep; any other key is shown as typed.
 AXIS_LABELS = {"uav.vmax": "Vmax (m/s)", "uav.umax": "Umax (rad/s)", "camera.altitude": "Z (m)",
-               "duration": "mission duration (s)"}
+               "duration": "mission duration (s)",
+               "comm.loss": "independent loss probability p",
+               "comm.burst.mean_length": "mean burst length L (ticks)",
+               "comm.burst.bad_fraction": "bursty loss fraction",
+               "comm.range.radius": "radio range (m)"}
 
 
 def as_number(text):
@@ -369,6 +376,50 @@ def tau_pair_figure(csv_a, csv_b, title, stem):
     save(fig, stem)
 
 
+def tau_boxes(ax, params, rows, colour):
+    """Box plots of tau at every value of params[0] (whiskers to the range, every run a dot),
+    the first value's median as a dashed reference line."""
+    x_name = params[0]
+    by_x = defaultdict(list)
+    for row in rows:
+        if row.get("error"):
+            continue
+        by_x[row[x_name]].append(float(row["tau_s"]))
+    numeric = all(as_number(x) is not None for x in by_x)
+    keys = sorted(by_x, key=lambda v: as_number(v) if numeric else v)
+    data = [np.array(by_x[k]) for k in keys]
+    pos = np.arange(len(keys))
+    bp = ax.boxplot(data, positions=pos, widths=0.6, whis=(0, 100), patch_artist=True,
+                    medianprops={"color": "black"})
+    for box in bp["boxes"]:
+        box.set(facecolor=colour, alpha=0.35, edgecolor=colour)
+    for xi, v in zip(pos, data):
+        ax.plot([xi] * len(v), v, ".", color=colour, ms=3, alpha=0.6)
+    if data:
+        ref = float(np.median(data[0]))
+        ax.axhline(ref, color="grey", ls="--", lw=0.8, label=f"median at {keys[0]}: {ref:.0f} s")
+        ax.legend(fontsize=7)
+    ax.set_xticks(pos)
+    ax.set_xticklabels(keys, fontsize=7)
+    ax.set_xlabel(AXIS_LABELS.get(x_name, x_name))
+    ax.set_ylabel("max revisit time tau (s)")
+    ax.grid(alpha=0.3, axis="y")
+
+
+def boxes_figure(csv_paths, labels, title, stem):
+    fig, axes = plt.subplots(1, len(csv_paths), figsize=(5.5 * len(csv_paths), 4.2), squeeze=False)
+    for k, (ax, path) in enumerate(zip(axes.flat, csv_paths)):
+        params, rows = read_sweep(path)
+        tau_boxes(ax, params, rows, UAV_COLOURS[k % len(UAV_COLOURS)])
+        seeds = len({row["seed"] for row in rows})
+        label = labels[k] if k < len(labels) else os.path.basename(os.path.dirname(path))
+        ax.set_title(f"{label} ({seeds} seeds per box)", fontsize=9)
+    if title:
+        fig.suptitle(title)
+    fig.tight_layout()
+    save(fig, stem)
+
+
 # ---------------------------------------------------------------- command line
 
 
@@ -396,6 +447,11 @@ def main(argv):
     p.add_argument("--title", default="")
     p.add_argument("csv_a")
     p.add_argument("csv_b")
+    p = sub.add_parser("boxes", help="box plots of tau against a swept parameter")
+    p.add_argument("--out", required=True)
+    p.add_argument("--title", default="")
+    p.add_argument("--label", action="append", default=[], help="panel title, one per CSV")
+    p.add_argument("csvs", nargs="+")
     args = parser.parse_args(argv)
 
     try:
@@ -410,6 +466,8 @@ def main(argv):
                             args.baseline_label, args.title, args.out)
         elif args.command == "sweep":
             sweep_figure(args.csv, args.title, args.out)
+        elif args.command == "boxes":
+            boxes_figure(args.csvs, args.label, args.title, args.out)
         else:
             tau_pair_figure(args.csv_a, args.csv_b, args.title, args.out)
     except (OSError, KeyError, ValueError, json.JSONDecodeError) as e:

@@ -997,3 +997,94 @@ TEST(ScenarioLoaderMotion, ATargetNeedsAPathOrAMotion) {
 
 }  // namespace
 }  // namespace uavcov
+
+namespace uavcov {
+namespace {
+
+// ---- comm: the link model between UAVs ----------------------------------------------------
+
+TEST(ScenarioLoaderComm, AbsentMeansPerfectLinksAndEverySectionLoads) {
+  EXPECT_FALSE(load_scenario_text(kFull, kSource).comm.enabled);
+  const Scenario s = load_scenario_text(
+      kFull, kSource,
+      {"comm.loss=0.25", "comm.burst.mean_length=4", "comm.burst.bad_fraction=0.2",
+       "comm.burst.loss_good=0.01", "comm.burst.loss_bad=0.9", "comm.range.kind=log_distance",
+       "comm.range.tx_power_dbm=15", "comm.range.reference_loss_db=35", "comm.range.exponent=2.5",
+       "comm.range.shadowing_db=4", "comm.range.threshold_dbm=-85", "comm.latency.fixed_ticks=2",
+       "comm.latency.jitter_ticks=3", "comm.max_age=2.5", "comm.dead_reckoning=false",
+       "comm.radio=best_effort"});
+  const CommSpec& c = s.comm;
+  EXPECT_TRUE(c.enabled);
+  EXPECT_EQ(c.loss, 0.25);
+  EXPECT_EQ(c.burst, (BurstSpec{4.0, 0.2, 0.01, 0.9}));
+  EXPECT_EQ(c.range.kind, RangeKind::log_distance);
+  EXPECT_EQ(c.range.tx_power_dbm, 15.0);
+  EXPECT_EQ(c.range.reference_loss_db, 35.0);
+  EXPECT_EQ(c.range.exponent, 2.5);
+  EXPECT_EQ(c.range.shadowing_db, 4.0);
+  EXPECT_EQ(c.range.threshold_dbm, -85.0);
+  EXPECT_EQ(c.latency.fixed_ticks, 2);
+  EXPECT_EQ(c.latency.jitter_ticks, 3);
+  EXPECT_EQ(c.max_age, 2.5);
+  EXPECT_FALSE(c.dead_reckoning);
+  EXPECT_EQ(c.radio, RadioDelivery::best_effort);
+  const Scenario disk =
+      load_scenario_text(kFull + "comm:\n  range: {kind: disk, radius: 40}\n", kSource);
+  EXPECT_EQ(disk.comm.range.kind, RangeKind::disk);
+  EXPECT_EQ(disk.comm.range.radius, 40.0);
+  EXPECT_TRUE(load_scenario_text(kFull + "comm: {}\n", kSource).comm.enabled);
+}
+
+struct BadComm {
+  std::string name;
+  std::string yaml;      // the comm: section appended to kFull
+  std::string key;
+  std::string expected;  // must appear in expected()
+  std::string found;     // must appear in found()
+};
+
+std::ostream& operator<<(std::ostream& os, const BadComm& c) { return os << c.name; }
+
+class BadCommSection : public ::testing::TestWithParam<BadComm> {};
+
+TEST_P(BadCommSection, OneClearErrorNamingTheKey) {
+  const BadComm& c = GetParam();
+  const ScenarioError e = load_error(kFull + c.yaml);
+  EXPECT_EQ(e.key(), c.key);
+  EXPECT_GT(e.line(), 0) << e.what();
+  EXPECT_TRUE(contains(e.expected(), c.expected)) << "expected() = " << e.expected();
+  EXPECT_TRUE(contains(e.found(), c.found)) << "found() = " << e.found();
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Rules, BadCommSection,
+    ::testing::Values(
+        BadComm{"UnknownKey", "comm: {los: 0.3}\n", "comm.los", "loss, burst, range", "los"},
+        BadComm{"LossAboveOne", "comm: {loss: 1.5}\n", "comm.loss", "[0, 1]", "1.5"},
+        BadComm{"LossNegative", "comm: {loss: -0.1}\n", "comm.loss", "[0, 1]", "-0.1"},
+        BadComm{"BurstShorterThanATick", "comm:\n  burst: {mean_length: 0.5}\n",
+                "comm.burst.mean_length", "at least 1 tick", "0.5"},
+        BadComm{"BadFractionWithoutLength", "comm:\n  burst: {bad_fraction: 0.2}\n",
+                "comm.burst.mean_length", "at least 1 tick", "0"},
+        BadComm{"BadFractionTooLargeForTheLength",
+                "comm:\n  burst: {mean_length: 1, bad_fraction: 0.6}\n", "comm.burst.bad_fraction",
+                "at most L / (1 + L) = 0.5", "0.6"},
+        BadComm{"BurstUnknownKey", "comm:\n  burst: {length: 3}\n", "comm.burst.length",
+                "mean_length, bad_fraction", "length"},
+        BadComm{"RangeUnknownKind", "comm:\n  range: {kind: cone}\n", "comm.range.kind",
+                "none | disk | log_distance", "cone"},
+        BadComm{"DiskWithoutRadius", "comm:\n  range: {kind: disk}\n", "comm.range.radius",
+                "required", ""},
+        BadComm{"DiskRejectsPowerKeys", "comm:\n  range: {kind: disk, radius: 5, exponent: 2}\n",
+                "comm.range.exponent", "kind, radius", "exponent"},
+        BadComm{"LatencyFractional", "comm:\n  latency: {fixed_ticks: 1.5}\n",
+                "comm.latency.fixed_ticks", "whole number of ticks", "1.5"},
+        BadComm{"MaxAgeZero", "comm: {max_age: 0}\n", "comm.max_age", "a positive number", "0"},
+        BadComm{"RadioUnknown", "comm: {radio: tcp}\n", "comm.radio", "reliable | best_effort",
+                "tcp"},
+        BadComm{"DeadReckoningNotABoolean", "comm: {dead_reckoning: yes}\n",
+                "comm.dead_reckoning", "true or false", "yes"}),
+    [](const ::testing::TestParamInfo<BadComm>& p) { return p.param.name; });
+
+}  // namespace
+}  // namespace uavcov

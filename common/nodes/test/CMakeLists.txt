@@ -1,5 +1,6 @@
 # Unit tests of uavcov_nodes. Every source listed, no globbing.
 add_executable(uavcov_nodes_tests
+  comm_mission_test.cpp
   memory_bus_test.cpp
   mission_runner_test.cpp
   protocol_test.cpp

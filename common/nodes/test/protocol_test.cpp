@@ -258,6 +258,28 @@ TEST_F(Protocol, ARestartedWorldIsANewMissionAndTheTeamIsRebriefedFromTickZero) 
   EXPECT_EQ(new_world.live_uavs(), ids({1, 2}));
 }
 
+TEST_F(Protocol, InRealTimeTheLinkModelAppliesOnReceiptAndTheLinksAreMeasured) {
+  // GIVEN a real-time mission whose scenario loses 30 % of what UAVs send each other
+  Scenario s = fig9(100.0);
+  s.comm.enabled = true;
+  s.comm.loss = 0.3;
+  MonitorNode& m = monitor();
+  uav(1);
+  uav(2);
+  world(s, "lossy", TimeMode::realtime, 5.0);
+  // WHEN it flies to the end
+  ASSERT_TRUE(run_to_the_end(200.0)) << trace();
+  // THEN the monitor's links table has both directed links at about 70 % delivered (about 1000
+  // states each: a standard error of 0.015)
+  const auto report = m.report(0.0);
+  ASSERT_TRUE(report);
+  ASSERT_EQ(report->links.size(), 2u);
+  for (const LinkReport& l : report->links) {
+    EXPECT_NEAR(l.delivery_ratio, 0.7, 0.06) << l.from << " -> " << l.to;
+    EXPECT_GT(l.sent, 900);
+  }
+}
+
 TEST_F(Protocol, ALockstepWorldWaitsForAMonitorSoThatTheReportCoversTickZero) {
   // GIVEN a lockstep world and its team, and no monitor yet
   uav(1);

@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# The loss curves of docs/reliability.md: tau against the link model's independent loss, burst
+# length and radio range (docs/scenario.md "comm") on figure 9 and team4, SEEDS seeds a point,
+# as box plots, and the table of median tau at 10, 30 and 50 % loss over the lossless median.
+#   tools/sweep/loss_curves.sh BIN_DIR OUT_DIR [SEEDS [--set key=value ...]]
+# Extra --set arguments go to every sweep (comm.dead_reckoning=false and comm.max_age=1e9 give
+# the paper's rules on lossy links: the last state heard, used as it is, however old).
+set -euo pipefail
+[[ $# -ge 2 ]] || { echo "usage: $0 BIN_DIR OUT_DIR [SEEDS [--set key=value ...]]" >&2; exit 2; }
+bin=$(readlink -f "$1")
+out=$2
+seeds=${3:-20}
+shift $(($# >= 3 ? 3 : 2))
+extra=("$@")
+src=$(dirname "$(readlink -f "$0")")/../..
+mkdir -p "$out"
+
+sweep() {  # sweep NAME SCENARIO --set ...
+  local name=$1 scenario=$2; shift 2
+  "$bin/uavcov" sweep "$src/scenarios/$scenario.yaml" "$@" "${extra[@]}" --seeds "$seeds" \
+    --out "$out/$name" --no-plots -q >/dev/null
+}
+
+for scenario in fig9 team4; do
+  sweep "$scenario-loss" "$scenario" --set comm.loss=0:0.9:0.1
+  # Bursts at a fixed 30 % long-run loss: only their length changes.
+  sweep "$scenario-burst" "$scenario" --set comm.burst.bad_fraction=0.3 \
+    --set comm.burst.mean_length=1,2,4,8,16,32,64
+  sweep "$scenario-range" "$scenario" --set comm.range.kind=disk \
+    --set comm.range.radius=10,20,30,40,60,80,120,160,220
+done
+
+plot=$bin/plot/uavcov_plot.py
+for what in loss burst range; do
+  python3 "$plot" boxes --out "$out/$what" --label "figure 9 (2 UAVs)" --label "team4 (4 UAVs)" \
+    "$out/fig9-$what/sweep.csv" "$out/team4-$what/sweep.csv"
+done
+
+# The ratio table: median tau at p = 0.1, 0.3, 0.5 over the median at p = 0.
+python3 - "$out" <<'PY'
+import csv, statistics, sys
+out = sys.argv[1]
+print("| scenario | median τ at 0 % (s) | 10 % | 30 % | 50 % |")
+print("| --- | ---: | ---: | ---: | ---: |")
+for scenario in ("fig9", "team4"):
+    taus = {}
+    for row in csv.DictReader(open(f"{out}/{scenario}-loss/sweep.csv")):
+        if not row["error"]:
+            taus.setdefault(round(float(row["comm.loss"]), 2), []).append(float(row["tau_s"]))
+    base = statistics.median(taus[0.0])
+    cells = " | ".join(f"{statistics.median(taus[p]) / base:.2f}" for p in (0.1, 0.3, 0.5))
+    print(f"| {scenario} | {base:.1f} | {cells} |")
+PY
