@@ -170,15 +170,14 @@ void UavNode::check_id() {
   if (settled || now >= check_since_ + config_.identity_check + kIdCheckSlack) go_live();
 }
 
-void UavNode::publish(const UavState& state) {
+void UavNode::publish(UavState state) {
   // A state sent again keeps its number: only a new tick's state is a new message.
   if (state.tick != sequenced_tick_ || sequence_ == 0) {
     ++sequence_;
     sequenced_tick_ = state.tick;
   }
-  StateSample sample{mission_->mission_id, config_.session, state};
-  sample.state.sequence = sequence_;
-  state_writer_->write(std::move(sample));
+  state.sequence = sequence_;
+  state_writer_->write(StateSample{mission_->mission_id, config_.session, std::move(state)});
   last_write_ = last_state_ = time_.now();
 }
 
@@ -256,10 +255,11 @@ void UavNode::step(const ClockSample& clock, const CameraFrame& frame) {
   std::vector<UavState> modelled = inbox_->team_at(frame.tick);
   const std::vector<UavState>& team =
       inbox_->modelled() ? modelled : lockstep() ? clock.states : heard;
-  const UavState& next = agent_->step(frame, team);
+  UavState next = agent_->step(frame, team);
   last_stepped_ = frame.tick;
-  publish(next);
-  if (next.tick % snapshot_interval(s) == 0) {
+  const bool snapshot_due = next.tick % snapshot_interval(s) == 0;
+  publish(std::move(next));
+  if (snapshot_due) {
     BeliefSample snapshot{mission_->mission_id, agent_->snapshot()};
     snapshot.snapshot.links = inbox_->receipts();
     belief_writer_->write(std::move(snapshot));

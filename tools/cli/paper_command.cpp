@@ -4,6 +4,7 @@
 #include "figures.hpp"
 #include "paper.hpp"
 #include "report_files.hpp"
+#include "resources.hpp"
 #include "scenario_loader.hpp"
 #include "scenario_options.hpp"
 
@@ -170,7 +171,12 @@ With --update the --results document itself is rewritten.
               << " does not exist (--results names the document whose tables to generate)\n";
     return kExitUsage;
   }
-  r.figures.scenario_dir = scenario_dir.empty() ? default_scenario_dir() : fs::path(scenario_dir);
+  try {
+    r.figures.scenario_dir = scenario_dir.empty() ? default_scenario_dir() : fs::path(scenario_dir);
+  } catch (const ResourceError& e) {
+    std::cerr << "uavcov paper: scenarios: " << e.what() << "; or pass --scenarios DIR\n";
+    return kExitUsage;
+  }
   r.figures.plots = !no_plots;
   return std::nullopt;
 }
