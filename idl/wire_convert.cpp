@@ -402,7 +402,7 @@ wire::UavState state_to_wire(const uavcov::UavState& s, const std::string& missi
   w.mode(static_cast<std::uint8_t>(s.mode));
   w.observed().reserve(s.observed.size());
   for (const uavcov::Observation& o : s.observed) w.observed().push_back(to_wire(o));
-  w.sequence(s.sequence);
+  w.sequence_number(s.sequence);
   return w;
 }
 
@@ -436,7 +436,7 @@ std::optional<uavcov::UavState> state_from_wire(const wire::UavState& w, const E
   s.pursuit = w.pursuit_target();
   s.pursuit_since = w.pursuit_since_s();
   s.mode = static_cast<UavMode>(w.mode());
-  s.sequence = w.sequence();
+  s.sequence = w.sequence_number();
   if (!observations_from_wire(w.observed(), e, c, &s.observed)) return std::nullopt;
   return s;
 }
@@ -471,7 +471,7 @@ wire::BeliefSnapshot to_wire(const BeliefSample& sample) {
     w.targets().push_back(t);
   }
   w.links().reserve(b.links.size());
-  for (const LinkReceipt& r : b.links) {
+  for (const uavcov::LinkReceipt& r : b.links) {
     wire::LinkReceipt l;
     l.from_uav(r.from);
     l.first_sequence(r.first_sequence);

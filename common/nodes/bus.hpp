@@ -27,9 +27,6 @@ inline constexpr double kLivelinessLease = 1.0;
 // Ticks the world may run ahead of the slowest lockstep reader before its writes wait.
 inline constexpr std::int32_t kLockstepWindow = 32;
 
-// The UAV states' delivery (scenario comm.radio); the other topics are always reliable.
-using Delivery = RadioDelivery;
-
 // One writer on the bus as its readers see it; 0 is no writer.
 using WriterId = std::uint64_t;
 
@@ -53,7 +50,7 @@ struct ReaderOptions {
   // Keep every sample, not only the latest of each instance (the monitor counts them).
   bool every_sample = false;
   // How the UAV states travel: a best-effort reader is the one that matches best-effort writers.
-  Delivery states = Delivery::reliable;
+  RadioDelivery states = RadioDelivery::reliable;
 };
 
 template <typename Sample>
@@ -85,7 +82,8 @@ class Bus {
   virtual std::unique_ptr<Writer<TerrainSample>> terrain_writer() = 0;
   virtual std::unique_ptr<Writer<ClockSample>> clock_writer(TimeMode mode) = 0;
   virtual std::unique_ptr<Writer<TruthSample>> truth_writer(TimeMode mode) = 0;
-  virtual std::unique_ptr<Writer<StateSample>> state_writer(TimeMode mode, Delivery delivery) = 0;
+  // `delivery` is the scenario's comm.radio; the other topics are always reliable.
+  virtual std::unique_ptr<Writer<StateSample>> state_writer(TimeMode mode, RadioDelivery delivery) = 0;
   virtual std::unique_ptr<Writer<BeliefSample>> belief_writer() = 0;
 
   virtual std::unique_ptr<Reader> read_missions(Handler<MissionSample> on_sample) = 0;

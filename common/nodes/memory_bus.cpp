@@ -275,7 +275,7 @@ class MemoryParticipant final : public Bus {
     return writer<TruthSample>(Topic::truth);
   }
   // Every sample is delivered here, however the radio would treat it.
-  std::unique_ptr<Writer<StateSample>> state_writer(TimeMode, Delivery) override {
+  std::unique_ptr<Writer<StateSample>> state_writer(TimeMode, RadioDelivery) override {
     return writer<StateSample>(Topic::state, true);
   }
   std::unique_ptr<Writer<BeliefSample>> belief_writer() override {

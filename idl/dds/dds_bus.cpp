@@ -272,7 +272,7 @@ std::unique_ptr<bus::Writer<TruthSample>> DdsBus::truth_writer(TimeMode mode) {
 }
 
 std::unique_ptr<bus::Writer<StateSample>> DdsBus::state_writer(TimeMode mode,
-                                                              bus::Delivery delivery) {
+                                                              RadioDelivery delivery) {
   return make_writer<wire::UavState, wire::UavStatePubSubType, StateSample>(
       topics::kUavState, state_writer_qos(mode, delivery));
 }

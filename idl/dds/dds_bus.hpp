@@ -45,7 +45,7 @@ class DdsBus final : public bus::Bus {
   std::unique_ptr<bus::Writer<ClockSample>> clock_writer(TimeMode mode) override;
   std::unique_ptr<bus::Writer<TruthSample>> truth_writer(TimeMode mode) override;
   std::unique_ptr<bus::Writer<StateSample>> state_writer(TimeMode mode,
-                                                         bus::Delivery delivery) override;
+                                                         RadioDelivery delivery) override;
   std::unique_ptr<bus::Writer<BeliefSample>> belief_writer() override;
 
   std::unique_ptr<bus::Reader> read_missions(bus::Handler<MissionSample> on_sample) override;

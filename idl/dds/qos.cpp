@@ -132,15 +132,15 @@ namespace {
 // acknowledgement), so it does not come late either. Best effort cannot be durable; the next
 // state follows a tick later anyway.
 template <typename Qos>
-void best_effort_states(Qos& q, TimeMode mode, bus::Delivery delivery) {
-  if (mode != TimeMode::realtime || delivery != bus::Delivery::best_effort) return;
+void best_effort_states(Qos& q, TimeMode mode, RadioDelivery delivery) {
+  if (mode != TimeMode::realtime || delivery != RadioDelivery::best_effort) return;
   q.reliability().kind = dds::BEST_EFFORT_RELIABILITY_QOS;
   q.durability().kind = dds::VOLATILE_DURABILITY_QOS;
 }
 
 }  // namespace
 
-dds::DataWriterQos state_writer_qos(TimeMode mode, bus::Delivery delivery) {
+dds::DataWriterQos state_writer_qos(TimeMode mode, RadioDelivery delivery) {
   dds::DataWriterQos q = dds::DATAWRITER_QOS_DEFAULT;
   // Durable, so that a world or monitor that starts later gets each UAV's latest pose.
   base(q);
@@ -151,7 +151,7 @@ dds::DataWriterQos state_writer_qos(TimeMode mode, bus::Delivery delivery) {
   return q;
 }
 
-dds::DataReaderQos state_reader_qos(TimeMode mode, const QosSizing& s, bus::Delivery delivery) {
+dds::DataReaderQos state_reader_qos(TimeMode mode, const QosSizing& s, RadioDelivery delivery) {
   dds::DataReaderQos q = dds::DATAREADER_QOS_DEFAULT;
   base(q);
   keep_last(q, mode == TimeMode::lockstep ? kLockstepStateDepth : kRealtimeStateDepth, s.uavs);
@@ -160,7 +160,7 @@ dds::DataReaderQos state_reader_qos(TimeMode mode, const QosSizing& s, bus::Deli
   return q;
 }
 
-dds::DataReaderQos monitor_state_reader_qos(const QosSizing& s, bus::Delivery delivery) {
+dds::DataReaderQos monitor_state_reader_qos(const QosSizing& s, RadioDelivery delivery) {
   dds::DataReaderQos q = state_reader_qos(TimeMode::realtime, s, delivery);
   // The monitor takes its samples in batches (every 20 ms or so) only to count them: room for
   // a batch at high rates, or it would count overwritten states as lost.

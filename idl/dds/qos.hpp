@@ -21,12 +21,12 @@ eprosima::fastdds::dds::DataReaderQos terrain_reader_qos();
 eprosima::fastdds::dds::DataWriterQos clock_writer_qos(TimeMode mode);
 eprosima::fastdds::dds::DataReaderQos clock_reader_qos(TimeMode mode);
 // `delivery`: real time only (lockstep states are always reliable: the barrier waits for them).
-eprosima::fastdds::dds::DataWriterQos state_writer_qos(TimeMode mode, bus::Delivery delivery);
+eprosima::fastdds::dds::DataWriterQos state_writer_qos(TimeMode mode, RadioDelivery delivery);
 eprosima::fastdds::dds::DataReaderQos state_reader_qos(TimeMode mode, const QosSizing& s,
-                                                       bus::Delivery delivery);
+                                                       RadioDelivery delivery);
 // Real time only: the monitor counts every state the UAVs publish.
 eprosima::fastdds::dds::DataReaderQos monitor_state_reader_qos(const QosSizing& s,
-                                                               bus::Delivery delivery);
+                                                               RadioDelivery delivery);
 eprosima::fastdds::dds::DataWriterQos belief_writer_qos();
 eprosima::fastdds::dds::DataReaderQos belief_reader_qos(const QosSizing& s);
 eprosima::fastdds::dds::DataWriterQos truth_writer_qos(TimeMode mode);

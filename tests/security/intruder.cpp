@@ -99,7 +99,7 @@ int try_writer(wire::Participant& bus, const std::string& topic) {
       bus.writer(bus.topic<wire::ClockPubSubType>(topics::kClock), wire::clock_writer_qos(mode));
     } else if (topic == "uav_state") {
       bus.writer(bus.topic<wire::UavStatePubSubType>(topics::kUavState),
-                 wire::state_writer_qos(mode, uavcov::bus::Delivery::reliable));
+                 wire::state_writer_qos(mode, uavcov::RadioDelivery::reliable));
     } else {
       std::cerr << "uavcov-intruder: --write takes mission, clock or uav_state\n";
       return 2;
@@ -163,7 +163,7 @@ int main(int argc, char** argv) {
     auto* clock = try_reader(bus, bus.topic<wire::ClockPubSubType>(topics::kClock),
                              wire::clock_reader_qos(mode), &counter);
     auto* state = try_reader(bus, bus.topic<wire::UavStatePubSubType>(topics::kUavState),
-                             wire::state_reader_qos(mode, sizing, uavcov::bus::Delivery::reliable), &counter);
+                             wire::state_reader_qos(mode, sizing, uavcov::RadioDelivery::reliable), &counter);
     auto* belief = try_reader(bus, bus.topic<wire::BeliefSnapshotPubSubType>(topics::kTeamBelief),
                               wire::belief_reader_qos(sizing), &counter);
     auto* truth = try_reader(bus, bus.topic<wire::TruthFramePubSubType>(topics::kTargetTruth),

@@ -89,12 +89,12 @@ TEST(ArchitectureDoc, UavStateDepthsAndLiveliness) {
   const auto doc = numbers_in_doc(
       R"(keep last (\d+) in lockstep, (\d+) in real time; liveliness manual by topic with a (\d+) s lease)");
   ASSERT_EQ(doc.size(), 3u);
-  EXPECT_EQ(doc[0], state_writer_qos(TimeMode::lockstep, bus::Delivery::reliable).history().depth);
-  EXPECT_EQ(doc[1], state_writer_qos(TimeMode::realtime, bus::Delivery::reliable).history().depth);
-  const dds::DataWriterQos q = state_writer_qos(TimeMode::lockstep, bus::Delivery::reliable);
+  EXPECT_EQ(doc[0], state_writer_qos(TimeMode::lockstep, RadioDelivery::reliable).history().depth);
+  EXPECT_EQ(doc[1], state_writer_qos(TimeMode::realtime, RadioDelivery::reliable).history().depth);
+  const dds::DataWriterQos q = state_writer_qos(TimeMode::lockstep, RadioDelivery::reliable);
   EXPECT_EQ(q.liveliness().kind, dds::MANUAL_BY_TOPIC_LIVELINESS_QOS);
   EXPECT_EQ(doc[2], seconds(q.liveliness().lease_duration));
-  EXPECT_EQ(doc[2], seconds(state_reader_qos(TimeMode::realtime, {}, bus::Delivery::reliable).liveliness().lease_duration));
+  EXPECT_EQ(doc[2], seconds(state_reader_qos(TimeMode::realtime, {}, RadioDelivery::reliable).liveliness().lease_duration));
 }
 
 TEST(ArchitectureDoc, BeliefKeepsTheLatestOfEach) {
@@ -109,7 +109,7 @@ TEST(ArchitectureDoc, HeartbeatOfThePerTickWritersAgainstFastDdsDefault) {
       R"(per-tick lockstep writers \(clock, truth, UAV state\) heartbeat every (\d+) ms.*?with the default (\d+) s period)");
   ASSERT_EQ(doc.size(), 2u);
   for (const dds::DataWriterQos& q : {clock_writer_qos(TimeMode::lockstep), truth_writer_qos(TimeMode::lockstep),
-                                     state_writer_qos(TimeMode::lockstep, bus::Delivery::reliable)}) {
+                                     state_writer_qos(TimeMode::lockstep, RadioDelivery::reliable)}) {
     EXPECT_EQ(doc[0], 1000.0 * seconds(q.reliable_writer_qos().times.heartbeatPeriod));
   }
   EXPECT_EQ(doc[0], 1000.0 * kLockstepHeartbeat);

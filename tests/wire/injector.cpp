@@ -160,7 +160,7 @@ int main(int argc, char** argv) {
   auto* clock = bus.writer(bus.topic<wire::ClockPubSubType>(kClock),
                            wire::clock_writer_qos(uavcov::TimeMode::realtime));
   auto* states = bus.writer(bus.topic<wire::UavStatePubSubType>(kUavState),
-                            wire::state_writer_qos(uavcov::TimeMode::realtime, uavcov::bus::Delivery::reliable));
+                            wire::state_writer_qos(uavcov::TimeMode::realtime, uavcov::RadioDelivery::reliable));
   // A UAV's belief writer holds one instance, its own; this one writes several ids.
   fdds::DataWriterQos belief_qos = wire::belief_writer_qos();
   belief_qos.resource_limits().max_instances = 16;

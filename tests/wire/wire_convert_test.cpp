@@ -86,7 +86,7 @@ TEST(WireConvert, TruthFrameRoundTripsSortedByTarget) {
 }
 
 TEST(WireConvert, BeliefSnapshotRoundTripsWhole) {
-  const BeliefSample sent{"m", {1, 3.0, {{2, 2.5, observation(2, 2.5), 2}, {4, 0.0, observation(4, 0.0), 0}}}};
+  const BeliefSample sent{"m", {1, 3.0, {{2, 2.5, observation(2, 2.5), 2}, {4, 0.0, observation(4, 0.0), 0}}, {}}};
   std::string why;
   const auto back = from_wire(to_wire(sent), kExpect, &why);
   ASSERT_TRUE(back) << why;
@@ -107,18 +107,19 @@ TEST(WireConvert, BeliefSnapshotCarriesWhatItsUavReceivedFromWhom) {
 }
 
 TEST(WireConvert, InconsistentLinkReceiptsAreDropped) {
-  const auto dropped = [](const LinkReceipt& r) {
+  const auto dropped = [](const uavcov::LinkReceipt& r) {
     const BeliefSample sent{"m", {1, 3.0, {}, {r}}};
     std::string why;
     const bool refused = !from_wire(to_wire(sent), kExpect, &why).has_value();
     return refused && !why.empty();
   };
-  EXPECT_TRUE(dropped({1, 0, 5, 3, 0, {}}));    // from itself
-  EXPECT_TRUE(dropped({9, 0, 5, 3, 0, {}}));    // not in the roster
-  EXPECT_TRUE(dropped({2, 6, 5, 0, 0, {}}));    // newest before first
-  EXPECT_TRUE(dropped({2, 1, 5, 9, 0, {}}));    // more received than sent
-  EXPECT_TRUE(dropped({2, 1, 5, 3, -1, {}}));   // negative outage
-  EXPECT_FALSE(dropped({2, 1, 5, 5, 0, {}}));
+  using R = uavcov::LinkReceipt;
+  EXPECT_TRUE(dropped(R{1, 0, 5, 3, 0, {}}));    // from itself
+  EXPECT_TRUE(dropped(R{9, 0, 5, 3, 0, {}}));    // not in the roster
+  EXPECT_TRUE(dropped(R{2, 6, 5, 0, 0, {}}));    // newest before first
+  EXPECT_TRUE(dropped(R{2, 1, 5, 9, 0, {}}));    // more received than sent
+  EXPECT_TRUE(dropped(R{2, 1, 5, 3, -1, {}}));   // negative outage
+  EXPECT_FALSE(dropped(R{2, 1, 5, 5, 0, {}}));
 }
 
 TEST(WireConvert, TheLinkModelTravelsWithTheBriefing) {
@@ -305,7 +306,7 @@ TEST(WireConvert, TruthFrameWithNonFiniteHeightIsDropped) {
 }
 
 TEST(WireConvert, BeliefOfAnUnknownObserverIsDropped) {
-  const BeliefSample b{"m", {1, 3.0, {{2, 2.5, observation(2, 2.5), 9}}}};
+  const BeliefSample b{"m", {1, 3.0, {{2, 2.5, observation(2, 2.5), 9}}, {}}};
   std::string why;
   EXPECT_FALSE(from_wire(to_wire(b), kExpect, &why));
   EXPECT_EQ(why, "unknown observer id");

@@ -40,8 +40,8 @@ class MemoryBusTest : public ::testing::Test {
 
 TEST_F(MemoryBusTest, DeliversInTheOrderWrittenOnlyWhenAsked) {
   const auto reader = read_states_on(*b);
-  const auto w1 = a->state_writer(TimeMode::lockstep, bus::Delivery::reliable);
-  const auto w2 = b->state_writer(TimeMode::lockstep, bus::Delivery::reliable);
+  const auto w1 = a->state_writer(TimeMode::lockstep, RadioDelivery::reliable);
+  const auto w2 = b->state_writer(TimeMode::lockstep, RadioDelivery::reliable);
   w1->write(state(1, 0));
   w2->write(state(2, 0));
   w1->write(state(1, 1));
@@ -51,8 +51,8 @@ TEST_F(MemoryBusTest, DeliversInTheOrderWrittenOnlyWhenAsked) {
 }
 
 TEST_F(MemoryBusTest, ALateReaderGetsTheLatestSampleOfEachWriterAndInstance) {
-  const auto w1 = a->state_writer(TimeMode::lockstep, bus::Delivery::reliable);
-  const auto w2 = a->state_writer(TimeMode::lockstep, bus::Delivery::reliable);
+  const auto w1 = a->state_writer(TimeMode::lockstep, RadioDelivery::reliable);
+  const auto w2 = a->state_writer(TimeMode::lockstep, RadioDelivery::reliable);
   w1->write(state(1, 0));
   w1->write(state(1, 1));
   w2->write(state(2, 5));
@@ -66,7 +66,7 @@ TEST_F(MemoryBusTest, ALateReaderGetsTheLatestSampleOfEachWriterAndInstance) {
 
 TEST_F(MemoryBusTest, AStateWriterThatGoesAwayIsLostAtOnce) {
   const auto reader = read_states_on(*b);
-  auto writer = a->state_writer(TimeMode::lockstep, bus::Delivery::reliable);
+  auto writer = a->state_writer(TimeMode::lockstep, RadioDelivery::reliable);
   writer->write(state(1, 0));
   bus.deliver();
   writer.reset();
@@ -76,7 +76,7 @@ TEST_F(MemoryBusTest, AStateWriterThatGoesAwayIsLostAtOnce) {
 
 TEST_F(MemoryBusTest, AStateWriterSilentForALeaseIsLostAndAssertingKeepsItAlive) {
   const auto reader = read_states_on(*b);
-  const auto writer = a->state_writer(TimeMode::lockstep, bus::Delivery::reliable);
+  const auto writer = a->state_writer(TimeMode::lockstep, RadioDelivery::reliable);
   writer->write(state(1, 0));
   time.advance_to(0.9 * kLivelinessLease);
   writer->assert_alive();
@@ -90,7 +90,7 @@ TEST_F(MemoryBusTest, AStateWriterSilentForALeaseIsLostAndAssertingKeepsItAlive)
 
 TEST_F(MemoryBusTest, APartitionCutsBothWaysAndHealingResendsTheDurableSamples) {
   const auto on_b = read_states_on(*b);
-  const auto writer = a->state_writer(TimeMode::lockstep, bus::Delivery::reliable);
+  const auto writer = a->state_writer(TimeMode::lockstep, RadioDelivery::reliable);
   bus.set_connected(*a, false);
   writer->write(state(1, 7));
   bus.deliver();
@@ -124,7 +124,7 @@ TEST_F(MemoryBusTest, AnOrdinaryHandlerMayMakeReadersAndWriters) {
   std::unique_ptr<Writer<StateSample>> writer_made;
   const auto reader = b->read_missions([&](const auto&, WriterId) {
     made = read_states_on(*b);
-    writer_made = b->state_writer(TimeMode::lockstep, bus::Delivery::reliable);
+    writer_made = b->state_writer(TimeMode::lockstep, RadioDelivery::reliable);
     writer_made->write(state(2, 0));
   });
   const auto writer = a->mission_writer();
