@@ -49,6 +49,8 @@ struct ReaderOptions {
   bool on_arrival = false;
   // Keep every sample, not only the latest of each instance (the monitor counts them).
   bool every_sample = false;
+  // How the UAV states travel: a best-effort reader is the one that matches best-effort writers.
+  RadioDelivery states = RadioDelivery::reliable;
 };
 
 template <typename Sample>
@@ -80,7 +82,8 @@ class Bus {
   virtual std::unique_ptr<Writer<TerrainSample>> terrain_writer() = 0;
   virtual std::unique_ptr<Writer<ClockSample>> clock_writer(TimeMode mode) = 0;
   virtual std::unique_ptr<Writer<TruthSample>> truth_writer(TimeMode mode) = 0;
-  virtual std::unique_ptr<Writer<StateSample>> state_writer(TimeMode mode) = 0;
+  // `delivery` is the scenario's comm.radio; the other topics are always reliable.
+  virtual std::unique_ptr<Writer<StateSample>> state_writer(TimeMode mode, RadioDelivery delivery) = 0;
   virtual std::unique_ptr<Writer<BeliefSample>> belief_writer() = 0;
 
   virtual std::unique_ptr<Reader> read_missions(Handler<MissionSample> on_sample) = 0;

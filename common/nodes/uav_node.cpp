@@ -120,6 +120,7 @@ void UavNode::make_readers() {
   options.uavs = static_cast<std::int32_t>(mission_->mission.scenario.uavs.size());
   options.targets = static_cast<std::int32_t>(mission_->mission.scenario.targets.size());
   options.mission = &mission_->mission;
+  options.states = mission_->mission.scenario.comm.radio;
   // Lockstep: the clock brings the teammates' states, and a teammates' reader would make every
   // UAV discover every other (through a discovery server too, which passes on only the
   // participants a client shares a topic with): it is made only for the duplicate-id check.
@@ -145,10 +146,11 @@ void UavNode::make_readers() {
 void UavNode::go_live() {
   if (lockstep()) state_reader_.reset();  // the check is over; the clock brings the team
   if (!state_writer_) {
-    state_writer_ = bus_.state_writer(mission_->mode);
+    state_writer_ = bus_.state_writer(mission_->mode, mission_->mission.scenario.comm.radio);
     belief_writer_ = bus_.belief_writer();
   }
   agent_.emplace(mission_->mission, config_.id, config_.agent);
+  inbox_.emplace(mission_->mission.scenario, config_.id);
   // Before the first clock: the world puts our frame in no clock before it has our first state.
   state_ = State::briefed;
   publish(agent_->initial_state());
@@ -169,6 +171,12 @@ void UavNode::check_id() {
 }
 
 void UavNode::publish(UavState state) {
+  // A state sent again keeps its number: only a new tick's state is a new message.
+  if (state.tick != sequenced_tick_ || sequence_ == 0) {
+    ++sequence_;
+    sequenced_tick_ = state.tick;
+  }
+  state.sequence = sequence_;
   state_writer_->write(StateSample{mission_->mission_id, config_.session, std::move(state)});
   last_write_ = last_state_ = time_.now();
 }
@@ -234,16 +242,27 @@ void UavNode::step(const ClockSample& clock, const CameraFrame& frame) {
   const double up_to = lockstep() ? s.time_of(frame.tick - 1) : frame.time;
   for (const BeliefSnapshot& b : snapshots_) agent_->merge_snapshot(b, up_to);
   snapshots_.clear();
+  // Lockstep: the teammates' states reach the UAV inside the clock. Without a link model the
+  // decisions see them as they came (the paper's perfect links), and the inbox only measures.
   std::vector<UavState> heard;
-  if (!lockstep()) {
+  if (lockstep()) {
+    for (const UavState& teammate : clock.states) {
+      inbox_->offer(teammate, frame.tick, agent_->state().position);
+    }
+  } else {
     for (const auto& [id, t] : team_) heard.push_back(t.latest);
   }
-  UavState next = agent_->step(frame, lockstep() ? clock.states : heard);
+  std::vector<UavState> modelled = inbox_->team_at(frame.tick);
+  const std::vector<UavState>& team =
+      inbox_->modelled() ? modelled : lockstep() ? clock.states : heard;
+  UavState next = agent_->step(frame, team);
   last_stepped_ = frame.tick;
   const bool snapshot_due = next.tick % snapshot_interval(s) == 0;
   publish(std::move(next));
   if (snapshot_due) {
-    belief_writer_->write(BeliefSample{mission_->mission_id, agent_->snapshot()});
+    BeliefSample snapshot{mission_->mission_id, agent_->snapshot()};
+    snapshot.snapshot.links = inbox_->receipts();
+    belief_writer_->write(std::move(snapshot));
   }
 }
 
@@ -264,9 +283,16 @@ void UavNode::on_state(const std::shared_ptr<const StateSample>& sample, bus::Wr
   }
   if (lockstep() || sample->mission_id != mission_->mission_id) return;
   if (!in_roster(mission_->mission.scenario, s.uav)) return;
+  const auto known = team_.find(s.uav);
+  if (known != team_.end() && known->second.writer == writer && s.tick <= known->second.latest.tick) {
+    return;  // an older state
+  }
+  // Real time: the link model applies on receipt, on top of what the network lost.
+  if (inbox_ && !inbox_->offer(s, std::max<Tick>(last_stepped_, 0), agent_->state().position)) {
+    return;
+  }
   const auto [it, fresh] = team_.try_emplace(s.uav);
   Teammate& t = it->second;
-  if (!fresh && t.writer == writer && s.tick <= t.latest.tick) return;  // an older state
   if (fresh && state_writer_) {
     log_.info("teammate " + std::to_string(s.uav) + " joined: partition over " +
               std::to_string(team_.size() + 1) + " UAVs");
@@ -278,6 +304,7 @@ void UavNode::on_state(const std::shared_ptr<const StateSample>& sample, bus::Wr
 
 void UavNode::forget_teammate(UavId id, const std::string& why) {
   if (team_.erase(id) == 0) return;
+  if (inbox_) inbox_->forget(id);
   log_.info("teammate " + std::to_string(id) + " lost (" + why + "): partition over " +
             std::to_string(team_.size() + 1) + " UAVs");
 }
@@ -306,6 +333,7 @@ void UavNode::watch_teammates() {
 
 void UavNode::on_belief(const std::shared_ptr<const BeliefSample>& sample) {
   if (sample->snapshot.uav == config_.id || sample->mission_id != mission_->mission_id) return;
+  if (inbox_ && !inbox_->offer_snapshot(sample->snapshot, agent_->state().position)) return;
   snapshots_.push_back(sample->snapshot);
   if (state_ == State::joining) brief_late_joiner();
 }

@@ -108,6 +108,18 @@ std::string report_json(const MissionReport& report) {
                         {"dropped_malformed", a.dropped_malformed}};
   }
   j["topics"] = topics;
+  Json links = Json::array();
+  for (const LinkReport& link : r.links) {
+    links.push_back(Json{{"from", link.from},
+                         {"to", link.to},
+                         {"sent", link.sent},
+                         {"received", link.received},
+                         {"delivery_ratio", link.delivery_ratio},
+                         {"longest_outage_s", link.longest_outage},
+                         {"median_age_s", link.median_age},
+                         {"ticks", link.ticks}});
+  }
+  j["links"] = links;
   Json counters = Json::object();
   for (const auto& [name, value] : r.counters) {
     if (counter_is_seconds(name)) {
@@ -233,6 +245,16 @@ std::string report_markdown(const MissionReport& report) {
     for (const auto& [name, a] : r.topics) {
       out << "| " << name << " | " << a.expected << " | " << a.received << " | "
           << a.dropped_malformed << " |\n";
+    }
+  }
+  if (!r.links.empty()) {
+    out << "\n## Links\n\nWhat each UAV received of each teammate's states (after the network and the "
+           "scenario's link model).\n\n| from | to | sent | received | delivery | longest outage (s) "
+           "| median age (s) |\n|---:|---:|---:|---:|---:|---:|---:|\n";
+    for (const LinkReport& link : r.links) {
+      out << "| " << link.from << " | " << link.to << " | " << link.sent << " | " << link.received << " | "
+          << fixed(link.delivery_ratio, d::kRatio) << " | " << fixed(link.longest_outage, d::kLinkSeconds)
+          << " | " << fixed(link.median_age, d::kLinkSeconds) << " |\n";
     }
   }
   if (!r.counters.empty()) {

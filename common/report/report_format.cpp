@@ -106,6 +106,11 @@ MissionReport as_written(const MissionReport& report) {
       t.mode = UavMode::idle;
     }
   }
+  for (LinkReport& link : r.links) {
+    round_in_place(link.delivery_ratio, d::kRatio);
+    round_in_place(link.longest_outage, d::kLinkSeconds);
+    round_in_place(link.median_age, d::kLinkSeconds);
+  }
   for (auto& [name, value] : r.counters) {
     // A count is an integer; anything else is seconds.
     value = counter_is_seconds(name) ? rounded(value, d::kCounterSeconds) : rounded(value, 0);

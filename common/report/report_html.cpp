@@ -229,6 +229,19 @@ std::string run_report_html(const MissionReport& report, const RunPageFiles& fil
     }
     b << "</table>\n";
   }
+  if (!r.links.empty()) {
+    b << "<h2>Links</h2>\n<p>What each UAV received of each teammate's states, after the network "
+         "and the scenario's link model.</p>\n<table id=\"links\">\n<tr><th>from</th><th>to</th>"
+         "<th>sent</th><th>received</th><th>delivery (%)</th><th>longest outage (s)</th>"
+         "<th>median age (s)</th></tr>\n";
+    for (const LinkReport& link : r.links) {
+      b << "<tr><td>" << link.from << "</td><td>" << link.to << "</td><td>" << link.sent << "</td><td>"
+        << link.received << "</td><td>" << fixed(100.0 * link.delivery_ratio, 1) << "</td><td>"
+        << fixed(link.longest_outage, d::kLinkSeconds) << "</td><td>"
+        << fixed(link.median_age, d::kLinkSeconds) << "</td></tr>\n";
+    }
+    b << "</table>\n";
+  }
   if (!r.counters.empty()) {
     b << "<h2>Counters</h2>\n<table id=\"counters\">\n<tr><th>counter</th><th>value</th></tr>\n";
     for (const auto& [name, value] : r.counters) {
