@@ -1,5 +1,6 @@
 // uavcov-world: parses options, builds the world node (common/nodes/world_node) and runs it over
 // the DDS bus.
+#include "checked_options.hpp"
 #include "default_mission.hpp"
 #include "exit_status.hpp"
 #include "node_shell.hpp"
@@ -9,7 +10,6 @@
 
 #include <boost/program_options.hpp>
 
-#include <cmath>
 #include <iostream>
 #include <random>
 #include <sstream>
@@ -42,17 +42,27 @@ int main(int argc, char** argv) {
   options.add_options()
       ("help,h", "show this help")
       ("scenario", po::value(&scenario_file), "scenario YAML file (docs/scenario.md)")
-      ("seed", po::value<std::uint64_t>(), "seed (overrides the file's)")
+      ("seed", po::value<uavcov::options::Unsigned>(), "seed (overrides the file's)")
       ("set", po::value(&overrides)->composing(), "override a scenario key: --set uav.vmax=0.5")
       ("mode", po::value(&mode)->default_value("lockstep"),
        "lockstep: as fast as the team answers, deterministic; realtime: paced by the wall clock")
-      ("rate", po::value(&config.rate)->default_value(1.0),
+      ("rate",
+       po::value(&config.rate)->default_value(1.0)->notifier(uavcov::options::positive("--rate")),
        "real time: simulated seconds per wall-clock second")
-      ("start-timeout", po::value(&config.start_timeout)->default_value(60.0),
+      ("start-timeout",
+       po::value(&config.start_timeout)
+           ->default_value(60.0)
+           ->notifier(uavcov::options::seconds_at_least_zero("--start-timeout")),
        "seconds to wait for the roster's UAVs before starting with those present")
-      ("monitor-wait", po::value(&config.monitor_wait)->default_value(30.0),
+      ("monitor-wait",
+       po::value(&config.monitor_wait)
+           ->default_value(30.0)
+           ->notifier(uavcov::options::seconds_at_least_zero("--monitor-wait")),
        "lockstep: seconds to wait for a monitor before tick 0 (0: do not wait)")
-      ("barrier-timeout", po::value(&config.barrier_timeout)->default_value(1.0),
+      ("barrier-timeout",
+       po::value(&config.barrier_timeout)
+           ->default_value(1.0)
+           ->notifier(uavcov::options::positive("--barrier-timeout")),
        "lockstep: seconds a tick waits for a silent UAV before going on without it");
   uavcov::shell::add_shell_options(options, shell);
   po::positional_options_description positional;
@@ -66,18 +76,12 @@ int main(int argc, char** argv) {
       return 0;
     }
     po::notify(vm);
-    if (vm.count("seed")) overrides.push_back("seed=" + std::to_string(vm["seed"].as<std::uint64_t>()));
+    if (vm.count("seed")) {
+      overrides.push_back("seed=" + std::to_string(vm["seed"].as<uavcov::options::Unsigned>().value));
+    }
     const auto parsed = uavcov::parse_enum<uavcov::TimeMode>(mode);
     if (!parsed) throw po::error("--mode must be lockstep or realtime, got '" + mode + "'");
     config.mode = *parsed;
-    if (!(config.rate > 0.0) || !std::isfinite(config.rate)) {
-      throw po::error("--rate must be a positive number");
-    }
-    if (!(config.barrier_timeout > 0.0) || !std::isfinite(config.barrier_timeout) ||
-        !(config.start_timeout >= 0.0) || !std::isfinite(config.start_timeout) ||
-        !(config.monitor_wait >= 0.0) || !std::isfinite(config.monitor_wait)) {
-      throw po::error("timeouts must be finite numbers of seconds (the barrier's above 0)");
-    }
     bus_options = uavcov::wire::to_bus_options(shell.bus, "world", "uavcov-world");
     bus_options.shm_segment_bytes = 32u << 20;  // the terrain grid goes out in one message
   } catch (const std::exception& e) {

@@ -11,6 +11,7 @@ add_library(uavcov_input STATIC
   ${CMAKE_CURRENT_BINARY_DIR}/default_mission.cpp
   elevation_raster.cpp
   geotiff_io.cpp
+  input_file.cpp
   scenario_loader.cpp
   terrain_factory.cpp
 )

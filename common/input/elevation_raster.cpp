@@ -1,5 +1,8 @@
 #include "elevation_raster.hpp"
 
+#include "input_file.hpp"
+#include "limits.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -52,8 +55,14 @@ std::string fmt(double v) {
 }  // namespace
 
 ElevationRaster read_esri_ascii_grid(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open the elevation grid: " + std::strerror(errno));
+  std::istringstream in;
+  try {
+    in.str(read_input_file(path, limits::kMaxElevationBytes));
+  } catch (const std::runtime_error& e) {
+    std::string why = e.what();
+    if (why.rfind("cannot open it: ", 0) == 0) why.erase(0, 16);
+    throw std::runtime_error(path + ": cannot open the elevation grid: " + why);
+  }
   ElevationRaster r;
   r.source = path;
 
@@ -169,6 +178,10 @@ ElevationRaster read_esri_ascii_grid(const std::string& path) {
 }
 
 ElevationRaster read_elevation_file(const std::string& path) {
+  // GDAL opens GeoTIFF files itself: the same checks before it does.
+  if (const auto problem = input_file_problem(path, limits::kMaxElevationBytes)) {
+    throw std::runtime_error(path + ": cannot read the elevation file: " + *problem);
+  }
   const auto dot = path.find_last_of('.');
   const std::string ext = dot == std::string::npos ? "" : lower(path.substr(dot));
   if (ext == ".asc") return read_esri_ascii_grid(path);

@@ -1,5 +1,10 @@
 #include "scenario_loader.hpp"
 
+#include "camera.hpp"
+#include "grid_terrain.hpp"
+#include "input_file.hpp"
+#include "limits.hpp"
+
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
@@ -224,6 +229,14 @@ constexpr Bounds kPositive{0.0, kInf, true, true};
 constexpr Bounds kNonNegative{0.0, kInf, false, true};
 constexpr Bounds kFraction{0.0, 1.0, false, true};  // [0, 1)
 constexpr Bounds kFovDeg{0.0, 180.0, true, true};
+// Magnitudes the wire carries (limits.hpp): a scenario beyond them would not fly distributed.
+constexpr Bounds kRegionSize{0.0, limits::kMaxRegion, true, false};
+constexpr Bounds kSpeedLimit{0.0, limits::kMaxSpeed, true, false};
+constexpr Bounds kAltitude{0.0, limits::kMaxAltitude, true, false};
+constexpr Bounds kHeight{0.0, limits::kMaxAltitude, false, false};
+constexpr Bounds kSignedHeight{-limits::kMaxAltitude, limits::kMaxAltitude, false, false};
+constexpr Bounds kHeadingDeg{-limits::kMaxHeadingDeg, limits::kMaxHeadingDeg, false, false};
+constexpr Bounds kDistance{0.0, limits::kMaxRegion, false, false};
 
 bool inside(double x, const Bounds& b) {
   if (!std::isfinite(x)) return false;
@@ -260,6 +273,12 @@ struct TargetWhere {
 };
 struct Where {
   Loc dt;
+  Loc fov;
+  Loc hills;
+  Loc resolution;
+  Loc lane_spacing;
+  Loc trajectory_period;
+  Loc targets_list;
   Loc team;
   std::vector<Loc> uav_position;
   std::vector<TargetWhere> targets;
@@ -283,6 +302,11 @@ class Reader {
     where_.dt = absent(top, "dt");
     where_.estimation_paths_known = absent(absent(top, "estimation"), "paths_known");
     where_.roads = absent(top, "roads");
+    where_.fov = absent(absent(top, "camera"), "fov_deg");
+    where_.hills = absent(absent(top, "terrain"), "hills");
+    where_.resolution = absent(absent(top, "terrain"), "resolution");
+    where_.lane_spacing = absent(absent(top, "coverage_path"), "lane_spacing");
+    where_.trajectory_period = absent(absent(top, "output"), "trajectory_period");
     read_map(root, top,
              {
                  {"name", [&](const Entry& e) { s.name = text(e, false); },
@@ -414,7 +438,19 @@ class Reader {
     if (!e.value.IsScalar() || (!may_be_empty && e.value.Scalar().empty())) {
       fail(e.loc, may_be_empty ? "a string" : "a non-empty string", render(e.value));
     }
+    if (e.value.Scalar().size() > limits::kMaxText) {
+      fail(e.loc, "a string of at most " + std::to_string(limits::kMaxText) + " bytes",
+           std::to_string(e.value.Scalar().size()) + " bytes");
+    }
     return e.value.Scalar();
+  }
+
+  // A sequence of at most `most` entries (limits.hpp); `noun` names them in the message.
+  void require_at_most(const Entry& e, std::size_t most, const char* noun) const {
+    if (e.value.IsSequence() && e.value.size() > most) {
+      fail(e.loc, "at most " + std::to_string(most) + " " + noun,
+           std::to_string(e.value.size()) + " " + noun);
+    }
   }
 
   MotionKind motion_choice(const Entry& e) const {
@@ -458,8 +494,8 @@ class Reader {
   RegionSpec read_region(const Entry& e) {
     RegionSpec r;
     read_map(e.value, e.loc,
-             {{"width", [&](const Entry& f) { r.width = number(f, kPositive, "m"); }},
-              {"height", [&](const Entry& f) { r.height = number(f, kPositive, "m"); }}});
+             {{"width", [&](const Entry& f) { r.width = number(f, kRegionSize, "m"); }},
+              {"height", [&](const Entry& f) { r.height = number(f, kRegionSize, "m"); }}});
     return r;
   }
 
@@ -479,22 +515,28 @@ class Reader {
     if (const auto kind = find_kind(e)) t.kind = choice<TerrainKind>(*kind);
     std::vector<Field> fields = {
         {"kind", [](const Entry&) {}},
-        {"z_safe", [&](const Entry& f) { t.z_safe = number(f, kNonNegative, "m"); }},
+        {"z_safe", [&](const Entry& f) { t.z_safe = number(f, kHeight, "m"); }},
     };
-    const auto resolution = [&](const Entry& f) { t.resolution = number(f, kPositive, "m"); };
+    const auto resolution = [&](const Entry& f) {
+      t.resolution = number(f, kRegionSize, "m");
+      where_.resolution = f.loc;
+    };
     if (t.kind == TerrainKind::procedural) {
       fields.push_back({"seed", [&](const Entry& f) { t.seed = unsigned_integer(f); }});
       fields.push_back({"hills", [&](const Entry& f) {
-                          t.hills = static_cast<int>(integer(f, 0, std::numeric_limits<int>::max(),
-                                                             "a non-negative integer"));
+                          t.hills = static_cast<int>(integer(
+                              f, 0, limits::kMaxHills,
+                              "an integer in [0, " + std::to_string(limits::kMaxHills) + "]"));
+                          where_.hills = f.loc;
                         }});
       fields.push_back(
-          {"max_height", [&](const Entry& f) { t.max_height = number(f, kNonNegative, "m"); }});
+          {"max_height", [&](const Entry& f) { t.max_height = number(f, kHeight, "m"); }});
       fields.push_back(
           {"hill_radius", [&](const Entry& f) { t.hill_radius = number(f, kPositive, "m"); }});
       fields.push_back({"ridges", [&](const Entry& f) {
-                          t.ridges = static_cast<int>(integer(f, 0, std::numeric_limits<int>::max(),
-                                                              "a non-negative integer"));
+                          t.ridges = static_cast<int>(integer(
+                              f, 0, limits::kMaxRidges,
+                              "an integer in [0, " + std::to_string(limits::kMaxRidges) + "]"));
                         }});
       fields.push_back({"resolution", resolution});
     } else if (t.kind == TerrainKind::grid_file) {
@@ -503,7 +545,7 @@ class Reader {
       fields.push_back(
           {"height_scale", [&](const Entry& f) { t.height_scale = number(f, kAnyNumber, ""); }});
       fields.push_back(
-          {"height_offset", [&](const Entry& f) { t.height_offset = number(f, kAnyNumber, "m"); }});
+          {"height_offset", [&](const Entry& f) { t.height_offset = number(f, kSignedHeight, "m"); }});
       // Accepted so one terrain block can switch kinds; a grid keeps its file's cell size.
       fields.push_back({"resolution", resolution});
     }
@@ -519,21 +561,24 @@ class Reader {
     return (folder / p).lexically_normal().string();
   }
 
-  CameraSpec read_camera(const Entry& e) const {
+  CameraSpec read_camera(const Entry& e) {
     CameraSpec c;
     read_map(
         e.value, e.loc,
-        {{"altitude", [&](const Entry& f) { c.altitude = number(f, kPositive, "m"); }},
-         {"fov_deg", [&](const Entry& f) { c.fov = deg_to_rad(number(f, kFovDeg, "degrees")); }}});
+        {{"altitude", [&](const Entry& f) { c.altitude = number(f, kAltitude, "m"); }},
+         {"fov_deg", [&](const Entry& f) {
+            c.fov = deg_to_rad(number(f, kFovDeg, "degrees"));
+            where_.fov = f.loc;
+          }}});
     return c;
   }
 
   UavLimits read_uav_limits(const Entry& e) {
     UavLimits u;
     read_map(e.value, e.loc,
-             {{"vmax", [&](const Entry& f) { u.vmax = number(f, kPositive, "m/s"); }},
+             {{"vmax", [&](const Entry& f) { u.vmax = number(f, kSpeedLimit, "m/s"); }},
               {"umax", [&](const Entry& f) { u.umax = number(f, kPositive, "rad/s"); }},
-              {"d_safe", [&](const Entry& f) { u.d_safe = number(f, kNonNegative, "m"); }},
+              {"d_safe", [&](const Entry& f) { u.d_safe = number(f, kDistance, "m"); }},
               {"avoidance", [&](const Entry& f) {
                  u.avoidance = choice<AvoidanceMode>(f);
                }}});
@@ -565,21 +610,26 @@ class Reader {
     return x;
   }
 
-  CoveragePathSpec read_coverage(const Entry& e) const {
+  CoveragePathSpec read_coverage(const Entry& e) {
     CoveragePathSpec c;
     read_map(
         e.value, e.loc,
         {{"lane_spacing",
-          [&](const Entry& f) { c.lane_spacing = number(f, kNonNegative, "m, 0 = automatic"); }},
+          [&](const Entry& f) {
+            c.lane_spacing = number(f, kDistance, "m, 0 = automatic");
+            where_.lane_spacing = f.loc;
+          }},
          {"margin",
-          [&](const Entry& f) { c.margin = number(f, kNonNegative, "m, 0 = automatic"); }}});
+          [&](const Entry& f) { c.margin = number(f, kDistance, "m, 0 = automatic"); }}});
     return c;
   }
 
-  OutputSpec read_output(const Entry& e) const {
+  OutputSpec read_output(const Entry& e) {
     OutputSpec o;
+    where_.trajectory_period = absent(e.loc, "trajectory_period");
     read_map(e.value, e.loc, {{"trajectory_period", [&](const Entry& f) {
                                  o.trajectory_period = number(f, kNonNegative, "s, 0 = every tick");
+                                 where_.trajectory_period = f.loc;
                                }}});
     return o;
   }
@@ -602,6 +652,7 @@ class Reader {
 
   std::vector<UavSpec> read_team(const Entry& e) {
     require_sequence(e, "a non-empty sequence of UAVs, each {id, position, heading_deg}");
+    require_at_most(e, limits::kMaxTeam, "UAVs");
     where_.team = e.loc;
     std::vector<UavSpec> team;
     std::map<std::int32_t, std::string> used;
@@ -624,7 +675,7 @@ class Reader {
                  },
                  "a point [x, y] of two finite numbers (m) (required)"},
                 {"heading_deg", [&](const Entry& f) {
-                   u.heading = deg_to_rad(number(f, kAnyNumber, "degrees"));
+                   u.heading = deg_to_rad(number(f, kHeadingDeg, "degrees"));
                  }}});
       team.push_back(u);
       where_.uav_position.push_back(pos_loc);
@@ -634,6 +685,8 @@ class Reader {
 
   std::vector<TargetSpec> read_targets(const Entry& e) {
     require_sequence(e, "a non-empty sequence of targets, each {id, path, speed, ...}");
+    require_at_most(e, limits::kMaxTargets, "targets");
+    where_.targets_list = e.loc;
     std::vector<TargetSpec> targets;
     std::map<std::int32_t, std::string> used;
     for (std::size_t i = 0; i < e.value.size(); ++i) {
@@ -727,6 +780,7 @@ class Reader {
         {{"nodes",
           [&](const Entry& f) {
             require_sequence(f, "a non-empty sequence of points [[x, y], ...]");
+            require_at_most(f, limits::kMaxRoadNodes, "nodes");
             for (std::size_t k = 0; k < f.value.size(); ++k) {
               const Loc at = element(f.loc, k, f.value[k]);
               r.nodes.push_back(point(f.value[k], at));
@@ -738,6 +792,7 @@ class Reader {
           [&](const Entry& f) {
             const char* expected = "a pair of node indices [a, b] (from 0)";
             require_sequence(f, "a non-empty sequence of node index pairs [[a, b], ...]");
+            require_at_most(f, limits::kMaxRoadEdges, "edges");
             for (std::size_t k = 0; k < f.value.size(); ++k) {
               const YAML::Node n = f.value[k];
               const Loc at = element(f.loc, k, n);
@@ -797,6 +852,7 @@ class Reader {
     const std::string expected = "at least " + std::to_string(need) +
                                  " points [[x, y], ...] for a " + to_string(p.kind) + " path";
     if (!e.value.IsSequence()) fail(e.loc, expected, render(e.value));
+    require_at_most(e, limits::kMaxPathPoints, "points");
     for (std::size_t k = 0; k < e.value.size(); ++k) {
       const YAML::Node n = e.value[k];
       const Loc at = element(e.loc, k, n);
@@ -831,12 +887,18 @@ class Reader {
            found_number(s.dt, where_.dt), {"duration"});
     }
     const double ratio = s.duration / s.dt;
-    if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio || ratio > 1e15) {
+    if (ratio > static_cast<double>(limits::kMaxTicks)) {
+      fail(where_.dt,
+           "at most " + std::to_string(limits::kMaxTicks) + " ticks (duration / dt)",
+           num(ratio) + " ticks of " + num(s.dt) + " s", {"duration"});
+    }
+    if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio) {
       fail(where_.dt,
            "a time step that divides duration (" + num(s.duration) +
                " s) into a whole number of ticks",
            found_number(s.dt, where_.dt), {"duration"});
     }
+    check_sizes(s, std::llround(ratio));
 
     if (s.algorithm == Algorithm::single_uav && s.uavs.size() != 1) {
       fail(where_.team, "exactly one UAV for algorithm single",
@@ -916,6 +978,71 @@ class Reader {
             fail(w.points[k], "a point inside " + region, point_text(t.path.points[k]), {"region"});
           }
         }
+      }
+    }
+  }
+
+  // What the mission makes the processes allocate and compute, beyond each key's own bound.
+  void check_sizes(const Scenario& s, std::int64_t ticks) const {
+    std::size_t points = 0;
+    for (const TargetSpec& t : s.targets) points += t.path.points.size();
+    if (points > limits::kMaxMissionPathPoints) {
+      fail(where_.targets_list,
+           "at most " + std::to_string(limits::kMaxMissionPathPoints) +
+               " path points over all targets",
+           std::to_string(points) + " points");
+    }
+    // The report keeps a trajectory row per entity and recorded tick.
+    const double every = s.output.trajectory_period > 0.0
+                             ? std::max(1.0, std::round(s.output.trajectory_period / s.dt))
+                             : 1.0;
+    const double rows = (static_cast<double>(ticks) / every + 1.0) *
+                        static_cast<double>(s.uavs.size() + s.targets.size());
+    if (rows > static_cast<double>(limits::kMaxTrajectoryRows)) {
+      fail(where_.trajectory_period,
+           "a trajectory period that keeps at most " +
+               std::to_string(limits::kMaxTrajectoryRows) + " trajectory rows",
+           found_number(s.output.trajectory_period, where_.trajectory_period) + " (" +
+               num(std::round(rows)) + " rows)",
+           {"duration", "dt", "team", "targets"});
+    }
+    // Lanes of the coverage path and of a search: the region over the footprint's spacing.
+    const double span = std::max(s.region.width, s.region.height);
+    if (2.0 * footprint_radius(s.camera) * static_cast<double>(limits::kMaxLanes) < span) {
+      fail(where_.fov,
+           "a footprint of at least 1 / " + std::to_string(limits::kMaxLanes) +
+               " of the region (its lanes are counted)",
+           found_number(rad_to_deg(s.camera.fov), where_.fov) + " degrees",
+           {"camera.altitude", "region"});
+    }
+    if (s.coverage_path.lane_spacing > 0.0 &&
+        s.coverage_path.lane_spacing * static_cast<double>(limits::kMaxLanes) < span) {
+      fail(where_.lane_spacing,
+           "0 (automatic) or a spacing of at least 1 / " + std::to_string(limits::kMaxLanes) +
+               " of the region",
+           num(s.coverage_path.lane_spacing), {"region"});
+    }
+    if (s.terrain.kind == TerrainKind::procedural) {
+      const auto nodes_along = [&](double extent) {
+        return std::ceil(extent / s.terrain.resolution - 1e-9) + 1.0;
+      };
+      const double nodes = nodes_along(s.region.width) * nodes_along(s.region.height);
+      if (nodes > static_cast<double>(kMaxGridNodes)) {
+        fail(where_.resolution,
+             "a resolution that makes at most " + std::to_string(kMaxGridNodes) +
+                 " grid nodes over the region",
+             found_number(s.terrain.resolution, where_.resolution) + " m (" + num(nodes) +
+                 " nodes)",
+             {"region"});
+      }
+      const double work = nodes * static_cast<double>(s.terrain.hills + s.terrain.ridges);
+      if (work > limits::kMaxTerrainWork) {
+        fail(where_.hills,
+             "fewer hills and ridges, or a coarser resolution: at most " +
+                 num(limits::kMaxTerrainWork) + " node x bump evaluations",
+             std::to_string(s.terrain.hills) + " hills and " + std::to_string(s.terrain.ridges) +
+                 " ridges over " + num(nodes) + " nodes",
+             {"terrain.ridges", "terrain.resolution", "region"});
       }
     }
   }
@@ -1122,22 +1249,16 @@ Scenario load_scenario_text(const std::string& yaml, const std::string& source_n
 }
 
 Scenario load_scenario_file(const std::string& path, const std::vector<std::string>& overrides) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    throw ScenarioError(path, 0, "", "a scenario file", "a directory");
+  std::string text;
+  try {
+    text = read_input_file(path, limits::kMaxScenarioBytes);
+  } catch (const std::runtime_error& e) {
+    throw ScenarioError(path, 0, "",
+                        "a readable regular scenario file of at most " +
+                            std::to_string(limits::kMaxScenarioBytes) + " bytes",
+                        e.what());
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    const int err = errno;
-    throw ScenarioError(path, 0, "", "a readable scenario file",
-                        "cannot open it: " + std::string(std::strerror(err)));
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) {
-    throw ScenarioError(path, 0, "", "a readable scenario file", "a read error");
-  }
-  return load_scenario_text(text.str(), path, overrides);
+  return load_scenario_text(text, path, overrides);
 }
 
 }  // namespace uavcov

@@ -258,7 +258,7 @@ new_case bad_scenario happy
 sed 's/vmax: 1.0/vmax: -1/' "$fig9" > bad.yaml
 launch bad.yaml
 expect_rc 2
-expect_err "bad.yaml:14: uav.vmax: expected a positive number"
+expect_err "bad.yaml:14: uav.vmax: expected a number in (0, 10000] (m/s)"
 launch --set uav.vmax=-2
 expect_rc 2
 expect_err "--set uav.vmax=-2: uav.vmax"

@@ -20,5 +20,18 @@ for f in *.yaml; do
     echo "FAIL $f: more than one error: $out"; failures=$((failures + 1))
   fi
 done
+# What is not a scenario file at all: a character device that never ends and a FIFO nobody writes
+# to are refused at once, naming the file and what it is, without reading them.
+fifo=$(mktemp -u "${TMPDIR:-/tmp}/uavcov-bad-fifo.XXXXXX")
+mkfifo "$fifo"
+trap 'rm -f "$fifo"' EXIT
+for f in /dev/zero "$fifo"; do
+  n=$((n + 1))
+  out=$(timeout 20 "$uavcov" check "$f" 2>&1); rc=$?
+  if ((rc == 0 || rc >= 124)) || ! grep -q -F "$f" <<<"$out" ||
+     ! grep -q -E "a character device|a FIFO" <<<"$out"; then
+    echo "FAIL $f: exit $rc: $out"; failures=$((failures + 1))
+  fi
+done
 echo "$((n - failures)) of $n malformed scenarios refused with the expected error"
 exit $((failures > 0))

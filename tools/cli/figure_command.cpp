@@ -1,6 +1,7 @@
 // uavcov figure N: regenerates figure N (6-12) of the paper from the shipped scenarios: the
 // missions in process over seeds 1..S, then the plots (tools/plot/uavcov_plot.py) and a page
 // (figures.hpp).
+#include "checked_options.hpp"
 #include "commands.hpp"
 #include "figures.hpp"
 #include "plot_script.hpp"
@@ -44,16 +45,24 @@ int figure_command(const std::vector<std::string>& args) {
   FigureRequest r;
   int number = 0;
   std::string out, scenario_dir;
-  unsigned jobs = default_threads();
+  options::Unsigned jobs{default_threads()};
+  options::Unsigned seeds{r.seeds};
   po::options_description options("uavcov figure N [options]   (N = 6 ... 12)");
   options.add_options()
       ("help,h", "show this help")
       ("figure", po::value(&number), "figure number of the paper, 6 to 12")
       ("out", po::value(&out), "output folder (default: figures/figN)")
-      ("seeds", po::value(&r.seeds), "seeds 1..N (default 10, as the paper)")
-      ("duration", po::value<double>()->notifier([&r](double d) { r.duration = d; }), "mission length in s (default: the scenario's, 500)")
+      ("seeds", po::value(&seeds)->notifier(options::count_in("--seeds", 1, options::kMaxSeeds)),
+       "seeds 1..N (default 10, as the paper)")
+      ("duration",
+       po::value<double>()->notifier([&r, check = options::positive("--duration")](double d) {
+         check(d);
+         r.duration = d;
+       }),
+       "mission length in s (default: the scenario's, 500)")
       ("set", po::value(&r.overrides)->composing(), "override a scenario key in every run (repeatable)")
-      ("jobs,j", po::value(&jobs), "worker threads (default: the number of cores)")
+      ("jobs,j", po::value(&jobs)->notifier(options::count_in("--jobs", 1, options::kMaxJobs)),
+       "worker threads (default: the number of cores)")
       ("scenarios", po::value(&scenario_dir),
        "folder of fig6.yaml ... fig12.yaml (default: $UAVCOV_SCENARIOS, else the source tree's)")
       ("quiet,q", po::bool_switch(&r.quiet), "no progress, only the summary");
@@ -69,14 +78,7 @@ int figure_command(const std::vector<std::string>& args) {
     std::cerr << "uavcov figure: give a figure number from 6 to 12 (the paper's section 5)\n";
     return kExitUsage;
   }
-  if (r.seeds < 1 || jobs < 1) {
-    std::cerr << "uavcov figure: --seeds and --jobs must be at least 1\n";
-    return kExitUsage;
-  }
-  if (r.duration && !(*r.duration > 0.0)) {
-    std::cerr << "uavcov figure: --duration must be positive\n";
-    return kExitUsage;
-  }
+  r.seeds = seeds.value;
   r.scenario_dir = scenario_dir.empty() ? default_scenario_dir() : fs::path(scenario_dir);
   for (const char* needed : {spec->scenario, spec->number == 7 ? "fig6.yaml" : spec->scenario}) {
     const fs::path scenario = r.scenario_dir / needed;
@@ -91,7 +93,7 @@ int figure_command(const std::vector<std::string>& args) {
     const FigurePlan plan = plan_figure(*spec, r);
     std::cout << spec->title << "\n";
     BatchProgressDisplay progress("figure " + std::to_string(number), r.quiet);
-    const FigureResults results = finish_figure(plan, r, run_batch(plan.jobs, jobs, std::ref(progress)));
+    const FigureResults results = finish_figure(plan, r, run_batch(plan.jobs, static_cast<unsigned>(jobs.value), std::ref(progress)));
     print_figure_summary(*spec, results);
     std::cout << "  paper: " << spec->paper << "\n  figure: " << (r.out / ("figure" + std::to_string(number) + ".png")).string()
               << "\n  page: " << (r.out / "report.html").string() << "\n";

@@ -1,5 +1,6 @@
 // uavcov paper: regenerates every deterministic table of docs/results.md (paper.hpp) and, unless
 // told not to, the figures 6-12 with their pages (figures.hpp), in one batch on every core.
+#include "checked_options.hpp"
 #include "commands.hpp"
 #include "figures.hpp"
 #include "paper.hpp"
@@ -139,7 +140,13 @@ std::optional<int> parse_request(const std::vector<std::string>& args, PaperRequ
        "docs/results.md)")
       ("update", po::bool_switch(&r.update), "rewrite the --results document in place")
       ("no-plots", po::bool_switch(&no_plots), "tables only: no figures, pages or run folders")
-      ("jobs,j", po::value(&r.threads), "worker threads (default: the number of cores)")
+      ("jobs,j",
+       po::value<options::Unsigned>()->notifier(
+           [&r, check = options::count_in("--jobs", 1, options::kMaxJobs)](const options::Unsigned& n) {
+             check(n);
+             r.threads = static_cast<unsigned>(n.value);
+           }),
+       "worker threads (default: the number of cores)")
       ("scenarios", po::value(&scenario_dir),
        "folder of the shipped scenarios (default: $UAVCOV_SCENARIOS, else the source tree's)")
       ("quiet,q", po::bool_switch(&r.figures.quiet), "no progress, only the summary");

@@ -1,5 +1,6 @@
 #include "scenario_options.hpp"
 
+#include "checked_options.hpp"
 #include "default_mission.hpp"
 #include "scenario_loader.hpp"
 
@@ -14,7 +15,9 @@ void add_scenario_options(po::options_description& options, ScenarioOptions& tar
       ("scenario", po::value(&target.file),
        "scenario YAML file (docs/scenario.md); without one, the embedded default mission "
        "(figure 9's)")
-      ("seed", po::value<std::uint64_t>()->notifier([&target](std::uint64_t s) { target.seed = s; }),
+      ("seed",
+       po::value<options::Unsigned>()->notifier(
+           [&target](const options::Unsigned& s) { target.seed = s.value; }),
        "seed of the measurement errors and speed fluctuations (overrides the file's)")
       ("set", po::value(&target.overrides)->composing(),
        "override a scenario key, e.g. --set uav.vmax=0.5 (repeatable)");

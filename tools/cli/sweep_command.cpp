@@ -1,4 +1,5 @@
 // uavcov sweep: tau over the cartesian product of --set ranges and seeds, in process.
+#include "checked_options.hpp"
 #include "commands.hpp"
 #include "plot_script.hpp"
 #include "report_files.hpp"
@@ -17,8 +18,8 @@ namespace uavcov::tools {
 int sweep_command(const std::vector<std::string>& args) {
   std::string scenario_file;
   std::vector<std::string> sets;
-  std::uint64_t seeds = 10;
-  unsigned jobs = default_threads();
+  options::Unsigned seeds{10};
+  options::Unsigned jobs{default_threads()};
   std::string out;
   bool quiet = false, no_plot = false, keep_runs = false;
   po::options_description options(
@@ -29,8 +30,10 @@ int sweep_command(const std::vector<std::string>& args) {
       ("set", po::value(&sets)->composing(),
        "key=FIRST:LAST:STEP (inclusive), key=a,b,c, or key=value (fixed); repeatable, the "
        "sweep is the cartesian product")
-      ("seeds", po::value(&seeds), "seeds 1..N for every combination (default 10)")
-      ("jobs,j", po::value(&jobs), "worker threads (default: the number of cores)")
+      ("seeds", po::value(&seeds)->notifier(options::count_in("--seeds", 1, options::kMaxSeeds)),
+       "seeds 1..N for every combination (default 10)")
+      ("jobs,j", po::value(&jobs)->notifier(options::count_in("--jobs", 1, options::kMaxJobs)),
+       "worker threads (default: the number of cores)")
       ("out", po::value(&out), "output folder (default: sweeps/<scenario>-<first key>)")
       ("keep-runs", po::bool_switch(&keep_runs), "also write every run's report folder under OUT/runs")
       ("no-plots", po::bool_switch(&no_plot), "write the CSV only")
@@ -45,10 +48,6 @@ int sweep_command(const std::vector<std::string>& args) {
   }
   if (scenario_file.empty()) {
     std::cerr << "uavcov sweep: give a scenario file (e.g. scenarios/fig9.yaml)\n";
-    return kExitUsage;
-  }
-  if (seeds < 1 || jobs < 1) {
-    std::cerr << "uavcov sweep: --seeds and --jobs must be at least 1\n";
     return kExitUsage;
   }
   std::vector<SweepAxis> axes;
@@ -78,7 +77,8 @@ int sweep_command(const std::vector<std::string>& args) {
     const std::filesystem::path folder(out);
     const auto start = std::chrono::steady_clock::now();
     BatchProgressDisplay progress("sweep", quiet);
-    const std::vector<SweepRun> runs = run_sweep(scenario_file, fixed_overrides, axes, seeds, jobs,
+    const std::vector<SweepRun> runs = run_sweep(scenario_file, fixed_overrides, axes, seeds.value,
+                                                 static_cast<unsigned>(jobs.value),
                                                  std::ref(progress), keep_runs ? folder / "runs" : "");
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::filesystem::create_directories(folder);
@@ -95,8 +95,8 @@ int sweep_command(const std::vector<std::string>& args) {
       }
     }
     print_sweep_table(std::cout, axes, runs);
-    std::cout << "  " << runs.size() << " runs in " << fixed(wall, 2) << " s on " << jobs
-              << " thread" << (jobs > 1 ? "s" : "") << "; csv: " << csv.string() << "\n";
+    std::cout << "  " << runs.size() << " runs in " << fixed(wall, 2) << " s on " << jobs.value
+              << " thread" << (jobs.value > 1 ? "s" : "") << "; csv: " << csv.string() << "\n";
     if (!no_plot) {
       run_plot_script({"sweep", "--out", (folder / "sweep").string(), csv.string()});
       if (!quiet) std::cout << "  plot: " << (folder / "sweep.png").string() << "\n";

@@ -2,6 +2,7 @@
 # stop signals, the log, and the loop that drives a node over the DDS bus.
 add_library(uavcov_shell STATIC
   bus_options.cpp
+  checked_options.cpp
   node_shell.cpp
   stop_signal.cpp
 )

@@ -339,11 +339,11 @@ TEST(ScenarioLoader, GridTerrainFileIsRelativeToTheScenarioFolder) {
 TEST(ScenarioLoader, ErrorMessageNamesFileLineKeyExpectedAndFound) {
   const ScenarioError e = load_error(replaced(kFull, "vmax: 1.5", "vmax: -1"));
   EXPECT_STREQ(e.what(),
-               "scenarios/fig9.yaml:21: uav.vmax: expected a positive number (m/s), got '-1'");
+               "scenarios/fig9.yaml:21: uav.vmax: expected a number in (0, 10000] (m/s), got '-1'");
   EXPECT_EQ(e.file(), kSource);
   EXPECT_EQ(e.line(), 21);
   EXPECT_EQ(e.key(), "uav.vmax");
-  EXPECT_EQ(e.expected(), "a positive number (m/s)");
+  EXPECT_EQ(e.expected(), "a number in (0, 10000] (m/s)");
   EXPECT_EQ(e.found(), "-1");
   EXPECT_EQ(e.override_text(), "");
 }
@@ -442,9 +442,9 @@ INSTANTIATE_TEST_SUITE_P(
                 "exactly one UAV", "2 UAVs"},
         // region
         BadCase{"RegionWidthZero", "{width: 100,", "{width: 0,", "region.width", 7,
-                "a positive number (m)", "0"},
+                "a number in (0, 1e+06] (m)", "0"},
         BadCase{"RegionHeightNegative", "height: 80}", "height: -80}", "region.height", 7,
-                "a positive number (m)", "-80"},
+                "a number in (0, 1e+06] (m)", "-80"},
         BadCase{"RegionIsASequence", "region: {width: 100, height: 80}", "region: [100, 80]",
                 "region", 7, "a map with keys width, height", "[100, 80]"},
         BadCase{"RegionUnknownKey", "height: 80}", "height: 80, depth: 3}", "region.depth", 7,
@@ -455,21 +455,21 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"TerrainFlatRejectsProceduralKeys", "kind: procedural", "kind: flat",
                 "terrain.seed", 11, "one of the keys kind, z_safe", "seed"},
         BadCase{"TerrainZSafeNegative", "z_safe: 4", "z_safe: -1", "terrain.z_safe", 10,
-                "a non-negative number (m)", "-1"},
+                "a number in [0, 1e+05] (m)", "-1"},
         BadCase{"TerrainSeedNegative", "  seed: 3", "  seed: -3", "terrain.seed", 11,
                 "non-negative integer", "-3"},
         BadCase{"TerrainHillsNegative", "hills: 5", "hills: -1", "terrain.hills", 12,
-                "non-negative integer", "-1"},
+                "an integer in [0, 1000]", "-1"},
         BadCase{"TerrainHillsFractional", "hills: 5", "hills: 2.5", "terrain.hills", 12,
-                "non-negative integer", "2.5"},
+                "an integer in [0, 1000]", "2.5"},
         BadCase{"TerrainMaxHeightNegative", "max_height: 6.5", "max_height: -1",
-                "terrain.max_height", 13, "a non-negative number (m)", "-1"},
+                "terrain.max_height", 13, "a number in [0, 1e+05] (m)", "-1"},
         BadCase{"TerrainHillRadiusZero", "hill_radius: 12", "hill_radius: 0", "terrain.hill_radius",
                 14, "a positive number (m)", "0"},
         BadCase{"TerrainRidgesNotANumber", "ridges: 1", "ridges: some", "terrain.ridges", 15,
-                "non-negative integer", "some"},
+                "an integer in [0, 1000]", "some"},
         BadCase{"TerrainResolutionZero", "resolution: 0.5", "resolution: 0", "terrain.resolution",
-                16, "a positive number (m)", "0"},
+                16, "a number in (0, 1e+06] (m)", "0"},
         BadCase{"TerrainGridNeedsAFile", kProcedural, "  kind: grid\n  z_safe: 4\n", "terrain.file",
                 8, "required", ""},
         BadCase{"TerrainGridFileEmpty", kProcedural, "  kind: grid\n  file: ''\n", "terrain.file",
@@ -482,7 +482,7 @@ INSTANTIATE_TEST_SUITE_P(
                 "a finite number", "big"},
         // camera
         BadCase{"CameraAltitudeZero", "altitude: 25", "altitude: 0", "camera.altitude", 18,
-                "a positive number (m)", "0"},
+                "a number in (0, 1e+05] (m)", "0"},
         BadCase{"CameraFov180", "fov_deg: 90", "fov_deg: 180", "camera.fov_deg", 19,
                 "a number in (0, 180) (degrees)", "180"},
         BadCase{"CameraFovZero", "fov_deg: 90", "fov_deg: 0", "camera.fov_deg", 19,
@@ -491,11 +491,11 @@ INSTANTIATE_TEST_SUITE_P(
                 "altitude, fov_deg", "fov"},
         // uav
         BadCase{"UavVmaxNegative", "vmax: 1.5", "vmax: -1", "uav.vmax", 21,
-                "a positive number (m/s)", "-1"},
+                "a number in (0, 10000] (m/s)", "-1"},
         BadCase{"UavUmaxZero", "umax: 0.3", "umax: 0", "uav.umax", 22, "a positive number (rad/s)",
                 "0"},
         BadCase{"UavDSafeNegative", "d_safe: 4", "d_safe: -4", "uav.d_safe", 23,
-                "a non-negative number (m)", "-4"},
+                "a number in [0, 1e+06] (m)", "-4"},
         BadCase{"UavAvoidanceUnknown", "avoidance: hold", "avoidance: stop", "uav.avoidance", 24,
                 "hold | back_away", "stop"},
         BadCase{"UavTypoKey", "vmax: 1.5", "vmx: 1.5", "uav.vmx", 21,
@@ -521,9 +521,9 @@ INSTANTIATE_TEST_SUITE_P(
                 "estimation: 0.1\n", "estimation", 29, "speed_error, position_error, paths_known",
                 "0.1"},
         BadCase{"CoverageLaneSpacingNegative", "lane_spacing: 30", "lane_spacing: -30",
-                "coverage_path.lane_spacing", 34, "a non-negative number", "-30"},
+                "coverage_path.lane_spacing", 34, "a number in [0, 1e+06] (m, 0 = automatic)", "-30"},
         BadCase{"CoverageMarginNegative", "margin: 10", "margin: -10", "coverage_path.margin", 35,
-                "a non-negative number", "-10"},
+                "a number in [0, 1e+06] (m, 0 = automatic)", "-10"},
         BadCase{"OutputPeriodNegative", "trajectory_period: 1", "trajectory_period: -1",
                 "output.trajectory_period", 37, "a non-negative number (s", "-1"},
         BadCase{"OutputUnknownKey", "trajectory_period: 1", "period: 1", "output.period", 37,
@@ -554,7 +554,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"UavPositionNegative", "position: [10, 10]", "position: [-0.5, 10]",
                 "team[0].position", 39, "inside the region", "[-0.5, 10]"},
         BadCase{"UavHeadingNotANumber", "heading_deg: -45", "heading_deg: north",
-                "team[1].heading_deg", 42, "a finite number (degrees)", "north"},
+                "team[1].heading_deg", 42, "a number in [-360, 360] (degrees)", "north"},
         BadCase{"UavHeadingInRadiansKey", "heading_deg: -45", "heading: -0.78", "team[1].heading",
                 42, "id, position, heading_deg", "heading"},
         // targets
@@ -788,8 +788,8 @@ TEST(ScenarioOverrides, ReplaceAWholeSequenceElement) {
 TEST(ScenarioOverrides, InvalidValueNamesTheOverride) {
   const ScenarioError e = load_error(kFull, {"uav.vmax=-1"});
   EXPECT_STREQ(e.what(),
-               "scenarios/fig9.yaml: --set uav.vmax=-1: uav.vmax: expected a positive number "
-               "(m/s), got '-1'");
+               "scenarios/fig9.yaml: --set uav.vmax=-1: uav.vmax: expected a number in (0, "
+               "10000] (m/s), got '-1'");
   EXPECT_EQ(e.file(), kSource);
   EXPECT_EQ(e.line(), 0);
   EXPECT_EQ(e.key(), "uav.vmax");
