@@ -1,6 +1,7 @@
 # What a run reports: revisit and loss statistics, the recorder that computes them from ground
 # truth, and the report folder: its number format, its writer (files and page) and its reader.
 add_library(uavcov_report STATIC
+  checkpoint.cpp
   loss_statistics.cpp
   mission_report.cpp
   report_files.cpp

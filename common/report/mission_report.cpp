@@ -33,7 +33,10 @@ MissionRecorder::MissionRecorder(const Scenario& scenario, std::shared_ptr<const
     trajectory_every_ =
         std::max<Tick>(1, std::llround(scenario.output.trajectory_period / scenario.dt));
   }
-  for (const UavSpec& u : scenario.uavs) uavs_[u.id].id = u.id;
+  for (const UavSpec& u : scenario.uavs) {
+    uavs_[u.id].id = u.id;
+    present_[u.id] = false;
+  }
 }
 
 void MissionRecorder::record(Tick tick, const std::vector<TargetTruth>& truth,
@@ -69,6 +72,23 @@ void MissionRecorder::record(Tick tick, const std::vector<TargetTruth>& truth,
   }
 
   loss_tracker_.record(states);
+
+  // Who is in the team: a roster UAV whose state the tick lacks has left it (or, absent from the
+  // first tick recorded, was not in it yet).
+  for (auto& [id, present] : present_) {
+    const bool now = std::any_of(states.begin(), states.end(),
+                                 [id = id](const UavState& s) { return s.uav == id; });
+    if (!now && (present || first_recorded_)) {
+      team_changes_.push_back({id, time, std::nullopt});
+    } else if (now && !present && !first_recorded_) {
+      const auto open = std::find_if(team_changes_.rbegin(), team_changes_.rend(), [id = id](const TeamChange& c) {
+        return c.uav == id && !c.back;
+      });
+      if (open != team_changes_.rend()) open->back = time;
+    }
+    present = now;
+  }
+  first_recorded_ = false;
 
   for (const UavState& s : states) {
     UavReport& r = uavs_[s.uav];
@@ -148,6 +168,9 @@ MissionReport MissionRecorder::finish(Tick last_tick, const std::string& runner)
   r.loss_summary = loss_tracker_.summary();
   r.losses = loss_tracker_.losses();
   r.trajectories = std::move(trajectories_);
+  r.team_changes = team_changes_;
+  std::stable_sort(r.team_changes.begin(), r.team_changes.end(),
+                   [](const TeamChange& a, const TeamChange& b) { return a.left < b.left; });
   return r;
 }
 

@@ -55,6 +55,26 @@ struct TopicAccount {
   bool operator==(const TopicAccount&) const = default;
 };
 
+// How the mission ended (DESIGN.md: a report says when it was cut short, and by whom).
+struct MissionEnd {
+  bool complete = true;       // the world flew it to its last tick
+  std::string by = "world";   // world (its last tick), world_stopped (early), monitor_stopped
+  bool operator==(const MissionEnd&) const = default;
+};
+
+// A UAV that left the team (its state stopped coming in the world's clock), and came back or not.
+// One absent from the first tick recorded left at the start of the observation.
+struct TeamChange {
+  UavId uav = 0;
+  double left = 0.0;            // s
+  std::optional<double> back;   // s; none: it never came back
+  bool operator==(const TeamChange&) const = default;
+};
+
+// Samples dropped by reason, per receiver ("world", "monitor", "uav<N>"), and what a UAV noticed
+// about itself (common/nodes/trust.hpp).
+using ReasonCounts = std::map<std::string, std::int64_t>;
+
 struct MissionReport {
   std::string scenario;
   std::string algorithm;
@@ -88,6 +108,10 @@ struct MissionReport {
   std::map<std::string, TopicAccount> topics;
   // Named *_s: seconds (wall time, ages of data); any other name: a count.
   std::map<std::string, double> counters;
+  MissionEnd end;
+  std::vector<TeamChange> team_changes;  // in time order
+  std::map<std::string, ReasonCounts> dropped;
+  std::map<std::string, ReasonCounts> faults;
   bool operator==(const MissionReport&) const = default;
 };
 
@@ -122,6 +146,9 @@ class MissionRecorder {
   std::map<UavId, UavState> last_state_;
   std::optional<double> min_separation_;
   std::vector<TrajectoryRow> trajectories_;
+  std::map<UavId, bool> present_;  // in the last tick recorded
+  bool first_recorded_ = true;
+  std::vector<TeamChange> team_changes_;
   Tick trajectory_every_ = 1;
 };
 

@@ -41,6 +41,13 @@ Json tick_ranges(const std::vector<Tick>& ticks) {
   return ranges;
 }
 
+std::string end_text(const MissionEnd& end) {
+  if (end.complete) return "flown to its last tick";
+  if (end.by == "world_stopped") return "**cut short: the world stopped before the last tick**";
+  if (end.by == "monitor_stopped") return "**cut short: the monitor stopped before the world's end**";
+  return "**cut short (" + end.by + ")**";
+}
+
 std::string join_ids(const std::vector<UavId>& ids) {
   std::string s;
   for (std::size_t i = 0; i < ids.size(); ++i) {
@@ -117,6 +124,23 @@ std::string report_json(const MissionReport& report) {
     }
   }
   j["counters"] = counters;
+  j["end"] = Json{{"complete", r.end.complete}, {"by", r.end.by}};
+  Json changes = Json::array();
+  for (const TeamChange& c : r.team_changes) {
+    changes.push_back(Json{{"uav", c.uav}, {"left_s", c.left}, {"back_s", optional_number(c.back)}});
+  }
+  j["team_changes"] = changes;
+  const auto by_receiver = [](const std::map<std::string, ReasonCounts>& all) {
+    Json out = Json::object();
+    for (const auto& [receiver, counts] : all) {
+      Json c = Json::object();
+      for (const auto& [why, n] : counts) c[why] = n;
+      out[receiver] = c;
+    }
+    return out;
+  };
+  j["dropped"] = by_receiver(r.dropped);
+  j["faults"] = by_receiver(r.faults);
   return j.dump(2) + "\n";
 }
 
@@ -183,6 +207,7 @@ std::string report_markdown(const MissionReport& report) {
       << " s |\n";
   out << "| ticks recorded / missed | " << r.ticks_recorded << " / " << r.ticks_missed.size()
       << " |\n";
+  out << "| end | " << end_text(r.end) << " |\n";
   out << "| **max revisit time tau** | **" << fixed(r.max_revisit, 1) << " s** |\n";
   out << "| tau the UAVs claim | " << fixed(r.max_claimed_revisit, 1) << " s |\n";
   out << "| moments hidden by the terrain (tick, target) | " << r.occluded_moments << " |\n";
@@ -220,6 +245,23 @@ std::string report_markdown(const MissionReport& report) {
           << a.dropped_malformed << " |\n";
     }
   }
+  if (!r.team_changes.empty()) {
+    out << "\n## UAVs that left the team\n\n| UAV | left (s) | back (s) |\n|---:|---:|---:|\n";
+    for (const TeamChange& c : r.team_changes) {
+      out << "| " << c.uav << " | " << fixed(c.left, 1) << " | "
+          << (c.back ? fixed(*c.back, 1) : std::string("never")) << " |\n";
+    }
+  }
+  const auto counts_table = [&out](const char* title, const char* what,
+                                   const std::map<std::string, ReasonCounts>& all) {
+    if (all.empty()) return;
+    out << "\n## " << title << "\n\n| receiver | " << what << " | samples |\n|---|---|---:|\n";
+    for (const auto& [receiver, counts] : all) {
+      for (const auto& [why, n] : counts) out << "| " << receiver << " | " << why << " | " << n << " |\n";
+    }
+  };
+  counts_table("Samples dropped (malformed or implausible)", "reason", r.dropped);
+  counts_table("Faults", "fault", r.faults);
   if (!r.counters.empty()) {
     out << "\n## Counters\n\n| counter | value |\n|---|---:|\n";
     for (const auto& [name, value] : r.counters) {
@@ -296,6 +338,18 @@ std::string summary_text(const MissionReport& report) {
   // The distributed monitor can miss ticks (the in-process runner cannot); say so beside tau.
   if (!r.ticks_missed.empty()) {
     out << "  the monitor missed " << r.ticks_missed.size() << " ticks of the world's clock\n";
+  }
+  // Only what went wrong is told: a mission flown to its end by the whole team adds nothing.
+  for (const TeamChange& c : r.team_changes) {
+    out << "  UAV " << c.uav << " left the team at " << fixed(c.left, 1) << " s";
+    if (c.back) {
+      out << ", back at " << fixed(*c.back, 1) << " s\n";
+    } else {
+      out << " and never came back\n";
+    }
+  }
+  if (!r.end.complete) {
+    out << "  the mission was cut short before its last tick (" << r.end.by << ")\n";
   }
   return out.str();
 }

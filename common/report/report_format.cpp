@@ -90,6 +90,10 @@ MissionReport as_written(const MissionReport& report) {
       t.mode = UavMode::idle;
     }
   }
+  for (TeamChange& c : r.team_changes) {
+    round_in_place(c.left, d::kSeconds);
+    round_in_place(c.back, d::kSeconds);
+  }
   for (auto& [name, value] : r.counters) {
     // A count is an integer; anything else is seconds.
     value = counter_is_seconds(name) ? rounded(value, d::kCounterSeconds) : rounded(value, 0);

@@ -211,6 +211,29 @@ void read_json(const fs::path& file, MissionReport& r) {
     }
     r.counters[name] = value.get<double>();
   }
+  // Written since the mission's end and its lies were reported: a folder from before reads as a
+  // complete mission with nothing dropped.
+  if (top.json().contains("end")) {
+    const Fields end = top.object("end");
+    r.end.complete = end.flag("complete");
+    r.end.by = end.text("by");
+  }
+  if (top.json().contains("team_changes")) {
+    const Json& changes = top.array("team_changes");
+    for (std::size_t i = 0; i < changes.size(); ++i) {
+      const Fields c = top.element("team_changes", i, changes[i]);
+      r.team_changes.push_back(
+          {c.small_integer("uav"), c.number("left_s"), c.number_or_null("back_s")});
+    }
+  }
+  for (const auto& [key, into] : {std::pair{"dropped", &r.dropped}, std::pair{"faults", &r.faults}}) {
+    if (!top.json().contains(key)) continue;
+    const Fields all = top.object(key);
+    for (const auto& [receiver, value] : all.json().items()) {
+      const Fields counts(file, value, all.name(receiver));
+      for (const auto& [why, n] : counts.json().items()) (*into)[receiver][why] = counts.integer(why.c_str());
+    }
+  }
 }
 
 // The rows of a CSV the writer produced (no quoting: its fields never hold commas), checked
