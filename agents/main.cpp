@@ -1,12 +1,12 @@
 // uavcov-uav: parses options, builds one UAV node (common/nodes/uav_node) and runs it over the
 // DDS bus.
+#include "checked_options.hpp"
 #include "exit_status.hpp"
 #include "node_shell.hpp"
 #include "uav_node.hpp"
 
 #include <boost/program_options.hpp>
 
-#include <cmath>
 #include <iostream>
 
 namespace po = boost::program_options;
@@ -25,9 +25,15 @@ int main(int argc, char** argv) {
   options.add_options()
       ("help,h", "show this help")
       ("id", po::value(&config.id)->required(), "this UAV's id in the mission roster")
-      ("vmax", po::value<double>(), "override this UAV's maximum speed, m/s")
-      ("umax", po::value<double>(), "override this UAV's maximum turn rate, rad/s")
-      ("id-check", po::value(&config.identity_check)->default_value(1.0),
+      ("vmax", po::value<double>()->notifier(uavcov::options::positive("--vmax")),
+       "override this UAV's maximum speed, m/s (at most the mission's: teammates drop states "
+       "that fly faster)")
+      ("umax", po::value<double>()->notifier(uavcov::options::positive("--umax")),
+       "override this UAV's maximum turn rate, rad/s")
+      ("id-check",
+       po::value(&config.identity_check)
+           ->default_value(1.0)
+           ->notifier(uavcov::options::seconds_at_least_zero("--id-check")),
        "seconds spent looking for another process already flying this id before starting; "
        "0 skips the check (uavcov run does: it gives every UAV its own id)");
   uavcov::shell::add_shell_options(options, shell);
@@ -41,17 +47,8 @@ int main(int argc, char** argv) {
     }
     po::notify(vm);
     if (config.id <= 0) throw po::error("--id must be a positive integer");
-    if (!(config.identity_check >= 0.0) || !std::isfinite(config.identity_check)) {
-      throw po::error("--id-check must be 0 or more seconds");
-    }
     if (vm.count("vmax")) config.agent.vmax = vm["vmax"].as<double>();
     if (vm.count("umax")) config.agent.umax = vm["umax"].as<double>();
-    const auto positive = [](const std::optional<double>& v) {
-      return !v || (*v > 0.0 && std::isfinite(*v));
-    };
-    if (!positive(config.agent.vmax) || !positive(config.agent.umax)) {
-      throw po::error("--vmax and --umax must be positive");
-    }
     bus_options = uavcov::wire::to_bus_options(shell.bus, "uav" + std::to_string(config.id),
                                                "uavcov-uav-" + std::to_string(config.id));
   } catch (const std::exception& e) {

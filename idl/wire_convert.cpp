@@ -1,23 +1,30 @@
 #include "wire_convert.hpp"
 
+#include "limits.hpp"
 #include "target_path.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 
 namespace uavcov::wire {
 
 namespace {
 
-// Bounds on what a sample may carry: far beyond any real mission, small enough that a hostile
-// sample cannot make a receiver allocate without limit.
-constexpr std::size_t kMaxTeam = 4096;
-constexpr std::size_t kMaxTargets = 65536;
-constexpr std::size_t kMaxPathPoints = 16384;
-constexpr std::size_t kMaxText = 4096;
-constexpr double kMaxCoordinate = 1e7;  // m
-constexpr double kMaxSpeed = 1e4;       // m/s
+// Bounds on what a sample may carry: the scenario loader's own (limits.hpp), so that every
+// mission `uavcov check` accepts crosses the wire, and no hostile sample can make a receiver
+// allocate without limit.
+using limits::kMaxCoordinate;
+using limits::kMaxPathPoints;
+using limits::kMaxSpeed;
+using limits::kMaxTargets;
+using limits::kMaxTeam;
+using limits::kMaxText;
+// Ticks on the wire: a mission's, with room for a receiver's window beyond its end.
+constexpr std::uint64_t kMaxTick = static_cast<std::uint64_t>(limits::kMaxTicks) * 2;
+// Headings in radians: the loader's degrees, with rounding.
+constexpr double kMaxHeadingRad = (limits::kMaxHeadingDeg + 1.0) * kPi / 180.0;
 
 // Collects the first reason a sample is malformed.
 class Check {
@@ -103,6 +110,35 @@ bool observations_from_wire(const std::vector<wire::Observation>& in, const Expe
     auto o = from_wire(w, e, c);
     if (!o) return false;
     out->push_back(*o);
+  }
+  return true;
+}
+
+// Counts by reason (trust.hpp's phrases, or the wire's own): few, short, and not negative.
+constexpr std::size_t kMaxCounts = 64;
+constexpr std::size_t kMaxCountText = 256;
+
+std::vector<wire::Count> counts_to_wire(const std::map<std::string, std::int64_t>& counts) {
+  std::vector<wire::Count> out;
+  out.reserve(counts.size());
+  for (const auto& [what, n] : counts) {
+    wire::Count c;
+    c.what(what);
+    c.count(static_cast<std::uint64_t>(std::max<std::int64_t>(n, 0)));
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+bool counts_from_wire(const std::vector<wire::Count>& in, Check& c,
+                      std::map<std::string, std::int64_t>* out) {
+  if (!c.that(in.size() <= kMaxCounts, "too many counts")) return false;
+  for (const wire::Count& w : in) {
+    if (!c.that(!w.what().empty() && w.what().size() <= kMaxCountText, "count name empty or too long") ||
+        !c.that(w.count() <= (1ULL << 62), "count out of range") ||
+        !c.that(out->emplace(w.what(), static_cast<std::int64_t>(w.count())).second,
+                "a count named twice"))
+      return false;
   }
   return true;
 }
@@ -198,14 +234,20 @@ std::optional<MissionSample> from_wire(const wire::Mission& m, std::string* why)
   c.positive(m.rate(), "rate is not positive");
   c.positive(m.duration_s(), "duration is not positive");
   c.positive(m.dt_s(), "dt is not positive");
-  c.that(c.ok() && m.duration_s() / m.dt_s() <= 1e9, "too many ticks");
+  c.that(c.ok() && m.duration_s() / m.dt_s() <= static_cast<double>(limits::kMaxTicks),
+         "too many ticks");
   enum_from_octet(c, m.algorithm(), &s.algorithm, "algorithm out of range");
-  c.positive(m.region_width_m(), "region width is not positive");
-  c.positive(m.region_height_m(), "region height is not positive");
-  c.positive(m.camera_altitude_m(), "camera altitude is not positive");
+  c.that(std::isfinite(m.region_width_m()) && m.region_width_m() > 0.0 &&
+             m.region_width_m() <= limits::kMaxRegion && std::isfinite(m.region_height_m()) &&
+             m.region_height_m() > 0.0 && m.region_height_m() <= limits::kMaxRegion,
+         "region size not in (0, kMaxRegion]");
+  c.that(std::isfinite(m.camera_altitude_m()) && m.camera_altitude_m() > 0.0 &&
+             m.camera_altitude_m() <= limits::kMaxAltitude,
+         "camera altitude out of range");
   c.that(std::isfinite(m.camera_fov_rad()) && m.camera_fov_rad() > 0.0 && m.camera_fov_rad() < kPi,
          "camera angle outside (0, pi)");
-  c.positive(m.vmax_mps(), "vmax is not positive");
+  c.that(std::isfinite(m.vmax_mps()) && m.vmax_mps() > 0.0 && m.vmax_mps() <= kMaxSpeed,
+         "vmax out of range");
   c.positive(m.umax_radps(), "umax is not positive");
   c.non_negative(m.d_safe_m(), "d_safe is negative");
   enum_from_octet(c, m.avoidance(), &s.uav.avoidance, "avoidance mode out of range");
@@ -249,11 +291,13 @@ std::optional<MissionSample> from_wire(const wire::Mission& m, std::string* why)
   for (const wire::UavBrief& b : m.team()) {
     if (!c.that(b.id() > 0 && uav_ids.insert(b.id()).second, "UAV id not positive or repeated") ||
         !valid_position(c, b.position_m(), "UAV position not finite") ||
-        !c.finite(b.heading_rad(), "UAV heading not finite"))
+        !c.that(std::isfinite(b.heading_rad()) && std::abs(b.heading_rad()) <= kMaxHeadingRad,
+                "UAV heading out of range"))
       return std::nullopt;
     s.uavs.push_back({b.id(), from_wire(b.position_m()), b.heading_rad()});
   }
   std::set<TargetId> target_ids;
+  std::size_t path_points = 0;
   for (const wire::TargetBrief& b : m.targets()) {
     if (!c.that(b.id() > 0 && target_ids.insert(b.id()).second,
                 "target id not positive or repeated") ||
@@ -275,6 +319,8 @@ std::optional<MissionSample> from_wire(const wire::Mission& m, std::string* why)
       if (!c.that(b.path_known(), "paths are known but a target has none") ||
           !enum_from_octet(c, p.kind(), &t.path.kind, "path kind out of range") ||
           !c.that(p.points_m().size() <= kMaxPathPoints, "path has too many points") ||
+          !c.that((path_points += p.points_m().size()) <= limits::kMaxMissionPathPoints,
+                  "too many path points over all targets") ||
           !valid_position(c, p.center_m(), "circle centre not finite") ||
           !c.non_negative(p.radius_m(), "circle radius not finite"))
         return std::nullopt;
@@ -316,7 +362,7 @@ std::optional<uavcov::CameraFrame> from_wire(const wire::CameraFrame& w, const E
                                              std::string* why) {
   Check c(why);
   if (!c.that(e.mission == nullptr || known_uav(*e.mission, w.uav_id()), "unknown UAV id") ||
-      !c.that(w.tick() <= (1ULL << 40), "tick out of range") ||
+      !c.that(w.tick() <= kMaxTick, "tick out of range") ||
       !c.non_negative(w.time_s(), "time not finite") ||
       !c.that(w.occluded() >= 0, "negative occlusion count"))
     return std::nullopt;
@@ -356,7 +402,7 @@ std::optional<uavcov::UavState> state_from_wire(const wire::UavState& w, const E
   Check c(why);
   const double heading_norm = std::hypot(w.heading().x(), w.heading().y());
   if (!c.that(e.mission == nullptr || known_uav(*e.mission, w.uav_id()), "unknown UAV id") ||
-      !c.that(w.tick() <= (1ULL << 40), "tick out of range") ||
+      !c.that(w.tick() <= kMaxTick, "tick out of range") ||
       !c.non_negative(w.time_s(), "time not finite") ||
       !valid_position(c, w.position_m(), "position not finite or out of range") ||
       !c.that(std::isfinite(heading_norm) && std::abs(heading_norm - 1.0) < 1e-6,
@@ -414,6 +460,8 @@ wire::BeliefSnapshot to_wire(const BeliefSample& sample) {
     t.observer(e.observer);
     w.targets().push_back(t);
   }
+  w.dropped(counts_to_wire(sample.dropped));
+  w.faults(counts_to_wire(sample.faults));
   return w;
 }
 
@@ -438,7 +486,11 @@ std::optional<BeliefSample> from_wire(const wire::BeliefSnapshot& w, const Expec
       return std::nullopt;
     b.targets.push_back({t.target_id(), t.last_seen_s(), *m, t.observer()});
   }
-  return BeliefSample{w.mission_id(), std::move(b)};
+  BeliefSample sample{w.mission_id(), std::move(b), {}, {}};
+  if (!counts_from_wire(w.dropped(), c, &sample.dropped) ||
+      !counts_from_wire(w.faults(), c, &sample.faults))
+    return std::nullopt;
+  return sample;
 }
 
 wire::Clock to_wire(const ClockSample& c) {
@@ -453,13 +505,14 @@ wire::Clock to_wire(const ClockSample& c) {
   for (const uavcov::UavState& s : c.states) w.states().push_back(state_to_wire(s, mission_id, 0));
   w.frames().reserve(c.frames.size());
   for (const uavcov::CameraFrame& f : c.frames) w.frames().push_back(to_wire(f));
+  w.dropped(counts_to_wire(c.dropped));
   return w;
 }
 
 std::optional<ClockSample> from_wire(const wire::Clock& w, const Expectations& e,
                                      std::string* why) {
   Check c(why);
-  if (!c.that(w.tick() <= (1ULL << 40), "tick out of range") ||
+  if (!c.that(w.tick() <= kMaxTick, "tick out of range") ||
       !c.non_negative(w.time_s(), "time not finite") ||
       !c.that(w.states().size() <= kMaxTeam && w.frames().size() <= kMaxTeam, "too many UAVs"))
     return std::nullopt;
@@ -487,6 +540,7 @@ std::optional<ClockSample> from_wire(const wire::Clock& w, const Expectations& e
       return std::nullopt;
     tick.frames.push_back(std::move(*f));
   }
+  if (!counts_from_wire(w.dropped(), c, &tick.dropped)) return std::nullopt;
   return tick;
 }
 
@@ -512,7 +566,7 @@ wire::TruthFrame to_wire(const TruthSample& sample) {
 std::optional<TruthSample> from_wire(const wire::TruthFrame& w, const Expectations& e,
                                      std::string* why) {
   Check c(why);
-  if (!c.that(w.tick() <= (1ULL << 40), "tick out of range") ||
+  if (!c.that(w.tick() <= kMaxTick, "tick out of range") ||
       !c.non_negative(w.time_s(), "time not finite") ||
       !c.that(w.targets().size() <= kMaxTargets, "too many targets") ||
       !c.that(e.mission == nullptr || w.targets().size() == e.mission->priors.size(),

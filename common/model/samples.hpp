@@ -8,6 +8,7 @@
 #include "mission.hpp"
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -55,6 +56,8 @@ struct ClockSample {
   std::uint64_t barrier_timeouts = 0;    // lockstep: ticks that went on without some UAV, so far
   std::vector<UavState> states;          // the live UAVs' states the world used, by id
   std::vector<CameraFrame> frames;       // what each of them saw at this tick
+  // What the world dropped so far, by reason (common/nodes/trust.hpp): the report shows it.
+  std::map<std::string, std::int64_t> dropped;
 
   bool operator==(const ClockSample&) const = default;
 };
@@ -72,6 +75,10 @@ struct StateSample {
 struct BeliefSample {
   std::string mission_id;
   BeliefSnapshot snapshot;
+  // What this UAV dropped so far, by reason, and what it noticed about itself (another writer
+  // with its id): the report shows both (common/nodes/trust.hpp).
+  std::map<std::string, std::int64_t> dropped;
+  std::map<std::string, std::int64_t> faults;
 
   bool operator==(const BeliefSample&) const = default;
 };

@@ -4,6 +4,7 @@ add_library(uavcov_nodes STATIC
   memory_bus.cpp
   mission_runner.cpp
   monitor_node.cpp
+  trust.cpp
   uav_node.cpp
   world_node.cpp
 )

@@ -27,8 +27,14 @@ inline constexpr double kLivelinessLease = 1.0;
 // Ticks the world may run ahead of the slowest lockstep reader before its writes wait.
 inline constexpr std::int32_t kLockstepWindow = 32;
 
-// One writer on the bus as its readers see it; 0 is no writer.
+// One writer on the bus as its readers see it; 0 is no writer. Its upper 32 bits tell the
+// participant (the process) it belongs to: both buses make them so, so that a receiver can accept
+// a clock only from the participant that published the mission, and bind a UAV's id to one
+// process (trust.hpp).
 using WriterId = std::uint64_t;
+inline std::uint32_t participant_of(WriterId writer) {
+  return static_cast<std::uint32_t>(writer >> 32);
+}
 
 template <typename Sample>
 using Handler = std::function<void(const std::shared_ptr<const Sample>&, WriterId)>;

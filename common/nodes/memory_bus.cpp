@@ -27,6 +27,7 @@ std::int64_t key_of(const BeliefSample& s) { return s.snapshot.uav; }
 struct Participant {
   std::string name;
   bool connected = true;
+  std::uint32_t index = 0;  // from 1: the upper half of its writers' ids (bus.hpp)
 };
 
 struct ReaderRecord {
@@ -165,7 +166,7 @@ struct MemoryBus::Detail {
 
   void add_writer(WriterRecord* w) {
     refuse_in_arrival_handler("making a writer");
-    w->id = next_writer++;
+    w->id = (static_cast<WriterId>(w->participant->index) << 32) | next_writer++;
     w->last_alive = time.now();
     writers_of(w->topic).push_back(w);
   }
@@ -314,7 +315,8 @@ MemoryBus::MemoryBus(const nodes::Timebase& time, double lease)
 MemoryBus::~MemoryBus() = default;
 
 std::unique_ptr<Bus> MemoryBus::join(const std::string& name) {
-  detail_->participants.push_back(std::make_unique<Participant>(Participant{name, true}));
+  const auto index = static_cast<std::uint32_t>(detail_->participants.size() + 1);
+  detail_->participants.push_back(std::make_unique<Participant>(Participant{name, true, index}));
   return std::make_unique<MemoryParticipant>(*detail_, detail_->participants.back().get());
 }
 

@@ -54,7 +54,9 @@ MissionReport run_in_process(const Scenario& scenario, std::shared_ptr<const Ter
   nodes::NullLog log;
 
   const auto monitor_bus = bus.join("monitor");
-  nodes::MonitorNode monitor({.runner = "in-process"}, *monitor_bus, time, log);
+  nodes::MonitorConfig monitor_config;
+  monitor_config.runner = "in-process";
+  nodes::MonitorNode monitor(monitor_config, *monitor_bus, time, log);
 
   std::vector<UavId> ids;
   for (const UavSpec& u : scenario.uavs) ids.push_back(u.id);

@@ -26,8 +26,10 @@ MonitorNode::MonitorNode(MonitorConfig config, bus::Bus& bus, const Timebase& ti
 
 void MonitorNode::start() {
   log_.info("waiting for the mission");
-  mission_reader_ = bus_.read_missions([this](const auto& m, bus::WriterId) { on_mission(m); });
-  terrain_reader_ = bus_.read_terrain([this](const auto& t, bus::WriterId) { on_terrain(t); });
+  mission_reader_ =
+      bus_.read_missions([this](const auto& m, bus::WriterId w) { on_mission(m, w); });
+  terrain_reader_ =
+      bus_.read_terrain([this](const auto& t, bus::WriterId w) { on_terrain(t, w); });
   last_progress_ = time_.now();
 }
 
@@ -40,35 +42,39 @@ std::string MonitorNode::state_name() const {
   return "?";
 }
 
-void MonitorNode::on_mission(const std::shared_ptr<const MissionSample>& sample) {
+void MonitorNode::on_mission(const std::shared_ptr<const MissionSample>& sample,
+                             bus::WriterId writer) {
   if (state_ != State::waiting) return;
   offered_mission_ = sample;
+  mission_from_ = bus::participant_of(writer);
   begin_recording();
 }
 
-void MonitorNode::on_terrain(const std::shared_ptr<const TerrainSample>& sample) {
+void MonitorNode::on_terrain(const std::shared_ptr<const TerrainSample>& sample,
+                             bus::WriterId writer) {
   if (state_ != State::waiting) return;
   offered_terrain_ = sample;
+  terrain_from_ = bus::participant_of(writer);
   begin_recording();
 }
 
-// The mission and its terrain, once both of the same mission have come.
+// The mission and its terrain, once both of the same mission have come from the same world.
 void MonitorNode::begin_recording() {
   if (!offered_mission_ || !offered_terrain_ ||
-      offered_mission_->mission_id != offered_terrain_->mission_id) {
+      offered_mission_->mission_id != offered_terrain_->mission_id ||
+      mission_from_ != terrain_from_) {
     return;
   }
   mission_ = offered_mission_;
   terrain_ = offered_terrain_;
+  trust_.emplace(mission_->mission);
   state_ = State::recording;
   log_.info("mission " + mission_->mission_id + " (" + mission_->mission.scenario.name + ", " +
             (mission_->mode == TimeMode::lockstep ? "lockstep" : "real time") + ")");
-  bus::ReaderOptions options;
-  options.mode = mission_->mode;
-  options.uavs = static_cast<std::int32_t>(mission_->mission.scenario.uavs.size());
-  options.targets = static_cast<std::int32_t>(mission_->mission.scenario.targets.size());
-  options.mission = &mission_->mission;
-  clock_reader_ = bus_.read_clock(options, [this](const auto& c, bus::WriterId) { on_clock(c); });
+  if (!config_.checkpoint.empty()) resume_from_checkpoint();
+  const bus::ReaderOptions options = reader_options(*mission_);
+  clock_reader_ =
+      bus_.read_clock(options, [this](const auto& c, bus::WriterId w) { on_clock(c, w); });
   belief_reader_ =
       bus_.read_beliefs(options, [this](const auto& b, bus::WriterId) { on_belief(b); });
   if (mission_->mode == TimeMode::realtime) {
@@ -79,13 +85,39 @@ void MonitorNode::begin_recording() {
         every, [this](const auto& s, bus::WriterId) { on_state(s); }, {});
   }
   // Last: a lockstep world starts flying when it sees this reader.
-  truth_reader_ = bus_.read_truth(options, [this](const auto& t, bus::WriterId) { on_truth(t); });
+  truth_reader_ =
+      bus_.read_truth(options, [this](const auto& t, bus::WriterId w) { on_truth(t, w); });
 }
 
-void MonitorNode::on_clock(const std::shared_ptr<const ClockSample>& clock) {
+// Only the mission's world writes the clock and the truth, and only ticks of the mission: on an
+// open bus anyone could say "finished", or fill the history with a far-future tick.
+bool MonitorNode::from_the_world(Tick tick, double time, bus::WriterId writer) {
+  if (bus::participant_of(writer) != mission_from_) {
+    ++dropped_[reason::kForeignWorld];
+    return false;
+  }
+  if (const char* why = trust_->tick_and_time(tick, time, trust_->last_tick())) {
+    ++dropped_[why];
+    return false;
+  }
+  return true;
+}
+
+void MonitorNode::on_clock(const std::shared_ptr<const ClockSample>& clock, bus::WriterId writer) {
   if (clock->mission_id != mission_->mission_id || state_ != State::recording) return;
+  if (!from_the_world(clock->tick, clock->time, writer)) return;
+  // A tick recorded already (a restarted monitor's checkpoint holds it) is not news; the end is.
+  if (resumed_up_to_ && clock->tick <= *resumed_up_to_) {
+    if (clock->finished && !finished_at_) {
+      finished_at_ = clock->tick;
+      finished_seen_ = time_.now();
+      check_end();
+    }
+    return;
+  }
   clocks_[clock->tick] = {clock, time_.now()};
   barrier_timeouts_ = std::max(barrier_timeouts_, clock->barrier_timeouts);
+  if (clocks_.rbegin()->first == clock->tick) world_dropped_ = clock->dropped;
   if (clock->finished && !finished_at_) {
     finished_at_ = clock->tick;
     finished_seen_ = time_.now();
@@ -94,8 +126,10 @@ void MonitorNode::on_clock(const std::shared_ptr<const ClockSample>& clock) {
   advance();
 }
 
-void MonitorNode::on_truth(const std::shared_ptr<const TruthSample>& truth) {
+void MonitorNode::on_truth(const std::shared_ptr<const TruthSample>& truth, bus::WriterId writer) {
   if (truth->mission_id != mission_->mission_id || state_ != State::recording) return;
+  if (!from_the_world(truth->tick, truth->time, writer)) return;
+  if (resumed_up_to_ && truth->tick <= *resumed_up_to_) return;
   truth_[truth->tick] = truth;
   ++topics_["target_truth"].received;
   advance();
@@ -103,6 +137,8 @@ void MonitorNode::on_truth(const std::shared_ptr<const TruthSample>& truth) {
 
 void MonitorNode::on_state(const std::shared_ptr<const StateSample>& sample) {
   if (sample->mission_id != mission_->mission_id) return;
+  const auto [first, fresh] = first_heard_.try_emplace(sample->state.uav, sample->state.tick);
+  if (!fresh) first->second = std::min(first->second, sample->state.tick);
   ++topics_["uav_state"].received;
   ++topics_[uav_topic(sample->state.uav)].received;
 }
@@ -110,6 +146,14 @@ void MonitorNode::on_state(const std::shared_ptr<const StateSample>& sample) {
 void MonitorNode::on_belief(const std::shared_ptr<const BeliefSample>& sample) {
   if (sample->mission_id != mission_->mission_id) return;
   ++topics_["team_belief"].received;
+  const UavId id = sample->snapshot.uav;
+  const auto& roster = mission_->mission.scenario.uavs;
+  if (std::none_of(roster.begin(), roster.end(), [id](const UavSpec& u) { return u.id == id; })) {
+    ++dropped_[reason::kOutsideRoster];
+    return;
+  }
+  uav_dropped_[id] = sample->dropped;
+  uav_faults_[id] = sample->faults;
 }
 
 // The tick's data, when complete: the clock (with the states the world used) and the truth.
@@ -120,22 +164,33 @@ bool MonitorNode::complete(Tick k) const {
 void MonitorNode::record(Tick k) {
   const Scenario& s = mission_->mission.scenario;
   const ClockSample& clock = *clocks_.at(k).clock;
-  if (!recorder_) {
-    recorder_.emplace(s, terrain_->terrain, k);
-    if (k > 0) {
-      log_.info("joined late: statistics cover t >= " + std::to_string(s.time_of(k)) + " s");
-    }
+  if (!recorder_ && k > 0) {
+    log_.info("joined late: statistics cover t >= " + std::to_string(s.time_of(k)) + " s");
   }
-  recorder_->record(k, truth_.at(k)->targets, clock.states);
-  for (const UavState& st : clock.states) {
+  const std::vector<TargetTruth>& truth = truth_.at(k)->targets;
+  take(k, truth, clock.states);
+  if (checkpoint_) {
+    checkpoint_->tick(k, truth, clock.states);
+    commit_checkpoint(false);
+  }
+}
+
+void MonitorNode::take(Tick k, const std::vector<TargetTruth>& truth,
+                       const std::vector<UavState>& states) {
+  const Scenario& s = mission_->mission.scenario;
+  if (!recorder_) recorder_.emplace(s, terrain_->terrain, k);
+  recorder_->record(k, truth, states);
+  for (const UavState& st : states) {
     worst_state_age_ = std::max(worst_state_age_, s.time_of(k) - st.time);
   }
   topics_["clock"].expected += 1;
   topics_["target_truth"].expected += 1;
   // In real time the world may use a UAV's state for two ticks (the next one was late): a state
   // is expected once. In lockstep the monitor does not read the state topic.
-  if (state_reader_) {
-    for (const UavState& st : clock.states) {
+  if (mission_->mode == TimeMode::realtime) {
+    for (const UavState& st : states) {
+      const auto heard = first_heard_.find(st.uav);
+      if (heard == first_heard_.end() || st.tick < heard->second) continue;
       const auto [last, fresh] = last_counted_state_.try_emplace(st.uav, st.tick);
       if (!fresh && last->second == st.tick) continue;
       last->second = st.tick;
@@ -144,7 +199,7 @@ void MonitorNode::record(Tick k) {
     }
   }
   last_recorded_ = k;
-  uavs_alive_ = clock.states.size();
+  uavs_alive_ = states.size();
 }
 
 void MonitorNode::advance() {
@@ -216,6 +271,69 @@ double MonitorNode::next_poll() const {
 void MonitorNode::stop() {
   if (state_ == State::recording) advance();
   state_ = State::finished;
+  commit_checkpoint(true);
+}
+
+// A monitor restarted into the folder of one that crashed: what that one committed is replayed
+// into the statistics as if it had been received, and recording goes on after its last tick.
+void MonitorNode::resume_from_checkpoint() {
+  std::optional<Checkpoint> earlier;
+  try {
+    earlier = read_checkpoint(config_.checkpoint);
+  } catch (const std::exception& e) {
+    log_.warning(std::string("cannot read the checkpoint: ") + e.what() + "; starting afresh");
+  }
+  const bool same = earlier && earlier->mission_id == mission_->mission_id && !earlier->ticks.empty();
+  if (same) {
+    for (const CheckpointTick& t : earlier->ticks) take(t.tick, t.truth, t.states);
+    const CheckpointSummary& s = earlier->summary;
+    topics_ = s.topics;
+    if (const auto it = s.counters.find("barrier_timeouts"); it != s.counters.end()) {
+      barrier_timeouts_ = static_cast<std::uint64_t>(it->second);
+    }
+    if (const auto it = s.counters.find("worst_state_age_s"); it != s.counters.end()) {
+      worst_state_age_ = it->second;
+    }
+    resumed_up_to_ = last_recorded_;
+    log_.info("resumed from the checkpoint: " + std::to_string(earlier->ticks.size()) +
+              " ticks recorded up to t = " +
+              std::to_string(mission_->mission.scenario.time_of(last_recorded_)) + " s");
+  }
+  try {
+    checkpoint_.emplace(config_.checkpoint, mission_->mission_id, same);
+  } catch (const std::exception& e) {
+    log_.warning(std::string("no checkpoint: ") + e.what());
+  }
+  last_commit_ = time_.now();
+}
+
+CheckpointSummary MonitorNode::summary() const {
+  CheckpointSummary s;
+  s.topics = topics_;
+  s.counters["barrier_timeouts"] = static_cast<double>(barrier_timeouts_);
+  s.counters["worst_state_age_s"] = worst_state_age_;
+  return s;
+}
+
+// Commits what was written to the checkpoint every `checkpoint_period` and every few dozen
+// ticks (lockstep runs thousands a second), so that a crash loses at most that.
+void MonitorNode::commit_checkpoint(bool now) {
+  if (!checkpoint_) return;
+  constexpr Tick kTicksPerCommit = 64;
+  if (!now) {
+    ++uncommitted_;
+    if (uncommitted_ < kTicksPerCommit && time_.now() < last_commit_ + config_.checkpoint_period) {
+      return;
+    }
+  }
+  try {
+    checkpoint_->commit(summary());
+  } catch (const std::exception& e) {
+    log_.warning(std::string("the checkpoint stops: ") + e.what());
+    checkpoint_.reset();
+  }
+  uncommitted_ = 0;
+  last_commit_ = time_.now();
 }
 
 int MonitorNode::exit_status() const { return recorder_ ? kExitOk : kExitFailure; }
@@ -242,6 +360,23 @@ std::optional<MissionReport> MonitorNode::report(double wall_seconds) {
   report.counters["barrier_timeouts"] = static_cast<double>(barrier_timeouts_);
   report.counters["worst_state_age_s"] = worst_state_age_;
   report.counters["wall_time_s"] = wall_seconds;
+  // How it ended: the world's last clock, or an earlier one, or none (the monitor was stopped).
+  const Tick last = trust_->last_tick();
+  report.end.complete = finished_at_ && *finished_at_ == last;
+  report.end.by = !finished_at_ ? "monitor_stopped" : *finished_at_ == last ? "world" : "world_stopped";
+  Counts own = dropped_;
+  for (const auto* r : {&clock_reader_, &truth_reader_, &state_reader_, &belief_reader_}) {
+    if (!*r) continue;
+    for (const auto& [why, n] : (*r)->dropped()) own[std::string(reason::kMalformed) + ": " + why] += n;
+  }
+  if (!own.empty()) report.dropped["monitor"] = own;
+  if (!world_dropped_.empty()) report.dropped["world"] = world_dropped_;
+  for (const auto& [id, counts] : uav_dropped_) {
+    if (!counts.empty()) report.dropped["uav" + std::to_string(id)] = counts;
+  }
+  for (const auto& [id, counts] : uav_faults_) {
+    if (!counts.empty()) report.faults["uav" + std::to_string(id)] = counts;
+  }
   return report;
 }
 

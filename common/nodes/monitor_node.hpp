@@ -3,8 +3,12 @@
 // the world's ground truth and the UAV states the world used, independently of what the UAVs
 // claim, tells its progress, and hands its shell the report (the same one `uavcov sim` writes).
 #include "bus.hpp"
+#include "checkpoint.hpp"
 #include "mission_report.hpp"
 #include "node.hpp"
+#include "trust.hpp"
+
+#include <filesystem>
 
 #include <map>
 #include <memory>
@@ -17,6 +21,10 @@ struct MonitorConfig {
   double finish_grace = 3.0;      // s to wait for missing data after the world says finished
   double progress_period = 5.0;   // s between progress lines
   std::string runner = "distributed";  // what the report says ran the mission
+  // Where the statistics are written as they go (docs/report.md, "checkpoint.txt"); a monitor
+  // restarted with the same file merges with what it holds. Empty: none.
+  std::filesystem::path checkpoint;
+  double checkpoint_period = 0.5;  // s between commits of the checkpoint (wall time)
 };
 
 class MonitorNode final : public Node {
@@ -50,15 +58,22 @@ class MonitorNode final : public Node {
     double seen = 0.0;
   };
 
-  void on_mission(const std::shared_ptr<const MissionSample>& sample);
-  void on_terrain(const std::shared_ptr<const TerrainSample>& sample);
+  void on_mission(const std::shared_ptr<const MissionSample>& sample, bus::WriterId writer);
+  void on_terrain(const std::shared_ptr<const TerrainSample>& sample, bus::WriterId writer);
   void begin_recording();
-  void on_clock(const std::shared_ptr<const ClockSample>& clock);
-  void on_truth(const std::shared_ptr<const TruthSample>& truth);
+  void on_clock(const std::shared_ptr<const ClockSample>& clock, bus::WriterId writer);
+  void on_truth(const std::shared_ptr<const TruthSample>& truth, bus::WriterId writer);
   void on_state(const std::shared_ptr<const StateSample>& sample);
   void on_belief(const std::shared_ptr<const BeliefSample>& sample);
+  // Whether a sample of the clock or truth topics is the mission world's and within the mission.
+  bool from_the_world(Tick tick, double time, bus::WriterId writer);
   bool complete(Tick k) const;
   void record(Tick k);
+  // One tick into the statistics (recorded now, or replayed from the checkpoint).
+  void take(Tick k, const std::vector<TargetTruth>& truth, const std::vector<UavState>& states);
+  void resume_from_checkpoint();
+  CheckpointSummary summary() const;
+  void commit_checkpoint(bool now);
   void advance();
   void progress();
   void check_end();
@@ -78,6 +93,17 @@ class MonitorNode final : public Node {
   std::shared_ptr<const MissionSample> mission_;
   std::shared_ptr<const MissionSample> offered_mission_;
   std::shared_ptr<const TerrainSample> offered_terrain_;
+  std::uint32_t mission_from_ = 0;  // the participant of the mission: its world
+  std::uint32_t terrain_from_ = 0;
+  std::optional<Plausibility> trust_;
+  Counts dropped_;                    // the monitor's own
+  Counts world_dropped_;              // as the newest clock says
+  std::map<UavId, Counts> uav_dropped_;  // as each UAV's newest belief says
+  std::map<UavId, Counts> uav_faults_;
+  std::optional<CheckpointWriter> checkpoint_;
+  double last_commit_ = 0.0;
+  Tick uncommitted_ = 0;             // ticks written to the checkpoint since its last commit
+  std::optional<Tick> resumed_up_to_;  // the checkpoint's last tick: older ones are not news
   std::shared_ptr<const TerrainSample> terrain_;
   std::optional<MissionRecorder> recorder_;
 
@@ -90,6 +116,10 @@ class MonitorNode final : public Node {
   std::uint64_t barrier_timeouts_ = 0;
   std::map<std::string, TopicAccount> topics_;
   std::map<UavId, Tick> last_counted_state_;
+  // Real time: the oldest state tick of each UAV the state reader got. States used before it (a
+  // monitor started late replays the clock's history) were written before the reader existed, and
+  // are not expected.
+  std::map<UavId, Tick> first_heard_;
   double worst_state_age_ = 0.0;
   std::size_t uavs_alive_ = 0;
   double last_progress_ = 0.0;

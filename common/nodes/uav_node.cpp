@@ -37,7 +37,7 @@ UavNode::UavNode(UavConfig config, bus::Bus& bus, const Timebase& time, Log& log
 void UavNode::start() {
   log_.info("waiting for the mission");
   mission_reader_ =
-      bus_.read_missions([this](const auto& m, bus::WriterId) { on_mission(m); });
+      bus_.read_missions([this](const auto& m, bus::WriterId w) { on_mission(m, w); });
 }
 
 std::string UavNode::state_name() const {
@@ -67,8 +67,21 @@ void UavNode::fail(int status, const std::string& why) {
   state_ = State::failed;
 }
 
-void UavNode::on_mission(const std::shared_ptr<const MissionSample>& sample) {
+Counts UavNode::dropped() const {
+  Counts all = dropped_;
+  for (const auto* reader : {&clock_reader_, &state_reader_, &belief_reader_}) {
+    if (!*reader) continue;
+    for (const auto& [why, n] : (*reader)->dropped()) {
+      all[std::string(reason::kMalformed) + ": " + why] += n;
+    }
+  }
+  return all;
+}
+
+void UavNode::on_mission(const std::shared_ptr<const MissionSample>& sample,
+                         bus::WriterId writer) {
   if (state_ == State::waiting) {
+    mission_from_ = bus::participant_of(writer);
     if (!in_roster(sample->mission.scenario, config_.id)) {
       std::string ids;
       for (const UavSpec& u : sample->mission.scenario.uavs) {
@@ -91,6 +104,11 @@ void UavNode::on_mission(const std::shared_ptr<const MissionSample>& sample) {
     return;
   }
   log_.info("new mission " + sample->mission_id + " (the world restarted): re-briefing from tick 0");
+  mission_from_ = bus::participant_of(writer);
+  binding_ = {};
+  frames_.clear();
+  published_.clear();
+  newest_clock_tick_ = -1;
   pending_.clear();
   newest_.reset();
   team_.clear();
@@ -103,6 +121,7 @@ void UavNode::on_mission(const std::shared_ptr<const MissionSample>& sample) {
 
 bool UavNode::brief(const std::shared_ptr<const MissionSample>& sample) {
   mission_ = sample;
+  trust_.emplace(mission_->mission);
   make_readers();
   if (config_.identity_check > 0.0 && state_ == State::waiting) {
     state_ = State::checking_id;
@@ -115,11 +134,7 @@ bool UavNode::brief(const std::shared_ptr<const MissionSample>& sample) {
 }
 
 void UavNode::make_readers() {
-  bus::ReaderOptions options;
-  options.mode = mission_->mode;
-  options.uavs = static_cast<std::int32_t>(mission_->mission.scenario.uavs.size());
-  options.targets = static_cast<std::int32_t>(mission_->mission.scenario.targets.size());
-  options.mission = &mission_->mission;
+  const bus::ReaderOptions options = reader_options(*mission_);
   // Lockstep: the clock brings the teammates' states, and a teammates' reader would make every
   // UAV discover every other (through a discovery server too, which passes on only the
   // participants a client shares a topic with): it is made only for the duplicate-id check.
@@ -132,17 +147,26 @@ void UavNode::make_readers() {
   // Lockstep: snapshots brief only a late joiner, which makes its reader when it finds it is one.
   belief_reader_.reset();
   if (!lockstep()) {
-    belief_reader_ = bus_.read_beliefs(options, [this](const auto& b, bus::WriterId) { on_belief(b); });
+    belief_reader_ =
+        bus_.read_beliefs(options, [this](const auto& b, bus::WriterId w) { on_belief(b, w); });
   }
   // Lockstep: each tick is answered on the transport's thread as it arrives (bus.hpp), as the bare
   // barrier does; handing it to the main thread cost two more context switches per UAV and tick.
   bus::ReaderOptions clock_options = options;
   clock_options.on_arrival = lockstep();
   clock_reader_ =
-      bus_.read_clock(clock_options, [this](const auto& c, bus::WriterId) { on_clock(c); });
+      bus_.read_clock(clock_options, [this](const auto& c, bus::WriterId w) { on_clock(c, w); });
 }
 
 void UavNode::go_live() {
+  const double mission_vmax = mission_->mission.scenario.uav.vmax;
+  if (config_.agent.vmax && *config_.agent.vmax > mission_vmax) {
+    // Every receiver drops a state that flew faster than the mission's vmax (trust.hpp).
+    fail(kExitUsage, "--vmax " + std::to_string(*config_.agent.vmax) + " exceeds the mission's " +
+                         std::to_string(mission_vmax) +
+                         " m/s: the world and the team would drop our states");
+    return;
+  }
   if (lockstep()) state_reader_.reset();  // the check is over; the clock brings the team
   if (!state_writer_) {
     state_writer_ = bus_.state_writer(mission_->mode);
@@ -171,13 +195,52 @@ void UavNode::check_id() {
 void UavNode::publish(const UavState& state) {
   state_writer_->write(StateSample{mission_->mission_id, config_.session, state});
   last_write_ = last_state_ = time_.now();
+  if (published_.empty() || published_.back().tick != state.tick) published_.push_back(state);
+  while (published_.size() > static_cast<std::size_t>(kFramesKept)) published_.pop_front();
+}
+
+void UavNode::raise_id_fault(const std::string& detail) {
+  if (faults_[fault::kIdInUse]++ == 0) {
+    log_.warning("another writer publishes as UAV " + std::to_string(config_.id) + " (" + detail +
+                 "): two UAVs share an id; the report counts it");
+  }
+}
+
+// What the world relays under our id must be a state we wrote: anything else is another writer
+// flying our id (one the world took for us).
+void UavNode::check_own_relay(const ClockSample& clock) {
+  for (const UavState& s : clock.states) {
+    if (s.uav != config_.id) continue;
+    const auto ours = std::find_if(published_.begin(), published_.end(),
+                                   [&](const UavState& p) { return p.tick == s.tick; });
+    if (ours == published_.end() || ours->position != s.position || ours->heading != s.heading) {
+      raise_id_fault("the clock of tick " + std::to_string(clock.tick) +
+                     " relays a state we did not write");
+    }
+    return;
+  }
 }
 
 // Each clock carries our camera frame and, in lockstep, exactly the teammates' states the world
 // used for that tick: what the in-process runner of old handed each agent.
-void UavNode::on_clock(const std::shared_ptr<const ClockSample>& clock) {
+void UavNode::on_clock(const std::shared_ptr<const ClockSample>& clock, bus::WriterId writer) {
   if (clock->mission_id != mission_->mission_id) return;
   if (state_ == State::finishing || state_ == State::finished || state_ == State::failed) return;
+  // Only the mission's own world writes its clock: on an open bus anyone could say "finished".
+  if (bus::participant_of(writer) != mission_from_) {
+    ++dropped_[reason::kForeignWorld];
+    return;
+  }
+  if (const char* why = trust_->tick_and_time(clock->tick, clock->time, trust_->last_tick())) {
+    ++dropped_[why];
+    return;
+  }
+  newest_clock_tick_ = std::max(newest_clock_tick_, clock->tick);
+  if (lockstep()) {
+    check_own_relay(*clock);
+  } else {
+    frames_.add(*clock);
+  }
   if (clock->finished) {
     // The last clock carries no frames: that is the end, not being left out of the team.
     last_clock_came_ = true;
@@ -235,15 +298,43 @@ void UavNode::step(const ClockSample& clock, const CameraFrame& frame) {
   for (const BeliefSnapshot& b : snapshots_) agent_->merge_snapshot(b, up_to);
   snapshots_.clear();
   std::vector<UavState> heard;
-  if (!lockstep()) {
-    for (const auto& [id, t] : team_) heard.push_back(t.latest);
-  }
+  if (!lockstep()) heard = heard_team();
   const UavState& next = agent_->step(frame, lockstep() ? clock.states : heard);
   last_stepped_ = frame.tick;
   publish(next);
   if (next.tick % snapshot_interval(s) == 0) {
-    belief_writer_->write(BeliefSample{mission_->mission_id, agent_->snapshot()});
+    belief_writer_->write(
+        BeliefSample{mission_->mission_id, agent_->snapshot(), dropped(), faults_});
   }
+}
+
+std::vector<UavState> UavNode::heard_team() {
+  std::vector<UavState> heard;
+  heard.reserve(team_.size());
+  for (auto& [id, t] : team_) {
+    UavState h = t.latest;
+    for (auto it = t.sightings.begin(); it != t.sightings.end();) {
+      switch (frames_.check(id, it->first, it->second)) {
+        case FrameLog::Verdict::verified:
+          h.observed.insert(h.observed.end(), it->second.begin(), it->second.end());
+          it = t.sightings.erase(it);
+          break;
+        case FrameLog::Verdict::later:
+          ++it;  // our clock with that frame has not come yet
+          break;
+        case FrameLog::Verdict::earlier:
+          ++dropped_[reason::kUnverifiable];
+          it = t.sightings.erase(it);
+          break;
+        case FrameLog::Verdict::mismatch:
+          ++dropped_[reason::kNotFramed];
+          it = t.sightings.erase(it);
+          break;
+      }
+    }
+    heard.push_back(std::move(h));
+  }
+  return heard;
 }
 
 void UavNode::on_state(const std::shared_ptr<const StateSample>& sample, bus::WriterId writer) {
@@ -255,24 +346,61 @@ void UavNode::on_state(const std::shared_ptr<const StateSample>& sample, bus::Wr
                            " is already flying on this domain (another uavcov-uav --id " +
                            std::to_string(config_.id) +
                            " is running); refusing to start a second one");
-    } else if (foreign_sessions_.insert(sample->session).second) {
-      log_.warning("another process publishes as UAV " + std::to_string(config_.id) +
-                   " (session " + std::to_string(sample->session) + "): two UAVs share an id");
+    } else {
+      foreign_sessions_.insert(sample->session);
+      raise_id_fault("session " + std::to_string(sample->session));
     }
     return;
   }
-  if (lockstep() || sample->mission_id != mission_->mission_id) return;
-  if (!in_roster(mission_->mission.scenario, s.uav)) return;
+  if (lockstep()) return;
+  if (sample->mission_id != mission_->mission_id) {
+    ++dropped_[reason::kOtherMission];
+    return;
+  }
+  if (!in_roster(mission_->mission.scenario, s.uav)) {
+    ++dropped_[reason::kOutsideRoster];
+    return;
+  }
+  // Only a plausible state binds a free id: a lie must not lock the true teammate out.
+  if (const auto holder = binding_.holder(s.uav);
+      holder && bus::participant_of(*holder) != bus::participant_of(writer)) {
+    ++dropped_[reason::kAnotherWriter];
+    return;
+  }
+  if (take_teammate(*sample, writer)) binding_.accept(s.uav, writer);
+}
+
+// Real time: a teammate's state, heard directly. Its pose is checked against the mission and its
+// previous one; its sightings wait until our clock brings the frame they claim.
+bool UavNode::take_teammate(const StateSample& sample, bus::WriterId writer) {
+  const UavState& s = sample.state;
   const auto [it, fresh] = team_.try_emplace(s.uav);
   Teammate& t = it->second;
-  if (!fresh && t.writer == writer && s.tick <= t.latest.tick) return;  // an older state
+  const bool same_process = !fresh && bus::participant_of(t.writer) == bus::participant_of(writer);
+  if (same_process && s.tick <= t.latest.tick) return true;  // an older state, or one we have
+  if (const char* why =
+          trust_->state(s, same_process ? &t.latest : nullptr, clock_tick() + kTickWindow)) {
+    ++dropped_[why];
+    if (fresh) team_.erase(it);
+    return false;
+  }
   if (fresh && state_writer_) {
     log_.info("teammate " + std::to_string(s.uav) + " joined: partition over " +
               std::to_string(team_.size() + 1) + " UAVs");
   }
+  if (!same_process) t.sightings.clear();
+  if (!s.observed.empty()) {
+    t.sightings.emplace_back(s.tick, s.observed);
+    if (t.sightings.size() > static_cast<std::size_t>(kFramesKept)) {
+      ++dropped_[reason::kUnverifiable];
+      t.sightings.pop_front();
+    }
+  }
   t.latest = s;
+  t.latest.observed.clear();
   t.writer = writer;
   t.heard = time_.now();
+  return true;
 }
 
 void UavNode::forget_teammate(UavId id, const std::string& why) {
@@ -284,6 +412,7 @@ void UavNode::forget_teammate(UavId id, const std::string& why) {
 // A teammate whose state writer lost its liveliness (killed, or cut off by a partition) leaves
 // our partition until its states come again.
 void UavNode::on_lost(bus::WriterId writer) {
+  binding_.release(writer);
   for (const auto& [id, t] : team_) {
     if (t.writer == writer) {
       forget_teammate(id, "liveliness");
@@ -303,8 +432,24 @@ void UavNode::watch_teammates() {
   }
 }
 
-void UavNode::on_belief(const std::shared_ptr<const BeliefSample>& sample) {
+void UavNode::on_belief(const std::shared_ptr<const BeliefSample>& sample, bus::WriterId writer) {
   if (sample->snapshot.uav == config_.id || sample->mission_id != mission_->mission_id) return;
+  if (!in_roster(mission_->mission.scenario, sample->snapshot.uav)) {
+    ++dropped_[reason::kOutsideRoster];
+    return;
+  }
+  // Real time binds each id to one process (its states' liveliness frees it); a lockstep late
+  // joiner reads the snapshots once, with no state reader to tell a restarted teammate.
+  if (const auto holder = binding_.holder(sample->snapshot.uav);
+      state_reader_ && holder && bus::participant_of(*holder) != bus::participant_of(writer)) {
+    ++dropped_[reason::kAnotherWriter];
+    return;
+  }
+  const Scenario& s = mission_->mission.scenario;
+  if (const char* why = trust_->belief(sample->snapshot, s.time_of(clock_tick() + kTickWindow))) {
+    ++dropped_[why];
+    return;
+  }
   snapshots_.push_back(sample->snapshot);
   if (state_ == State::joining) brief_late_joiner();
 }
@@ -390,13 +535,9 @@ void UavNode::poll() {
     case State::joining:
       if (!belief_reader_) {
         log_.info("joined a mission in flight: reading the teammates' belief snapshots first");
-        bus::ReaderOptions options;
-        options.mode = mission_->mode;
-        options.uavs = static_cast<std::int32_t>(mission_->mission.scenario.uavs.size());
-        options.targets = static_cast<std::int32_t>(mission_->mission.scenario.targets.size());
-        options.mission = &mission_->mission;
-        belief_reader_ =
-            bus_.read_beliefs(options, [this](const auto& b, bus::WriterId) { on_belief(b); });
+        belief_reader_ = bus_.read_beliefs(reader_options(*mission_), [this](const auto& b, bus::WriterId w) {
+          on_belief(b, w);
+        });
       }
       brief_late_joiner();
       break;

@@ -5,6 +5,7 @@
 // mission in flight, noticing teammates and the world come and go, and the end.
 #include "bus.hpp"
 #include "node.hpp"
+#include "trust.hpp"
 #include "uav_agent.hpp"
 
 #include <deque>
@@ -59,19 +60,35 @@ class UavNode final : public Node {
   std::vector<UavId> teammates() const;
   // Whether the mission's last clock came (not only a stop signal).
   bool flew_to_the_end() const { return last_clock_came_; }
+  // Samples dropped so far, by reason (trust.hpp), malformed ones included; and what the UAV
+  // noticed about itself (another writer with its id). Its belief snapshots carry both.
+  Counts dropped() const;
+  const Counts& faults() const { return faults_; }
 
  private:
   struct Teammate {
-    UavState latest;
+    UavState latest;  // its pose; sightings wait in `sightings` until checked
     bus::WriterId writer = 0;
     double heard = 0.0;
+    // Sightings its states carried, by state tick, until the frame they claim has come in a
+    // clock of ours (real time: a teammate's state can overtake our clock).
+    std::deque<std::pair<Tick, std::vector<Observation>>> sightings;
   };
 
-  void on_mission(const std::shared_ptr<const MissionSample>& sample);
-  void on_clock(const std::shared_ptr<const ClockSample>& clock);
+  void on_mission(const std::shared_ptr<const MissionSample>& sample, bus::WriterId writer);
+  void on_clock(const std::shared_ptr<const ClockSample>& clock, bus::WriterId writer);
   void on_state(const std::shared_ptr<const StateSample>& sample, bus::WriterId writer);
   void on_lost(bus::WriterId writer);
-  void on_belief(const std::shared_ptr<const BeliefSample>& sample);
+  void on_belief(const std::shared_ptr<const BeliefSample>& sample, bus::WriterId writer);
+  // Whether the state was plausible (taken, or older than one taken).
+  bool take_teammate(const StateSample& sample, bus::WriterId writer);
+  // The teammates' latest poses with the sightings that checked out against our frames.
+  std::vector<UavState> heard_team();
+  // Lockstep: the clock relays a state under our id that we never wrote.
+  void check_own_relay(const ClockSample& clock);
+  void raise_id_fault(const std::string& detail);
+  // The newest tick of our mission's clock that we have seen (0 before the first).
+  Tick clock_tick() const { return newest_clock_tick_ < 0 ? 0 : newest_clock_tick_; }
 
   bool brief(const std::shared_ptr<const MissionSample>& sample);
   void make_readers();
@@ -96,6 +113,14 @@ class UavNode final : public Node {
   State state_ = State::waiting;
   int exit_status_ = 0;
   std::shared_ptr<const MissionSample> mission_;
+  std::uint32_t mission_from_ = 0;  // the participant that published it: its world
+  std::optional<Plausibility> trust_;
+  WriterBinding binding_;     // teammates' ids to their processes (real time)
+  FrameLog frames_;           // real time: every UAV's frames from our clocks
+  std::deque<UavState> published_;  // our latest states, to check what the clock relays
+  Tick newest_clock_tick_ = -1;
+  Counts dropped_;
+  Counts faults_;
   std::optional<UavAgent> agent_;
   std::unique_ptr<bus::Reader> mission_reader_;
   std::unique_ptr<bus::Reader> clock_reader_;

@@ -24,11 +24,10 @@ WorldNode::WorldNode(WorldConfig config, bus::Bus& bus, const Timebase& time, Lo
       bus_(bus),
       time_(time),
       log_(log),
-      sim_(config_.scenario, config_.terrain) {
-  briefing_.mission_id = config_.mission_id;
-  briefing_.mode = config_.mode;
-  briefing_.rate = config_.rate;
-  briefing_.mission = as_briefed(make_mission(config_.scenario), config_.mission_id);
+      sim_(config_.scenario, config_.terrain),
+      briefing_{config_.mission_id, config_.mode, config_.rate,
+                as_briefed(make_mission(config_.scenario), config_.mission_id)},
+      trust_(briefing_.mission) {
   last_tick_ = config_.scenario.tick_count();
   for (const UavSpec& u : config_.scenario.uavs) uavs_[u.id];
 }
@@ -41,11 +40,7 @@ void WorldNode::start() {
   mission_writer_->write(briefing_);
   terrain_writer_->write(
       TerrainSample{config_.mission_id, config_.scenario.terrain.kind, config_.terrain});
-  bus::ReaderOptions options;
-  options.mode = config_.mode;
-  options.uavs = static_cast<std::int32_t>(config_.scenario.uavs.size());
-  options.targets = static_cast<std::int32_t>(config_.scenario.targets.size());
-  options.mission = &briefing_.mission;
+  const bus::ReaderOptions options = reader_options(briefing_);
   state_reader_ = bus_.read_states(
       options, [this](const auto& s, bus::WriterId w) { on_state(s, w); },
       [this](bus::WriterId w) { on_lost(w); });
@@ -70,17 +65,73 @@ std::vector<UavId> WorldNode::live_uavs() const {
   return ids;
 }
 
-void WorldNode::on_state(const std::shared_ptr<const StateSample>& sample, bus::WriterId writer) {
-  if (sample->mission_id != config_.mission_id) {
-    ++other_mission_;
+Counts WorldNode::dropped() const {
+  Counts all = dropped_;
+  if (state_reader_) {
+    for (const auto& [why, n] : state_reader_->dropped()) {
+      all[std::string(reason::kMalformed) + ": " + why] += n;
+    }
+  }
+  return all;
+}
+
+std::shared_ptr<const StateSample> WorldNode::checked(
+    const std::shared_ptr<const StateSample>& sample, bus::WriterId writer, UavSlot& slot) {
+  const UavState& s = sample->state;
+  const std::uint32_t from = bus::participant_of(writer);
+  if (slot.accepted && slot.accepted_from != from) slot.accepted.reset();
+  // A UAV answers tick k with its state of tick k + 1; before tick 0 it has only its tick-0 one.
+  const Tick latest = std::max<Tick>(tick_, 0) + 1;
+  if (const char* why = trust_.state(s, slot.accepted ? &*slot.accepted : nullptr, latest)) {
+    ++dropped_[why];
+    return nullptr;
+  }
+  std::shared_ptr<const StateSample> result = sample;
+  switch (sent_frames_.check(s.uav, s.tick, s.observed)) {
+    case FrameLog::Verdict::verified:
+      break;
+    case FrameLog::Verdict::earlier: {
+      // A frame too old to check (a UAV announcing its state after a long cut): the pose stands,
+      // the sightings do not travel on.
+      ++dropped_[reason::kUnverifiable];
+      auto stripped = std::make_shared<StateSample>(*sample);
+      stripped->state.observed.clear();
+      result = std::move(stripped);
+      break;
+    }
+    case FrameLog::Verdict::mismatch:
+    case FrameLog::Verdict::later:
+      ++dropped_[reason::kNotFramed];
+      return nullptr;
+  }
+  slot.accepted = result->state;
+  slot.accepted->observed.clear();
+  slot.accepted_from = from;
+  return result;
+}
+
+void WorldNode::on_state(const std::shared_ptr<const StateSample>& incoming,
+                         bus::WriterId writer) {
+  if (incoming->mission_id != config_.mission_id) {
+    ++dropped_[reason::kOtherMission];
     return;
   }
-  const auto it = uavs_.find(sample->state.uav);
+  const auto it = uavs_.find(incoming->state.uav);
   if (it == uavs_.end()) {
-    ++unknown_uav_;
+    ++dropped_[reason::kOutsideRoster];
+    return;
+  }
+  // The process that holds the id writes it until it is lost; another is dropped meanwhile. Only
+  // a plausible state binds a free id: a lie must not lock the true UAV out.
+  if (const auto holder = binding_.holder(incoming->state.uav);
+      holder && bus::participant_of(*holder) != bus::participant_of(writer)) {
+    ++dropped_[reason::kAnotherWriter];
     return;
   }
   UavSlot& slot = it->second;
+  const std::shared_ptr<const StateSample> sample = checked(incoming, writer, slot);
+  if (!sample) return;
+  binding_.accept(incoming->state.uav, writer);
   slot.writer = writer;
   if (!slot.live) {
     slot.live = true;
@@ -99,6 +150,7 @@ void WorldNode::on_state(const std::shared_ptr<const StateSample>& sample, bus::
 }
 
 void WorldNode::on_lost(bus::WriterId writer) {
+  binding_.release(writer);
   for (auto& [id, slot] : uavs_) {
     if (!slot.live || slot.writer != writer) continue;
     slot.live = false;
@@ -222,8 +274,12 @@ void WorldNode::publish_tick(Tick k, bool finished) {
     const TickCoverage coverage =
         compute_coverage(config_.scenario.camera, *config_.terrain, truth, positions);
     clock.frames = sim_.camera_frames(k, truth, positions, coverage);
-    for (const CameraFrame& f : clock.frames) uavs_[f.uav].framed = k;
+    for (const CameraFrame& f : clock.frames) {
+      uavs_[f.uav].framed = k;
+      sent_frames_.add(f);
+    }
   }
+  clock.dropped = dropped();
   truth_writer_->write(TruthSample{config_.mission_id, k, t, std::move(truth)});
   clock_writer_->write(std::move(clock));
 }
@@ -266,14 +322,14 @@ void WorldNode::poll() {
       const double wall = now - flying_since_;
       char line[200];
       std::snprintf(line, sizeof line,
-                    "%lld ticks in %.2f s (%.0f ticks/s), %lld barrier timeouts, %lld malformed "
-                    "states dropped",
+                    "%lld ticks in %.2f s (%.0f ticks/s), %lld barrier timeouts, %lld states "
+                    "dropped (malformed or implausible)",
                     static_cast<long long>(tick_), wall,
                     wall > 0 ? static_cast<double>(tick_) / wall : 0.0,
                     static_cast<long long>(barrier_timeouts_),
                     static_cast<long long>([this] {
                       std::int64_t n = 0;
-                      for (const auto& [why, count] : state_reader_->dropped()) n += count;
+                      for (const auto& [why, count] : dropped()) n += count;
                       return n;
                     }()));
       log_.info(line);

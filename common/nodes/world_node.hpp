@@ -7,6 +7,7 @@
 #include "node.hpp"
 #include "scenario.hpp"
 #include "terrain.hpp"
+#include "trust.hpp"
 #include "world_sim.hpp"
 
 #include <deque>
@@ -57,8 +58,9 @@ class WorldNode final : public Node {
   std::int64_t barrier_timeouts() const { return barrier_timeouts_; }
   // The UAVs in the team now (their states come, their liveliness holds), by id.
   std::vector<UavId> live_uavs() const;
-  // UAV state samples of another mission (a UAV still on an earlier one, or not briefed yet).
-  std::int64_t other_mission_states() const { return other_mission_; }
+  // Every state sample dropped so far, by reason (trust.hpp), malformed ones included: what the
+  // clock tells the monitor.
+  Counts dropped() const;
 
  private:
   struct UavSlot {
@@ -69,9 +71,17 @@ class WorldNode final : public Node {
     // (a UAV that joins during a barrier was sent no frame to answer).
     std::optional<Tick> framed;
     bus::WriterId writer = 0;
+    // The last state accepted from the process that holds the id: the reference of the next
+    // state's reach (trust.hpp). Another process starts again from the roster's pose.
+    std::optional<UavState> accepted;
+    std::uint32_t accepted_from = 0;
   };
 
   void on_state(const std::shared_ptr<const StateSample>& sample, bus::WriterId writer);
+  // The sample, or the same with its sightings stripped, when it is plausible; null otherwise
+  // (dropped and counted).
+  std::shared_ptr<const StateSample> checked(const std::shared_ptr<const StateSample>& sample,
+                                             bus::WriterId writer, UavSlot& slot);
   void on_lost(bus::WriterId writer);
   void check_start();
   void fly();
@@ -101,9 +111,11 @@ class WorldNode final : public Node {
   double phase_since_ = 0.0;    // when the current wait (team, monitor, barrier) began
   double flying_since_ = 0.0;
   std::int64_t barrier_timeouts_ = 0;
-  std::int64_t other_mission_ = 0;
-  std::int64_t unknown_uav_ = 0;
   bool monitor_wait_told_ = false;
+  Plausibility trust_;
+  WriterBinding binding_;
+  FrameLog sent_frames_;  // what the camera told each UAV: its states' sightings are checked
+  Counts dropped_;
 };
 
 }  // namespace uavcov::nodes

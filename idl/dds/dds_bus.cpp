@@ -29,13 +29,17 @@ thread_local bool t_on_receive_thread = false;
 // The first few drops of each reader are told; one kind flooding must not hide another.
 constexpr int kDropsTold = 5;
 
+// A writer's GUID as a WriterId (bus.hpp): the upper half hashes its participant's GUID prefix
+// (FNV-1a), the lower half is its entity id, so writers of one process share the upper half.
 bus::WriterId writer_id(const dds::InstanceHandle_t& handle) {
-  std::uint64_t x = 1469598103934665603ULL;  // FNV-1a over the writer's GUID
-  for (std::size_t i = 0; i < 16; ++i) {
-    x ^= handle.value[i];
-    x *= 1099511628211ULL;
+  std::uint32_t prefix = 2166136261u;
+  for (std::size_t i = 0; i < 12; ++i) {
+    prefix ^= handle.value[i];
+    prefix *= 16777619u;
   }
-  return x == 0 ? 1 : x;
+  std::uint32_t entity = 0;
+  for (std::size_t i = 12; i < 16; ++i) entity = (entity << 8) | handle.value[i];
+  return (static_cast<bus::WriterId>(prefix == 0 ? 1 : prefix) << 32) | entity;
 }
 
 std::optional<MissionSample> convert(const wire::Mission& w, const Expectations&, std::string* why) {

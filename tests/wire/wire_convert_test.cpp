@@ -65,6 +65,7 @@ TEST(WireConvert, ClockRoundTripsWholeWithStatesAndFramesOfItsTick) {
   sent.barrier_timeouts = 3;
   sent.states = {state(1, 17), state(2, 16)};
   sent.frames = {frame(1, 17), frame(2, 17)};
+  sent.dropped = {{"tick ahead of the receiver's clock", 2}, {"malformed: NaN", 1}};
   std::string why;
   const auto back = from_wire(to_wire(sent), kExpect, &why);
   ASSERT_TRUE(back) << why;
@@ -85,7 +86,11 @@ TEST(WireConvert, TruthFrameRoundTripsSortedByTarget) {
 }
 
 TEST(WireConvert, BeliefSnapshotRoundTripsWhole) {
-  const BeliefSample sent{"m", {1, 3.0, {{2, 2.5, observation(2, 2.5), 2}, {4, 0.0, observation(4, 0.0), 0}}}};
+  BeliefSample sent;
+  sent.mission_id = "m";
+  sent.snapshot = {1, 3.0, {{2, 2.5, observation(2, 2.5), 2}, {4, 0.0, observation(4, 0.0), 0}}};
+  sent.dropped["pose outside the region"] = 4;
+  sent.faults["another writer publishes this UAV's id"] = 1;
   std::string why;
   const auto back = from_wire(to_wire(sent), kExpect, &why);
   ASSERT_TRUE(back) << why;
@@ -258,7 +263,7 @@ TEST(WireConvert, TruthFrameWithNonFiniteHeightIsDropped) {
 }
 
 TEST(WireConvert, BeliefOfAnUnknownObserverIsDropped) {
-  const BeliefSample b{"m", {1, 3.0, {{2, 2.5, observation(2, 2.5), 9}}}};
+  const BeliefSample b{"m", {1, 3.0, {{2, 2.5, observation(2, 2.5), 9}}}, {}, {}};
   std::string why;
   EXPECT_FALSE(from_wire(to_wire(b), kExpect, &why));
   EXPECT_EQ(why, "unknown observer id");

@@ -25,7 +25,9 @@ int main(int argc, char** argv) {
       "Options");
   options.add_options()
       ("help,h", "show this help")
-      ("out", po::value(&out), "report folder (default: runs/<mission id>)");
+      ("out", po::value(&out),
+       "report folder (default: runs/<mission id>); given, its checkpoint.txt keeps the "
+       "statistics as they come, and a monitor restarted with the same --out carries on from it");
   uavcov::shell::add_shell_options(options, shell);
   uavcov::wire::BusOptions bus_options;
   try {
@@ -45,6 +47,12 @@ int main(int argc, char** argv) {
     uavcov::shell::StderrLog log("monitor", shell.quiet);
     uavcov::shell::SteadyTimebase time;
     config.progress_period = isatty(STDERR_FILENO) != 0 ? 0.5 : 5.0;
+    // With a folder known before the mission, the statistics go to its checkpoint as they come:
+    // a monitor restarted with the same --out after a crash carries on from them.
+    if (!out.empty()) {
+      std::filesystem::create_directories(out);
+      config.checkpoint = std::filesystem::path(out) / uavcov::kCheckpointFile;
+    }
     uavcov::wire::DdsBus bus(bus_options, stop.doorbell(), log);
     uavcov::nodes::MonitorNode node(config, bus, time, log);
     // Batches of about 8 ticks (a clock and a truth sample each), well inside the world's 32-tick

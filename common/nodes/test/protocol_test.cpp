@@ -1,17 +1,20 @@
 // The protocol between world, UAVs and monitor, on the in-memory bus with a manual clock: the
 // cases that once needed real processes in network namespaces (late joiner, duplicate id, lost
 // and rejoining UAV, world restart, monitor started late) as ordinary unit tests.
+#include "briefing.hpp"
 #include "default_mission.hpp"
 #include "memory_bus.hpp"
 #include "mission_runner.hpp"
 #include "monitor_node.hpp"
 #include "scenario_loader.hpp"
+#include "trust.hpp"
 #include "uav_node.hpp"
 #include "world_node.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <list>
 #include <memory>
 #include <sstream>
@@ -93,7 +96,11 @@ class Protocol : public ::testing::Test {
     return spawn<UavNode>("uav " + std::to_string(id), c);
   }
 
-  MonitorNode& monitor() { return spawn<MonitorNode>("monitor", MonitorConfig{}); }
+  MonitorNode& monitor(std::filesystem::path checkpoint = {}) {
+    MonitorConfig c;
+    c.checkpoint = std::move(checkpoint);
+    return spawn<MonitorNode>("monitor", std::move(c));
+  }
 
   // The death of a process: its node (readers and writers) goes, then its participant.
   void kill(Node& node) {
@@ -130,12 +137,48 @@ class Protocol : public ::testing::Test {
 
   std::string trace() const { return log_.text(); }
 
+  // A participant of ours that lies: well-formed samples, of the mission's id, from a process
+  // that is not the one it claims to be (on an open bus anyone may join; on a secured one, any
+  // UAV's certificate).
+  bus::Bus& liar() {
+    if (!liar_) liar_ = bus_.join("liar");
+    return *liar_;
+  }
+  void lie(const StateSample& sample) {
+    if (!liar_states_) liar_states_ = liar().state_writer(TimeMode::realtime);
+    liar_states_->write(sample);
+  }
+  void lie(const ClockSample& sample) {
+    if (!liar_clock_) liar_clock_ = liar().clock_writer(TimeMode::realtime);
+    liar_clock_->write(sample);
+  }
+  void lie(const BeliefSample& sample) {
+    if (!liar_beliefs_) liar_beliefs_ = liar().belief_writer();
+    liar_beliefs_->write(sample);
+  }
+  // A state of `id` at `tick` of the mission `s`, at `where`.
+  static StateSample forged(const Scenario& s, const std::string& mission, UavId id, Tick tick,
+                            Vec2 where) {
+    StateSample f;
+    f.mission_id = mission;
+    f.session = 666;
+    f.state.uav = id;
+    f.state.tick = tick;
+    f.state.time = s.time_of(tick);
+    f.state.position = where;
+    return f;
+  }
+
   ManualTimebase time_;
   // Half the liveliness lease of the DDS QoS: every writer must assert its liveliness with that
   // margin to jitter (a UAV does every quarter lease), or a test loses it.
   bus::MemoryBus bus_{time_, 0.5 * bus::kLivelinessLease};
   SharedLog log_{time_};
   std::list<Process> processes_;
+  std::unique_ptr<bus::Bus> liar_;
+  std::unique_ptr<bus::Writer<StateSample>> liar_states_;
+  std::unique_ptr<bus::Writer<ClockSample>> liar_clock_;
+  std::unique_ptr<bus::Writer<BeliefSample>> liar_beliefs_;
 };
 
 std::vector<UavId> ids(std::initializer_list<UavId> list) { return list; }
@@ -232,6 +275,13 @@ TEST_F(Protocol, AUavWhoseProcessDiesLeavesTheTeamAndTheOthersFinish) {
   const auto report = m.report(0.0);
   ASSERT_TRUE(report);
   EXPECT_DOUBLE_EQ(report->observed_to, 100.0);
+  // AND the report names the UAV lost, when, and that it never came back
+  EXPECT_TRUE(report->end.complete);
+  ASSERT_EQ(report->team_changes.size(), 1u);
+  EXPECT_EQ(report->team_changes[0].uav, 2);
+  EXPECT_GE(report->team_changes[0].left, 10.0);
+  EXPECT_LE(report->team_changes[0].left, 10.2);
+  EXPECT_FALSE(report->team_changes[0].back);
 }
 
 TEST_F(Protocol, ARestartedWorldIsANewMissionAndTheTeamIsRebriefedFromTickZero) {
@@ -314,5 +364,220 @@ TEST_F(Protocol, NobodyComingFailsTheWorldAfterItsStartTimeout) {
   EXPECT_GE(time_.now(), 3.0);
 }
 
+
+std::int64_t count_of(const std::map<std::string, std::int64_t>& counts, const char* why) {
+  const auto it = counts.find(why);
+  return it == counts.end() ? 0 : it->second;
+}
+
+TEST_F(Protocol, StatesAndBeliefsFromTheFutureAreDroppedCountedAndNeverDisplaceTheTeam) {
+  // GIVEN a real-time mission flying with UAV 1 (UAV 2 is late)
+  const Scenario s = fig9(60.0);
+  MonitorNode& m = monitor();
+  UavNode& first = uav(1);
+  WorldNode& w = world(s, "future", TimeMode::realtime, 1.0);
+  ASSERT_TRUE(run_until([&] { return w.tick() >= 50; }, 20.0)) << trace();
+  // WHEN a participant writes UAV 2's state at the mission's last tick, from its start pose, and
+  // a belief of UAV 2 whose every target was seen at the mission's end
+  lie(forged(s, "future", 2, s.tick_count(), s.uavs[1].position));
+  BeliefSample belief;
+  belief.mission_id = "future";
+  belief.snapshot.uav = 2;
+  belief.snapshot.time = s.duration;
+  for (const TargetSpec& t : s.targets) {
+    TargetBeliefEntry e;
+    e.target = t.id;
+    e.last_seen = s.duration;
+    e.measurement.target = t.id;
+    e.measurement.time = s.duration;
+    e.measurement.position = Vec2(50.0, 50.0);
+    e.observer = 2;
+    belief.snapshot.targets.push_back(e);
+  }
+  lie(belief);
+  ASSERT_TRUE(run_until([&] { return w.tick() >= 60; }, 5.0)) << trace();
+  // THEN the world and UAV 1 drop and count them, and UAV 2 is not in the team
+  EXPECT_EQ(count_of(w.dropped(), reason::kTickAhead), 1) << trace();
+  EXPECT_EQ(count_of(first.dropped(), reason::kTickAhead), 1) << trace();
+  EXPECT_EQ(count_of(first.dropped(), reason::kBeliefAhead), 1) << trace();
+  EXPECT_EQ(w.live_uavs(), ids({1}));
+  EXPECT_TRUE(first.teammates().empty());
+  // AND the true UAV 2, starting now, is taken into the team by both (the lie bound nothing)
+  UavNode& late = uav(2);
+  ASSERT_TRUE(run_until([&] {
+    return w.live_uavs() == ids({1, 2}) && first.teammates() == ids({2});
+  }, 10.0)) << trace();
+  ASSERT_TRUE(run_to_the_end(120.0)) << trace();
+  EXPECT_EQ(late.exit_status(), 0);
+  const auto report = m.report(0.0);
+  ASSERT_TRUE(report);
+  EXPECT_TRUE(report->end.complete);
+  EXPECT_EQ(report->dropped.at("world").at(reason::kTickAhead), 1);
+  EXPECT_EQ(report->dropped.at("uav1").at(reason::kTickAhead), 1);
+}
+
+TEST_F(Protocol, PosesOutsideTheRegionOrBeyondReachAreDroppedAndCounted) {
+  // GIVEN a real-time mission flying with UAV 1 alone
+  const Scenario s = fig9(60.0);
+  UavNode& first = uav(1);
+  WorldNode& w = world(s, "poses", TimeMode::realtime, 1.0);
+  ASSERT_TRUE(run_until([&] { return w.tick() >= 50; }, 20.0)) << trace();
+  // WHEN a participant writes UAV 2 far outside the region, then inside it but farther from
+  // UAV 2's start than vmax flies in the time since tick 0 (the region's other corner)
+  lie(forged(s, "poses", 2, w.tick(), Vec2(5000.0, 5000.0)));
+  ASSERT_TRUE(run_until([&] { return count_of(w.dropped(), reason::kOutsideRegion) > 0; }, 1.0))
+      << trace();
+  lie(forged(s, "poses", 2, w.tick(), Vec2(1.0, 1.0)));
+  ASSERT_TRUE(run_until([&] { return count_of(w.dropped(), reason::kBeyondReach) > 0; }, 1.0))
+      << trace();
+  // THEN neither pose reached the team: both receivers dropped and counted each
+  ASSERT_TRUE(run_until([&] { return w.tick() >= 60; }, 5.0)) << trace();
+  EXPECT_EQ(count_of(w.dropped(), reason::kOutsideRegion), 1);
+  EXPECT_EQ(count_of(w.dropped(), reason::kBeyondReach), 1);
+  EXPECT_EQ(count_of(first.dropped(), reason::kOutsideRegion), 1);
+  EXPECT_EQ(count_of(first.dropped(), reason::kBeyondReach), 1);
+  EXPECT_EQ(w.live_uavs(), ids({1}));
+  EXPECT_TRUE(first.teammates().empty());
+}
+
+TEST_F(Protocol, AFlyingUavsIdIsHeldByItsProcessAndAnotherWriterIsDropped) {
+  // GIVEN a real-time mission of two UAVs
+  const Scenario s = fig9(60.0);
+  UavNode& first = uav(1);
+  UavNode& second = uav(2);
+  WorldNode& w = world(s, "bound", TimeMode::realtime, 5.0);
+  ASSERT_TRUE(run_until([&] {
+    return w.tick() >= 50 && first.teammates() == ids({2});
+  }, 20.0)) << trace();
+  // WHEN a participant writes UAV 2's state where UAV 1 is (a pose made to stop it)
+  lie(forged(s, "bound", 2, w.tick(), first.agent()->state().position));
+  ASSERT_TRUE(run_until([&] { return w.tick() >= 60; }, 5.0)) << trace();
+  // THEN the world and UAV 1 drop it (the id is UAV 2's process's), and UAV 2 raises a fault
+  EXPECT_EQ(count_of(w.dropped(), reason::kAnotherWriter), 1) << trace();
+  EXPECT_EQ(count_of(first.dropped(), reason::kAnotherWriter), 1) << trace();
+  EXPECT_EQ(count_of(second.faults(), fault::kIdInUse), 1) << trace();
+  EXPECT_EQ(w.live_uavs(), ids({1, 2}));
+}
+
+TEST_F(Protocol, StatesOfIdsOutsideTheRosterAreCountedAndTheRosterStartsTheMission) {
+  // GIVEN states of 40 ids outside the roster, written before anyone is up
+  const Scenario s = fig9(20.0);
+  for (UavId id = 50; id < 90; ++id) lie(forged(s, "strangers", id, 0, Vec2(10.0, 10.0)));
+  // WHEN the roster's UAVs and the world start
+  MonitorNode& m = monitor();
+  uav(1);
+  uav(2);
+  WorldNode& w = world(s, "strangers", TimeMode::lockstep, 30.0);
+  // THEN the mission starts with the roster, long before the start timeout
+  ASSERT_TRUE(run_until([&] { return w.tick() >= 0; }, 5.0)) << trace();
+  EXPECT_EQ(w.live_uavs(), ids({1, 2}));
+  ASSERT_TRUE(run_to_the_end(60.0)) << trace();
+  // AND every stranger's state was counted (durable: the world read them when it started)
+  EXPECT_EQ(count_of(w.dropped(), reason::kOutsideRoster), 40) << trace();
+  const auto report = m.report(0.0);
+  ASSERT_TRUE(report);
+  EXPECT_EQ(report->dropped.at("world").at(reason::kOutsideRoster), 40);
+}
+
+TEST_F(Protocol, ReadersKeepRoomForStrangersBeyondTheRoster) {
+  MissionSample mission;
+  mission.mission = make_mission(fig9(20.0));
+  const bus::ReaderOptions options = reader_options(mission);
+  EXPECT_GE(options.uavs, 2 + 16);
+  EXPECT_GE(options.targets, 5 + 16);
+  EXPECT_EQ(options.mission, &mission.mission);
+}
+
+TEST_F(Protocol, AFinishedClockFromAnyoneButTheWorldIsIgnored) {
+  // GIVEN a lockstep mission of two UAVs
+  const Scenario s = fig9(50.0);
+  MonitorNode& m = monitor();
+  UavNode& a = uav(1);
+  UavNode& b = uav(2);
+  WorldNode& w = world(s, "forged-end", TimeMode::lockstep, 5.0);
+  ASSERT_TRUE(run_until([&] { return w.tick() >= 100; }, 10.0)) << trace();
+  // WHEN another participant writes the mission's clock saying it is finished
+  ClockSample end;
+  end.mission_id = "forged-end";
+  end.tick = w.tick() + 1;
+  end.time = s.time_of(end.tick);
+  end.finished = true;
+  lie(end);
+  ASSERT_TRUE(run_until([&] { return w.tick() >= 120; }, 5.0)) << trace();
+  // THEN the UAVs fly on, and they and the monitor count the forged clock
+  EXPECT_EQ(a.state(), UavNode::State::flying);
+  EXPECT_EQ(b.state(), UavNode::State::flying);
+  EXPECT_EQ(count_of(a.dropped(), reason::kForeignWorld), 1);
+  EXPECT_EQ(count_of(b.dropped(), reason::kForeignWorld), 1);
+  // AND the mission flies to its end, and the report says so
+  ASSERT_TRUE(run_to_the_end(60.0)) << trace();
+  EXPECT_TRUE(a.flew_to_the_end());
+  const auto report = m.report(0.0);
+  ASSERT_TRUE(report);
+  EXPECT_TRUE(report->end.complete);
+  EXPECT_EQ(report->end.by, "world");
+  EXPECT_DOUBLE_EQ(report->observed_to, 50.0);
+  EXPECT_EQ(report->dropped.at("monitor").at(reason::kForeignWorld), 1);
+}
+
+TEST_F(Protocol, AMissionCutShortSaysSoInItsReport) {
+  // GIVEN a lockstep mission flying
+  MonitorNode& m = monitor();
+  uav(1);
+  uav(2);
+  WorldNode& w = world(fig9(50.0), "cut-short", TimeMode::lockstep, 5.0);
+  ASSERT_TRUE(run_until([&] { return w.tick() >= 100; }, 10.0)) << trace();
+  // WHEN the world is stopped before the mission's last tick
+  w.stop();
+  ASSERT_TRUE(run_until([&] { return m.done(); }, 10.0)) << trace();
+  // THEN the report says the mission was cut short, by the world
+  const auto report = m.report(0.0);
+  ASSERT_TRUE(report);
+  EXPECT_FALSE(report->end.complete);
+  EXPECT_EQ(report->end.by, "world_stopped");
+  EXPECT_LT(report->observed_to, 50.0);
+}
+
+TEST_F(Protocol, AMonitorStoppedBeforeTheWorldsEndSaysSoInItsReport) {
+  MonitorNode& m = monitor();
+  uav(1);
+  uav(2);
+  WorldNode& w = world(fig9(50.0), "monitor-stopped", TimeMode::lockstep, 5.0);
+  ASSERT_TRUE(run_until([&] { return w.tick() >= 100; }, 10.0)) << trace();
+  m.stop();
+  const auto report = m.report(0.0);
+  ASSERT_TRUE(report);
+  EXPECT_FALSE(report->end.complete);
+  EXPECT_EQ(report->end.by, "monitor_stopped");
+}
+
+TEST_F(Protocol, AMonitorRestartedAfterACrashMergesWithItsCheckpoint) {
+  const std::filesystem::path folder = ::testing::TempDir() + "uavcov-checkpoint-test";
+  std::filesystem::remove_all(folder);
+  std::filesystem::create_directories(folder);
+  const std::filesystem::path file = folder / kCheckpointFile;
+  // GIVEN a lockstep mission whose monitor writes its statistics as it goes
+  MonitorNode& first = monitor(file);
+  uav(1);
+  uav(2);
+  WorldNode& w = world(fig9(50.0), "checkpoint", TimeMode::lockstep, 5.0);
+  ASSERT_TRUE(run_until([&] { return w.tick() >= 300; }, 20.0)) << trace();
+  // WHEN the monitor's process dies (no report written) and another starts on the same file
+  kill(first);
+  ASSERT_TRUE(run_until([&] { return w.tick() >= 350; }, 5.0)) << trace();
+  MonitorNode& second = monitor(file);
+  ASSERT_TRUE(run_to_the_end(60.0)) << trace();
+  // THEN its report covers the mission from tick 0: what the first one committed, then its own
+  const auto report = second.report(0.0);
+  ASSERT_TRUE(report);
+  EXPECT_EQ(report->observed_from, 0.0);
+  EXPECT_DOUBLE_EQ(report->observed_to, 50.0);
+  EXPECT_NE(trace().find("resumed from the checkpoint"), std::string::npos) << trace();
+  // (at most the ticks since the first monitor's last commit, 64, and those the world flew
+  // before the second matched, are missing)
+  EXPECT_GE(report->ticks_recorded + static_cast<std::int64_t>(report->ticks_missed.size()), 501 - 64 - 50 - 32);
+  EXPECT_GE(report->ticks_recorded, 300);
+  std::filesystem::remove_all(folder);
+}
 }  // namespace
 }  // namespace uavcov::nodes
