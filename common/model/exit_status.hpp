@@ -6,6 +6,9 @@ namespace uavcov {
 inline constexpr int kExitOk = 0;       // done: the mission flown, the report written
 inline constexpr int kExitFailure = 1;  // the run failed
 inline constexpr int kExitUsage = 2;    // bad usage or bad input; nothing ran
+// uavcov run: the mission flew to its end and its report stands, but a UAV's process died during
+// it and the team flew on without it (the report's team changes name it).
+inline constexpr int kExitUavLost = 3;
 
 // The node was done and well, and the process then failed while leaving the bus: Fast DDS 2.9.1
 // can abort a process while the team's participants leave together (an assertion in

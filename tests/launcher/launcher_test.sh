@@ -174,10 +174,10 @@ expect_file started.uav-1 started.uav-2
 [[ $(ls started.uav-* | wc -l) == 3 ]] || fail "not exactly 3 UAVs started"
 expect_args world three.yaml --domain 0
 
-# (b) A UAV fails: the launcher names it, shows the end of its stderr (even when quiet), stops
-# the others with SIGTERM and exits 1.
+# (b) --strict: a UAV fails and the launcher names it, shows the end of its stderr (even when
+# quiet), stops the others with SIGTERM and exits 1.
 new_case uav_fails uav_fails
-launch "$fig9" --out out --quiet
+launch "$fig9" --out out --quiet --strict
 expect_rc 1
 expect_err_line "uavcov run: uav 2 failed (exit 1):"
 expect_err_line "  uav 2: lost the link, giving up"
@@ -187,6 +187,24 @@ expect_no_err_line "  uav 2: line 6"  # only the last 20 lines
 expect_no_err "[uav 1]"                 # quiet: children's output is not streamed
 expect_file term.monitor term.uav-1 term.world
 expect_no_file term.uav-2
+
+# (b1) Without --strict, a UAV that dies in flight leaves the team: the others fly the mission
+# to its end, the summary is printed, and the run exits 3 naming the lost UAV.
+new_case uav_dies uav_dies
+launch "$fig9" --out out
+expect_rc 3
+expect_err "uavcov run: uav 2 died during the mission"
+expect_err "uavcov run: the team flies on without it"
+expect_err "uavcov run: the mission flew to its end without uav 2, lost during it (exit status 3)"
+expect_out "max revisit time tau"
+expect_no_file term.uav-1 term.world term.monitor
+
+# (b1') A report that says the mission was cut short is a failure (exit 1), summary printed.
+new_case cut_short cut_short
+launch "$fig9" --out out
+expect_rc 1
+expect_err "uavcov run: the mission was cut short before its last tick"
+expect_out "the mission was cut short before its last tick (world_stopped)"
 
 # (b2) A UAV that flew the mission and then failed while leaving the bus (exit status 4) is a
 # warning: the mission and its report stand.

@@ -3,6 +3,7 @@
 // summary from the monitor's report.
 #include "bus_options.hpp"
 #include "certificates.hpp"
+#include "checked_options.hpp"
 #include "commands.hpp"
 #include "launcher.hpp"
 #include "report_plots.hpp"
@@ -15,7 +16,6 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -41,12 +41,6 @@ std::filesystem::path sibling_folder() {
   return ec ? std::filesystem::path(".") : self.parent_path();
 }
 
-bool positive_number(const std::string& text) {
-  char* end = nullptr;
-  const double value = std::strtod(text.c_str(), &end);
-  return !text.empty() && end != nullptr && *end == '\0' && std::isfinite(value) && value > 0;
-}
-
 // What the command line asks for.
 struct RunRequest {
   ScenarioOptions scenario;
@@ -58,6 +52,7 @@ struct RunRequest {
   double timeout_s = 0;
   bool quiet = false;
   bool no_plots = false;
+  bool strict = false;  // a UAV's death stops the run
   wire::BusCommandLine bus;
   bool secure = false;
   std::string certs;  // --secure: where the certificates are made or reused
@@ -123,9 +118,14 @@ std::optional<int> parse_request(const std::vector<std::string>& args, RunReques
       ("rate", po::value(&r.rate), "real-time factor for --mode realtime (2: twice real time)")
       ("barrier-timeout", po::value(&r.barrier_timeout),
        "lockstep: seconds a tick waits for a silent UAV (the world's default if unset)")
-      ("timeout", po::value(&r.timeout_s)->default_value(0),
+      ("timeout",
+       po::value(&r.timeout_s)->default_value(0)->notifier(
+           options::seconds_at_least_zero("--timeout")),
        "stop everything and fail if the run has not ended after this many seconds (0: no limit)")
       ("quiet,q", po::bool_switch(&r.quiet), "print only errors and the summary")
+      ("strict", po::bool_switch(&r.strict),
+       "a UAV that dies during the mission stops the run (exit 1); without it the team flies on "
+       "without that UAV and the run exits 3")
       ("no-plots", po::bool_switch(&r.no_plots),
        "do not draw snapshots.{png,svg} after the run (uavcov report DIR draws them later)")
       ("secure", po::bool_switch(&r.secure),
@@ -148,8 +148,11 @@ or in $UAVCOV_BIN_DIR.
 When the mission has ended, the monitor's report folder gets its plots (snapshots.png, .svg)
 and a report.html that shows them, unless --no-plots.
 Ctrl-C stops every process cleanly (the monitor writes the report of what it saw). A process
-that fails stops the run, and its last lines of stderr are shown.
-Exit status: 0 done, 1 a process failed, 2 bad usage or scenario, 130/143 interrupted.
+that fails stops the run, and its last lines of stderr are shown; a UAV that dies during the
+mission is the exception: the team flies on without it and the report names it (--strict
+stops the run instead).
+Exit status: 0 done, 1 a process failed or the mission was cut short, 2 bad usage or scenario,
+3 the mission flew to its end but a UAV was lost during it, 130/143 interrupted.
 )";
     return kExitOk;
   }
@@ -157,12 +160,13 @@ Exit status: 0 done, 1 a process failed, 2 bad usage or scenario, 130/143 interr
     std::cerr << "uavcov run: --mode must be lockstep or realtime, got '" << r.mode << "'\n";
     return kExitUsage;
   }
-  if (!r.rate.empty() && !positive_number(r.rate)) {
+  if (!r.rate.empty() && !options::is_positive_number(r.rate)) {
     std::cerr << "uavcov run: --rate must be a positive number, got '" << r.rate << "'\n";
     return kExitUsage;
   }
-  if (!(r.timeout_s >= 0) || !std::isfinite(r.timeout_s)) {
-    std::cerr << "uavcov run: --timeout must be a number of seconds >= 0\n";
+  if (!r.barrier_timeout.empty() && !options::is_positive_number(r.barrier_timeout)) {
+    std::cerr << "uavcov run: --barrier-timeout must be a positive number of seconds, got '"
+              << r.barrier_timeout << "'\n";
     return kExitUsage;
   }
   if (r.secure && !r.bus.security_dir.empty()) {
@@ -251,6 +255,7 @@ int run_command(const std::vector<std::string>& args) {
     Console console(request.quiet);
     SignalChannel signals;
     Launcher launcher(console, signals, report_summary);
+    launcher.set_strict(request.strict);
     std::string ids;
     for (const UavSpec& uav : scenario.uavs) {
       ids += (ids.empty() ? "" : ", ") + std::to_string(uav.id);
@@ -265,10 +270,10 @@ int run_command(const std::vector<std::string>& args) {
           std::chrono::duration<double>(request.timeout_s));
     }
     const int status = launcher.run(plan, request.out, limit);
-    if (status != kExitOk || request.no_plots) return status;
+    if ((status != kExitOk && status != kExitUavLost) || request.no_plots) return status;
     // The monitor wrote the report folder; the plots are the front door's, as for `uavcov sim`.
     const MissionReport report = read_report_folder(request.out);
-    return plot_report_folder(request.out, report, "uavcov run") ? kExitOk : kExitFailure;
+    return plot_report_folder(request.out, report, "uavcov run") ? status : kExitFailure;
   } catch (const std::exception& e) {
     std::cerr << "uavcov run: " << e.what() << "\n";
     return kExitFailure;

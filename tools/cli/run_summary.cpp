@@ -5,8 +5,9 @@
 
 namespace uavcov::tools {
 
-std::string report_summary(const std::filesystem::path& report_json) {
-  return summary_text(read_report_folder(report_json.parent_path(), ReportContent::summary));
+RunSummary report_summary(const std::filesystem::path& report_json) {
+  const MissionReport report = read_report_folder(report_json.parent_path(), ReportContent::summary);
+  return {summary_text(report), report.end.complete};
 }
 
 }  // namespace uavcov::tools

@@ -70,7 +70,7 @@ struct Child {
 };
 
 Launcher::Launcher(Console& console, SignalChannel& signals,
-                   std::function<std::string(const std::filesystem::path&)> summarize)
+                   std::function<RunSummary(const std::filesystem::path&)> summarize)
     : console_(console), signals_(signals), summarize_(std::move(summarize)) {}
 
 Launcher::~Launcher() = default;
@@ -169,6 +169,19 @@ void Launcher::on_exit(Child& c) {
     console_.note("uavcov run: warning: " + c.spec.label + " ended badly after the mission (" +
                   status.describe() + ")" + tail_text(c));
     return;
+  }
+  // A UAV that dies in flight leaves the team; the world reassigns its targets to the others (as
+  // when the processes run by hand). Only the last UAV's death leaves nobody to fly on.
+  if (c.spec.role == Role::uav && !strict_) {
+    lost_.push_back(&c);
+    const auto uavs = std::count_if(children_.begin(), children_.end(),
+                                    [](const auto& k) { return k->spec.role == Role::uav; });
+    if (static_cast<std::ptrdiff_t>(lost_.size()) < uavs) {
+      console_.error("uavcov run: " + c.spec.label + " died during the mission (" +
+                     status.describe() + ")" + tail_text(c));
+      console_.note("uavcov run: the team flies on without it (--strict stops the run instead)");
+      return;
+    }
   }
   if (failure_ == nullptr) failure_ = &c;
 }
@@ -334,7 +347,7 @@ int Launcher::interrupted(const std::filesystem::path& out, const FileStamp& bef
   const std::filesystem::path report = out / "report.json";
   if (written_since(before, report)) {
     try {
-      console_.summary(summarize_(report) + "  report: " + (out / "report.md").string() +
+      console_.summary(summarize_(report).text + "  report: " + (out / "report.md").string() +
                        "\n");
     } catch (const std::runtime_error& e) {
       console_.error(std::string("uavcov run: ") + e.what());
@@ -361,13 +374,29 @@ int Launcher::finish(const std::filesystem::path& out, const FileStamp& before) 
     console_.error("uavcov run: the monitor ended without writing " + report.string());
     return kExitFailure;
   }
+  RunSummary summary;
   try {
-    console_.summary(summarize_(report) + "  report: " + (out / "report.md").string() + "\n");
+    summary = summarize_(report);
+    console_.summary(summary.text + "  report: " + (out / "report.md").string() + "\n");
   } catch (const std::runtime_error& e) {
     console_.error(std::string("uavcov run: ") + e.what());
     return kExitFailure;
   }
-  return monitor_overdue_ ? kExitFailure : kExitOk;
+  // A wrong result never exits 0: a mission cut short is a failure, whoever ended it.
+  if (!summary.complete) {
+    console_.error("uavcov run: the mission was cut short before its last tick (" +
+                   (out / "report.md").string() + " says by whom)");
+    return kExitFailure;
+  }
+  if (monitor_overdue_) return kExitFailure;
+  if (!lost_.empty()) {
+    std::string labels;
+    for (const Child* c : lost_) labels += (labels.empty() ? "" : ", ") + c->spec.label;
+    console_.error("uavcov run: the mission flew to its end without " + labels +
+                   ", lost during it (exit status " + std::to_string(kExitUavLost) + ")");
+    return kExitUavLost;
+  }
+  return kExitOk;
 }
 
 }  // namespace uavcov::tools

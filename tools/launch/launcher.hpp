@@ -35,6 +35,13 @@ struct FileStamp {
   timespec modified{};
 };
 
+// What `uavcov run` prints at the end, read back from the monitor's report.json, and whether
+// that report says the mission flew to its last tick.
+struct RunSummary {
+  std::string text;
+  bool complete = true;
+};
+
 struct Child;
 
 class Launcher {
@@ -42,13 +49,16 @@ class Launcher {
   using Clock = std::chrono::steady_clock;
   // `summarize` turns the monitor's report.json into the summary printed at the end.
   Launcher(Console& console, SignalChannel& signals,
-           std::function<std::string(const std::filesystem::path&)> summarize);
+           std::function<RunSummary(const std::filesystem::path&)> summarize);
   ~Launcher();
   Launcher(const Launcher&) = delete;
   Launcher& operator=(const Launcher&) = delete;
 
   // Runs `fastdds shm clean`, bounded. Its failure is only a warning: the run may still work.
   void clean_shared_memory(const std::filesystem::path& fastdds);
+  // A UAV that dies during the mission stops the run (exit 1), as every other child does. By
+  // default the team flies on without it and the run exits kExitUavLost at the end.
+  void set_strict(bool strict) { strict_ = strict; }
   // Starts the plan in order, waits for the mission, and returns the exit code of `uavcov run`.
   int run(const std::vector<ChildSpec>& plan, const std::filesystem::path& out,
           std::optional<Clock::duration> limit);
@@ -73,7 +83,9 @@ class Launcher {
 
   Console& console_;
   SignalChannel& signals_;
-  std::function<std::string(const std::filesystem::path&)> summarize_;
+  std::function<RunSummary(const std::filesystem::path&)> summarize_;
+  bool strict_ = false;
+  std::vector<const Child*> lost_;  // UAVs that died during the mission (not strict)
   std::vector<std::unique_ptr<Child>> children_;
   int stop_signal_ = 0;   // the first SIGINT/SIGTERM/SIGHUP received
   int stop_signals_ = 0;  // how many
