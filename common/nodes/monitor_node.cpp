@@ -16,8 +16,32 @@ namespace {
 // state) can arrive after many later ticks from the other writers.
 constexpr Tick kGiveUpAfter = 2 * bus::kLockstepWindow;
 constexpr double kGiveUpSeconds = 1.0;
+// How long a monitor that joined in flight collects ticks before it picks the first it records.
+constexpr double kHistorySettles = 0.5;
 
 std::string uav_topic(UavId id) { return "uav_state/uav" + std::to_string(id); }
+
+// The entry of `tick` in a tick-ordered window, made if absent.
+template <typename T>
+T& entry(std::deque<std::pair<Tick, T>>& window, Tick tick) {
+  auto it = std::lower_bound(window.begin(), window.end(), tick,
+                             [](const auto& e, Tick t) { return e.first < t; });
+  if (it == window.end() || it->first != tick) it = window.insert(it, {tick, T{}});
+  return it->second;
+}
+
+template <typename T>
+const T* find(const std::deque<std::pair<Tick, T>>& window, Tick tick) {
+  auto it = std::lower_bound(window.begin(), window.end(), tick,
+                             [](const auto& e, Tick t) { return e.first < t; });
+  return it != window.end() && it->first == tick ? &it->second : nullptr;
+}
+
+// Drops the entries before `tick`.
+template <typename T>
+void forget_before(std::deque<std::pair<Tick, T>>& window, Tick tick) {
+  while (!window.empty() && window.front().first < tick) window.pop_front();
+}
 
 }  // namespace
 
@@ -115,14 +139,15 @@ void MonitorNode::on_clock(const std::shared_ptr<const ClockSample>& clock, bus:
     }
     return;
   }
-  clocks_[clock->tick] = {clock, time_.now()};
+  if (clocks_.empty() && !next_tick_) first_clock_seen_ = time_.now();
+  entry(clocks_, clock->tick) = {clock, time_.now()};
   barrier_timeouts_ = std::max(barrier_timeouts_, clock->barrier_timeouts);
-  if (clocks_.rbegin()->first == clock->tick) world_dropped_ = clock->dropped;
+  if (clocks_.back().first == clock->tick) world_dropped_ = clock->dropped;
   if (clock->finished && !finished_at_) {
     finished_at_ = clock->tick;
     finished_seen_ = time_.now();
   }
-  ++topics_["clock"].received;
+  ++clock_account_.received;
   advance();
 }
 
@@ -130,8 +155,8 @@ void MonitorNode::on_truth(const std::shared_ptr<const TruthSample>& truth, bus:
   if (truth->mission_id != mission_->mission_id || state_ != State::recording) return;
   if (!from_the_world(truth->tick, truth->time, writer)) return;
   if (resumed_up_to_ && truth->tick <= *resumed_up_to_) return;
-  truth_[truth->tick] = truth;
-  ++topics_["target_truth"].received;
+  entry(truth_, truth->tick) = truth;
+  ++truth_account_.received;
   advance();
 }
 
@@ -158,16 +183,16 @@ void MonitorNode::on_belief(const std::shared_ptr<const BeliefSample>& sample) {
 
 // The tick's data, when complete: the clock (with the states the world used) and the truth.
 bool MonitorNode::complete(Tick k) const {
-  return clocks_.find(k) != clocks_.end() && truth_.find(k) != truth_.end();
+  return find(clocks_, k) != nullptr && find(truth_, k) != nullptr;
 }
 
 void MonitorNode::record(Tick k) {
   const Scenario& s = mission_->mission.scenario;
-  const ClockSample& clock = *clocks_.at(k).clock;
+  const ClockSample& clock = *find(clocks_, k)->clock;
   if (!recorder_ && k > 0) {
     log_.info("joined late: statistics cover t >= " + std::to_string(s.time_of(k)) + " s");
   }
-  const std::vector<TargetTruth>& truth = truth_.at(k)->targets;
+  const std::vector<TargetTruth>& truth = (*find(truth_, k))->targets;
   take(k, truth, clock.states);
   if (checkpoint_) {
     checkpoint_->tick(k, truth, clock.states);
@@ -183,8 +208,8 @@ void MonitorNode::take(Tick k, const std::vector<TargetTruth>& truth,
   for (const UavState& st : states) {
     worst_state_age_ = std::max(worst_state_age_, s.time_of(k) - st.time);
   }
-  topics_["clock"].expected += 1;
-  topics_["target_truth"].expected += 1;
+  clock_account_.expected += 1;
+  truth_account_.expected += 1;
   // In real time the world may use a UAV's state for two ticks (the next one was late): a state
   // is expected once. In lockstep the monitor does not read the state topic.
   if (mission_->mode == TimeMode::realtime) {
@@ -205,7 +230,10 @@ void MonitorNode::take(Tick k, const std::vector<TargetTruth>& truth,
 void MonitorNode::advance() {
   if (!next_tick_) {
     if (clocks_.empty()) return;
-    next_tick_ = clocks_.begin()->first;
+    // A reader matched in flight gets the writer's history and the live ticks in no certain
+    // order: unless tick 0 came, wait a moment for earlier ticks before the first is chosen.
+    if (clocks_.front().first > 0 && time_.now() < first_clock_seen_ + kHistorySettles) return;
+    next_tick_ = clocks_.front().first;
   }
   for (;;) {
     const Tick k = *next_tick_;
@@ -214,9 +242,8 @@ void MonitorNode::advance() {
       record(k);
     } else {
       // Given up only when much later ticks are complete, or the world finished long ago.
-      const auto clock = clocks_.find(k);
-      const bool waited =
-          clock == clocks_.end() || time_.now() >= clock->second.seen + kGiveUpSeconds;
+      const TickClock* clock = find(clocks_, k);
+      const bool waited = clock == nullptr || time_.now() >= clock->seen + kGiveUpSeconds;
       const bool later_complete = waited && complete(k + kGiveUpAfter);
       const bool grace_over =
           finished_at_ && time_.now() >= finished_seen_ + config_.finish_grace;
@@ -224,8 +251,8 @@ void MonitorNode::advance() {
       if (!later_complete && !grace_over) break;
     }
     *next_tick_ = k + 1;
-    clocks_.erase(clocks_.begin(), clocks_.lower_bound(k + 1));
-    truth_.erase(truth_.begin(), truth_.lower_bound(k + 1));
+    forget_before(clocks_, k + 1);
+    forget_before(truth_, k + 1);
   }
   check_end();
 }
@@ -263,8 +290,10 @@ double MonitorNode::next_poll() const {
   if (state_ != State::recording) return kNever;
   double next = last_progress_ + config_.progress_period;
   if (finished_at_) next = std::min(next, finished_seen_ + config_.finish_grace);
-  // An incomplete tick is given up after kGiveUpSeconds.
-  if (!clocks_.empty()) next = std::min(next, clocks_.begin()->second.seen + kGiveUpSeconds);
+  // An incomplete tick is given up after kGiveUpSeconds; the first tick is chosen after
+  // kHistorySettles.
+  if (!clocks_.empty()) next = std::min(next, clocks_.front().second.seen + kGiveUpSeconds);
+  if (!next_tick_ && !clocks_.empty()) next = std::min(next, first_clock_seen_ + kHistorySettles);
   return next;
 }
 
@@ -287,7 +316,8 @@ void MonitorNode::resume_from_checkpoint() {
   if (same) {
     for (const CheckpointTick& t : earlier->ticks) take(t.tick, t.truth, t.states);
     const CheckpointSummary& s = earlier->summary;
-    topics_ = s.topics;
+    // Into the existing accounts: the clock's and the truth's are held by reference.
+    for (const auto& [name, account] : s.topics) topics_[name] = account;
     if (const auto it = s.counters.find("barrier_timeouts"); it != s.counters.end()) {
       barrier_timeouts_ = static_cast<std::uint64_t>(it->second);
     }

@@ -192,11 +192,20 @@ void UavNode::check_id() {
   if (settled || now >= check_since_ + config_.identity_check + kIdCheckSlack) go_live();
 }
 
-void UavNode::publish(const UavState& state) {
-  state_writer_->write(StateSample{mission_->mission_id, config_.session, state});
+void UavNode::publish(UavState state) {
+  // The pose is kept (not the sightings): what the clock relays under our id is checked against it.
+  if (published_.empty() || published_.back().tick != state.tick) {
+    UavState pose;
+    pose.uav = state.uav;
+    pose.tick = state.tick;
+    pose.time = state.time;
+    pose.position = state.position;
+    pose.heading = state.heading;
+    published_.push_back(pose);
+    while (published_.size() > static_cast<std::size_t>(kFramesKept)) published_.pop_front();
+  }
+  state_writer_->write(StateSample{mission_->mission_id, config_.session, std::move(state)});
   last_write_ = last_state_ = time_.now();
-  if (published_.empty() || published_.back().tick != state.tick) published_.push_back(state);
-  while (published_.size() > static_cast<std::size_t>(kFramesKept)) published_.pop_front();
 }
 
 void UavNode::raise_id_fault(const std::string& detail) {
@@ -299,10 +308,11 @@ void UavNode::step(const ClockSample& clock, const CameraFrame& frame) {
   snapshots_.clear();
   std::vector<UavState> heard;
   if (!lockstep()) heard = heard_team();
-  const UavState& next = agent_->step(frame, lockstep() ? clock.states : heard);
+  UavState next = agent_->step(frame, lockstep() ? clock.states : heard);
   last_stepped_ = frame.tick;
-  publish(next);
-  if (next.tick % snapshot_interval(s) == 0) {
+  const bool snapshot_due = next.tick % snapshot_interval(s) == 0;
+  publish(std::move(next));
+  if (snapshot_due) {
     belief_writer_->write(
         BeliefSample{mission_->mission_id, agent_->snapshot(), dropped(), faults_});
   }

@@ -1,5 +1,7 @@
 #include "report_format.hpp"
 
+#include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
@@ -7,10 +9,24 @@ namespace uavcov {
 
 namespace d = report_decimals;
 
+// std::to_chars prints what printf's "%.*f" prints (both exact, rounding half to even), about
+// ten times faster, which matters for the trajectory file's million numbers.
+void append_fixed(std::string& out, double value, int decimals) {
+  char buffer[400];  // DBL_MAX has 309 digits before the point
+  if (!std::isfinite(value) || decimals < 0 || decimals > 60) {
+    std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
+    out += buffer;
+    return;
+  }
+  const auto [end, ec] =
+      std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, decimals);
+  out.append(buffer, ec == std::errc() ? end : buffer);
+}
+
 std::string fixed(double value, int decimals) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
-  return buffer;
+  std::string text;
+  append_fixed(text, value, decimals);
+  return text;
 }
 
 double rounded(double value, int decimals) {

@@ -32,6 +32,8 @@ inline constexpr int kCsvSpeed = 4;      // m/s
 
 // `value` with exactly `decimals` decimals, locale-independent.
 std::string fixed(double value, int decimals);
+// The same appended to `out` (no string of its own: for files of many numbers).
+void append_fixed(std::string& out, double value, int decimals);
 
 // The double that fixed(value, decimals) denotes: what a reader of the file gets back. Never
 // negative zero.

@@ -1,7 +1,8 @@
-# uavcov: the front door (sim, check, run, figure, paper, sweep, report, certs).
+# uavcov: the front door (sim, check, run, figure, paper, sweep, report, certs, compose).
 add_executable(uavcov
   certs_command.cpp
   check_command.cpp
+  compose_command.cpp
   figure_command.cpp
   figures.cpp
   generated_blocks.cpp
@@ -18,8 +19,6 @@ add_executable(uavcov
 )
 target_link_libraries(uavcov PRIVATE
   uavcov_nodes uavcov_input uavcov_sweep uavcov_plot uavcov_certs uavcov_launch uavcov_shell
-  uavcov_warnings Boost::program_options nlohmann_json::nlohmann_json)
-# `uavcov figure` finds the shipped scenarios, and `uavcov paper` docs/results.md, in the source
-# tree unless told otherwise.
-target_compile_definitions(uavcov PRIVATE UAVCOV_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"
-                                          UAVCOV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  uavcov_compose uavcov_resources uavcov_warnings Boost::program_options nlohmann_json::nlohmann_json)
+# `uavcov paper` updates docs/results.md in the source tree it was built from unless told otherwise.
+target_compile_definitions(uavcov PRIVATE UAVCOV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -3,6 +3,7 @@
 #include "plot_script.hpp"
 #include "report_files.hpp"
 #include "report_html.hpp"
+#include "resources.hpp"
 #include "scenario_loader.hpp"
 
 #include <algorithm>
@@ -16,10 +17,6 @@
 #include <stdexcept>
 
 namespace fs = std::filesystem;
-
-#ifndef UAVCOV_SCENARIO_DIR
-#define UAVCOV_SCENARIO_DIR "scenarios"
-#endif
 
 namespace uavcov::tools {
 
@@ -54,14 +51,7 @@ const FigureSpec* find_figure(int number) {
   return nullptr;
 }
 
-fs::path default_scenario_dir() {
-  if (const char* d = std::getenv("UAVCOV_SCENARIOS"); d != nullptr && *d != '\0') return d;
-  // Installed layout first (<prefix>/bin/uavcov, <prefix>/share/uavcov/scenarios), then the
-  // source tree the binary was built from.
-  const fs::path installed = executable_folder() / ".." / "share" / "uavcov" / "scenarios";
-  if (fs::is_directory(installed)) return installed;
-  return UAVCOV_SCENARIO_DIR;
-}
+fs::path default_scenario_dir() { return shipped_path("scenarios", "UAVCOV_SCENARIOS"); }
 
 std::vector<std::string> run_overrides(const FigureRequest& r) {
   std::vector<std::string> o = r.overrides;
@@ -237,10 +227,13 @@ FigurePlan plan_figure(const FigureSpec& f, const FigureRequest& r) {
   FigurePlan plan;
   plan.spec = &f;
   const fs::path scenario = scenario_file(r, f.scenario);
+  const std::string stem = (r.out / ("figure" + std::to_string(f.number))).string();
   switch (f.kind) {
     case FigureKind::snapshots:
       plan.jobs = seed_jobs(scenario, r, r.out / "runs");
       plan.first_part = plan.jobs.size();
+      plan.plot_args = {"figure", "--out", stem, "--title", f.title};
+      for (const std::string& d : folders_of(plan.jobs)) plan.plot_args.push_back(d);
       break;
     case FigureKind::coverage_path: {
       // Against Algorithm 1 on the same targets: figure 6.
@@ -249,6 +242,13 @@ FigurePlan plan_figure(const FigureSpec& f, const FigureRequest& r) {
       plan.first_part = plan.jobs.size();
       const std::vector<BatchJob> base = seed_jobs(baseline, r, r.out / "baseline");
       plan.jobs.insert(plan.jobs.end(), base.begin(), base.end());
+      plan.plot_args = {"coverage", "--out", stem, "--title", f.title, "--baseline-label",
+                        "Algorithm 1 (figure 6)", "--baseline"};
+      for (const BatchJob& job : base) plan.plot_args.push_back(job.folder.string());
+      plan.plot_args.push_back("--");
+      for (std::size_t i = 0; i < plan.first_part; ++i) {
+        plan.plot_args.push_back(plan.jobs[i].folder.string());
+      }
       break;
     }
     case FigureKind::tau_against_limits:
@@ -259,13 +259,22 @@ FigurePlan plan_figure(const FigureSpec& f, const FigureRequest& r) {
       plan.jobs = plan.vmax.jobs;
       plan.first_part = plan.jobs.size();
       plan.jobs.insert(plan.jobs.end(), plan.umax.jobs.begin(), plan.umax.jobs.end());
+      plan.plot_args = {"tau-pair", "--out", stem, "--title", f.title,
+                        (r.out / "sweep-vmax.csv").string(), (r.out / "sweep-umax.csv").string()};
       break;
   }
   return plan;
 }
 
 FigureResults finish_figure(const FigurePlan& plan, const FigureRequest& r,
-                            std::vector<BatchResult> results) {
+                            std::vector<BatchResult> results, PlotScript* plot) {
+  const auto draw = [&] {
+    if (plot != nullptr) {
+      plot->run();
+    } else {
+      run_plot_script(plan.plot_args);
+    }
+  };
   check_results(results);
   if (results.size() != plan.jobs.size()) {
     throw std::logic_error("finish_figure: results do not match the plan");
@@ -274,15 +283,12 @@ FigureResults finish_figure(const FigurePlan& plan, const FigureRequest& r,
   fs::create_directories(r.out);
   const auto split = results.begin() + static_cast<long>(plan.first_part);
   FigureResults out;
-  const std::string stem = (r.out / ("figure" + std::to_string(f.number))).string();
   switch (f.kind) {
     case FigureKind::snapshots: {
       out.runs = std::move(results);
       write_text(r.out / "tau.csv", tau_csv(out.runs));
       if (!r.plots) break;
-      std::vector<std::string> args{"figure", "--out", stem, "--title", f.title};
-      for (const std::string& d : folders_of(plan.jobs)) args.push_back(d);
-      run_plot_script(args);
+      draw();
       const std::string body = page_header(f, r) + "<h2>Revisit time by seed</h2>\n" +
                                seed_table(out.runs, "runs") + "<h2>Figure</h2>\n" +
                                figure_image(f.number);
@@ -295,22 +301,7 @@ FigureResults finish_figure(const FigurePlan& plan, const FigureRequest& r,
       write_text(r.out / "tau.csv", tau_csv(out.runs));
       write_text(r.out / "tau-baseline.csv", tau_csv(out.baseline));
       if (!r.plots) break;
-      std::vector<std::string> args{"coverage",
-                                    "--out",
-                                    stem,
-                                    "--title",
-                                    f.title,
-                                    "--baseline-label",
-                                    "Algorithm 1 (figure 6)",
-                                    "--baseline"};
-      for (std::size_t i = plan.first_part; i < plan.jobs.size(); ++i) {
-        args.push_back(plan.jobs[i].folder.string());
-      }
-      args.push_back("--");
-      for (std::size_t i = 0; i < plan.first_part; ++i) {
-        args.push_back(plan.jobs[i].folder.string());
-      }
-      run_plot_script(args);
+      draw();
       const TauSummary p = summarise(out.runs), b = summarise(out.baseline);
       std::ostringstream body;
       body << page_header(f, r) << "<h2>Coverage path: revisit time by seed</h2>\n"
@@ -335,8 +326,7 @@ FigureResults finish_figure(const FigurePlan& plan, const FigureRequest& r,
       write_text(r.out / "sweep-vmax.csv", sweep_csv({vmax}, out.vmax));
       write_text(r.out / "sweep-umax.csv", sweep_csv({umax}, out.umax));
       if (!r.plots) break;
-      run_plot_script({"tau-pair", "--out", stem, "--title", f.title,
-                       (r.out / "sweep-vmax.csv").string(), (r.out / "sweep-umax.csv").string()});
+      draw();
       const double dv = median_spread(out.vmax), du = median_spread(out.umax);
       std::ostringstream finding;
       finding << "Over Vmax " << vmax.values.front() << "&ndash;" << vmax.values.back()
