@@ -5,6 +5,7 @@ add_library(uavcov_nodes STATIC
   mission_runner.cpp
   monitor_node.cpp
   team_inbox.cpp
+  trust.cpp
   uav_node.cpp
   world_node.cpp
 )

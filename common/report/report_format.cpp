@@ -111,6 +111,10 @@ MissionReport as_written(const MissionReport& report) {
     round_in_place(link.longest_outage, d::kLinkSeconds);
     round_in_place(link.median_age, d::kLinkSeconds);
   }
+  for (TeamChange& c : r.team_changes) {
+    round_in_place(c.left, d::kSeconds);
+    round_in_place(c.back, d::kSeconds);
+  }
   for (auto& [name, value] : r.counters) {
     // A count is an integer; anything else is seconds.
     value = counter_is_seconds(name) ? rounded(value, d::kCounterSeconds) : rounded(value, 0);

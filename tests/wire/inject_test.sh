@@ -31,7 +31,7 @@ for topic in clock target_truth team_belief uav_state; do
   n=$(json "$report" "r['topics']['$topic']['dropped_malformed']")
   ((n > 0)) || fail "the monitor dropped no malformed $topic sample"
 done
-world=$(grep -o "[0-9]* malformed states dropped" "$dir/run.log" | awk '{print $1}')
+world=$(grep -o "[0-9]* states dropped (malformed or implausible)" "$dir/run.log" | awk '{print $1}')
 ((${world:-0} > 0)) || fail "the world dropped no malformed state: $(grep 'world:' "$dir/run.log" | tail -1)"
 for uav in 1 2; do
   grep -q "\[uav $uav\] uav $uav: dropped a malformed clock sample" "$dir/run.log" ||

@@ -1,5 +1,6 @@
 // uavcov sweep: tau over the cartesian product of --set ranges and seeds, in process; one share
 // of it with --shard I/N, and `uavcov sweep merge` to join the shares run elsewhere.
+#include "checked_options.hpp"
 #include "commands.hpp"
 #include "plot_script.hpp"
 #include "report_files.hpp"
@@ -155,8 +156,8 @@ int sweep_command(const std::vector<std::string>& args) {
   if (!args.empty() && args.front() == "merge") return merge_command({args.begin() + 1, args.end()});
   std::string scenario_file;
   std::vector<std::string> sets;
-  std::uint64_t seeds = 10;
-  unsigned jobs = default_threads();
+  options::Unsigned seeds{10};
+  options::Unsigned jobs{default_threads()};
   std::string out, shard_text;
   bool quiet = false, no_plot = false, keep_runs = false;
   po::options_description options(
@@ -168,8 +169,10 @@ int sweep_command(const std::vector<std::string>& args) {
       ("set", po::value(&sets)->composing(),
        "key=FIRST:LAST:STEP (inclusive), key=a,b,c, or key=value (fixed); repeatable, the "
        "sweep is the cartesian product")
-      ("seeds", po::value(&seeds), "seeds 1..N for every combination (default 10)")
-      ("jobs,j", po::value(&jobs), "worker threads (default: the number of cores)")
+      ("seeds", po::value(&seeds)->notifier(options::count_in("--seeds", 1, options::kMaxSeeds)),
+       "seeds 1..N for every combination (default 10)")
+      ("jobs,j", po::value(&jobs)->notifier(options::count_in("--jobs", 1, options::kMaxJobs)),
+       "worker threads (default: the number of cores)")
       ("shard", po::value(&shard_text),
        "I/N: run only shard I of N (runs I, I+N, I+2N, ... of the grid), for `uavcov sweep merge`")
       ("out", po::value(&out),
@@ -190,10 +193,6 @@ int sweep_command(const std::vector<std::string>& args) {
   }
   if (scenario_file.empty()) {
     std::cerr << "uavcov sweep: give a scenario file (e.g. scenarios/fig9.yaml)\n";
-    return kExitUsage;
-  }
-  if (seeds < 1 || jobs < 1) {
-    std::cerr << "uavcov sweep: --seeds and --jobs must be at least 1\n";
     return kExitUsage;
   }
   std::vector<SweepAxis> axes;
@@ -234,17 +233,18 @@ int sweep_command(const std::vector<std::string>& args) {
     manifest.scenario = scenario_file;
     manifest.fixed_overrides = fixed_overrides;
     manifest.axes = axes;
-    manifest.seeds = seeds;
+    manifest.seeds = seeds.value;
     manifest.shard = shard;
-    manifest.grid_runs = sweep_points(axes, seeds).size();
+    manifest.grid_runs = sweep_points(axes, seeds.value).size();
     const auto start = std::chrono::steady_clock::now();
     BatchProgressDisplay progress("sweep", quiet);
-    const std::vector<SweepRun> runs = run_sweep(scenario_file, fixed_overrides, axes, seeds, jobs,
-                                                 std::ref(progress), keep_runs ? folder / "runs" : "", shard);
+    const std::vector<SweepRun> runs = run_sweep(scenario_file, fixed_overrides, axes, seeds.value,
+                                                 static_cast<unsigned>(jobs.value), std::ref(progress),
+                                                 keep_runs ? folder / "runs" : "", shard);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const double per_s = wall > 0.0 ? static_cast<double>(runs.size()) / wall : 0.0;
     manifest.scenario_digest = file_digest(scenario_file);  // read, and so valid, by now
-    manifest.timings.push_back({shard.index, runs.size(), wall, jobs, per_s, host_name()});
+    manifest.timings.push_back({shard.index, runs.size(), wall, static_cast<unsigned>(jobs.value), per_s, host_name()});
     fs::create_directories(folder);
     write_text(csv, sweep_csv(axes, runs));
     write_text(folder / "sweep.json", sweep_manifest_json(manifest));
@@ -254,7 +254,7 @@ int sweep_command(const std::vector<std::string>& args) {
     if (!shard.whole()) {
       std::cout << " (shard " << shard.index << "/" << shard.count << " of " << manifest.grid_runs << ")";
     }
-    std::cout << " in " << fixed(wall, 2) << " s on " << jobs << " thread" << (jobs > 1 ? "s" : "")
+    std::cout << " in " << fixed(wall, 2) << " s on " << jobs.value << " thread" << (jobs.value > 1 ? "s" : "")
               << ", " << fixed(per_s, 1) << " missions/s; csv: " << csv.string() << "\n";
     if (plot) {
       plot->run();
