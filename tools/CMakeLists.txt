@@ -5,8 +5,13 @@
 #   plot     the plotting script and how it is called
 #   certs    DDS Security certificates for a team
 #   shell    the skeleton of the node executables' mains (bus options, signals)
+#   mcap     MCAP recordings: the writer and reader of the file format
 #   monitor  `uavcov-monitor`
 # setup.sh and isolated are scripts (README).
+add_subdirectory(mcap)
+if(UAVCOV_BUILD_TESTS)
+  add_subdirectory(mcap/test)
+endif()
 add_subdirectory(shell)
 add_subdirectory(launch)
 add_subdirectory(sweep)
