@@ -7,6 +7,7 @@
 #include "topics.hpp"
 #include "uavcovPubSubTypes.h"
 #include "wire_convert.hpp"
+#include "wire_read.hpp"
 
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
@@ -38,17 +39,6 @@ bus::WriterId writer_id(const dds::InstanceHandle_t& handle) {
   return x == 0 ? 1 : x;
 }
 
-std::optional<MissionSample> convert(const wire::Mission& w, const Expectations&, std::string* why) {
-  return from_wire(w, why);
-}
-std::optional<TerrainSample> convert(const wire::TerrainGrid& w, const Expectations&,
-                                     std::string* why) {
-  return from_wire(w, why);
-}
-template <typename Wire>
-auto convert(const Wire& w, const Expectations& e, std::string* why) {
-  return from_wire(w, e, why);
-}
 
 }  // namespace
 
@@ -80,6 +70,9 @@ struct DdsBus::Core : dds::DataReaderListener {
     bus.doorbell_.ring();
   }
 
+  bool tapped() const { return static_cast<bool>(bus.tap_); }
+  void tap(const DdsBus::WireSample& sample) const { bus.tap_(sample); }
+
   void drop(const std::string& why) {
     ++dropped[why];
     if (told++ < kDropsTold) bus.log_.warning("dropped a malformed " + what + ": " + why);
@@ -96,9 +89,10 @@ struct DdsBus::Core : dds::DataReaderListener {
 
 namespace {
 
-template <typename Wire, typename Sample>
+template <typename Wire, typename PubSub, typename Sample>
 struct TypedCore final : DdsBus::Core {
-  using Core::Core;
+  TypedCore(DdsBus& b, std::string w, bool arrival, const char* t)
+      : Core(b, std::move(w), arrival), topic(t) {}
 
   void drain() override {
     Wire w;
@@ -114,8 +108,9 @@ struct TypedCore final : DdsBus::Core {
       }
       // A UAV state whose writer is gone already (a dead process's last pose) is no news.
       if (on_lost && info.instance_state != dds::ALIVE_INSTANCE_STATE) continue;
+      if (tapped()) hand_to_tap(w, info);
       std::string why;
-      auto sample = convert(w, expect, &why);
+      auto sample = read_sample(w, expect, &why);
       if (!sample) {
         drop(why);
         continue;
@@ -129,6 +124,17 @@ struct TypedCore final : DdsBus::Core {
     }
   }
 
+  // Serialized again with the type's own serializer: the bytes the writer sent.
+  void hand_to_tap(Wire& w, const dds::SampleInfo& info) {
+    payload.reserve(type.getSerializedSizeProvider(&w)());
+    if (!type.serialize(&w, &payload)) return;
+    tap({topic, type.getName(), payload.data, payload.length,
+         static_cast<std::int64_t>(info.source_timestamp.to_ns())});
+  }
+
+  const char* topic;
+  PubSub type;
+  eprosima::fastrtps::rtps::SerializedPayload_t payload;
   bus::Handler<Sample> on_sample;
   bus::LostHandler on_lost;  // the state topic only
   Expectations expect;
@@ -226,7 +232,7 @@ std::unique_ptr<bus::Reader> DdsBus::make_reader(const char* topic, const char* 
                                                  bus::Handler<Sample> on_sample,
                                                  bus::LostHandler on_lost) {
   refuse_on_receive_thread("making a reader");
-  auto core = std::make_shared<TypedCore<Wire, Sample>>(*this, what, options.on_arrival);
+  auto core = std::make_shared<TypedCore<Wire, PubSub, Sample>>(*this, what, options.on_arrival, topic);
   core->on_sample = std::move(on_sample);
   core->on_lost = std::move(on_lost);
   core->expect.mission = options.mission;

@@ -10,6 +10,8 @@
 #include "node.hpp"
 #include "participant.hpp"
 
+#include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -59,6 +61,19 @@ class DdsBus final : public bus::Bus {
   std::unique_ptr<bus::Reader> read_beliefs(const bus::ReaderOptions& options,
                                             bus::Handler<BeliefSample> on_sample) override;
 
+  // A sample as a reader took it off the wire, before conversion and validation.
+  struct WireSample {
+    const char* topic;        // topics.hpp
+    const char* type_name;    // the IDL type, "uavcov::wire::Clock"
+    const std::uint8_t* cdr;  // serialized as the middleware sends it, encapsulation first
+    std::size_t size;
+    std::int64_t source_time_ns;  // the writer's timestamp
+  };
+  // Hands every sample that a reader takes and gives its node (malformed ones too) to `tap`,
+  // just before it is converted: under the lock, on the thread that handles it. For recorders
+  // (tools/record); set it before the first reader is made.
+  void tap(std::function<void(const WireSample&)> tap) { tap_ = std::move(tap); }
+
   // The raw participant, for the few tools that need Fast DDS itself.
   Participant& participant() { return participant_; }
 
@@ -82,6 +97,7 @@ class DdsBus final : public bus::Bus {
   nodes::Log& log_;
   std::mutex lock_;
   std::function<void()> after_arrival_;
+  std::function<void(const WireSample&)> tap_;
   std::vector<std::shared_ptr<Core>> readers_;
   // Readers the node let go of: their DDS reader is deleted outside any handler, and their
   // listener lives as long as the bus, since the middleware may still be calling it.
