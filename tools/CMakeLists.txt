@@ -1,11 +1,12 @@
 # The front door and what it is built from, one folder a job:
-#   cli      `uavcov`: sim, run, check, figure, paper, sweep, report, certs
+#   cli      `uavcov`: sim, run, check, figure, paper, sweep, replay, report, certs
 #   launch   the launcher of `uavcov run`: child processes, their output, the console
 #   sweep    many in-process missions at once, and the sweep grid
 #   plot     the plotting script and how it is called
 #   certs    DDS Security certificates for a team
 #   shell    the skeleton of the node executables' mains (bus options, signals)
 #   mcap     MCAP recordings: the writer and reader of the file format
+#   record   recordings of the bus in the monitor, and their replay (`uavcov replay`)
 #   monitor  `uavcov-monitor`
 # setup.sh and isolated are scripts (README).
 add_subdirectory(mcap)
@@ -13,6 +14,7 @@ if(UAVCOV_BUILD_TESTS)
   add_subdirectory(mcap/test)
 endif()
 add_subdirectory(shell)
+add_subdirectory(record)
 add_subdirectory(launch)
 add_subdirectory(sweep)
 add_subdirectory(plot)

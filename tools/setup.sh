@@ -17,6 +17,9 @@ packages=(
   iproute2 nftables openssl tshark
   python3 python3-matplotlib python3-numpy python3-jsonschema chromium
 )
+# The record tests read recordings with the field's readers from npm (tests/record); a Node.js
+# of another origin that brings its own npm is fine.
+command -v npm >/dev/null || packages+=(nodejs npm)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,4 +1,4 @@
-# uavcov: the front door (sim, check, run, figure, paper, sweep, report, certs).
+# uavcov: the front door (sim, check, run, figure, paper, sweep, replay, report, certs).
 add_executable(uavcov
   certs_command.cpp
   check_command.cpp
@@ -8,6 +8,7 @@ add_executable(uavcov
   main.cpp
   paper.cpp
   paper_command.cpp
+  replay_command.cpp
   report_command.cpp
   report_plots.cpp
   run_command.cpp
@@ -18,7 +19,7 @@ add_executable(uavcov
 )
 target_link_libraries(uavcov PRIVATE
   uavcov_nodes uavcov_input uavcov_sweep uavcov_plot uavcov_certs uavcov_launch uavcov_shell
-  uavcov_warnings Boost::program_options nlohmann_json::nlohmann_json)
+  uavcov_record uavcov_warnings Boost::program_options nlohmann_json::nlohmann_json)
 # `uavcov figure` finds the shipped scenarios, and `uavcov paper` docs/results.md, in the source
 # tree unless told otherwise.
 target_compile_definitions(uavcov PRIVATE UAVCOV_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"

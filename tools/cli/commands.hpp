@@ -16,5 +16,6 @@ int sweep_command(const std::vector<std::string>& args);
 int report_command(const std::vector<std::string>& args);
 int paper_command(const std::vector<std::string>& args);
 int certs_command(const std::vector<std::string>& args);
+int replay_command(const std::vector<std::string>& args);
 
 }  // namespace uavcov::tools

@@ -26,6 +26,8 @@ const std::map<std::string, Command>& commands() {
       {"paper", {uavcov::tools::paper_command,
                  "regenerate every table of docs/results.md (and the figures) from the scenarios"}},
       {"sweep", {uavcov::tools::sweep_command, "tau over ranges of scenario keys and seeds, in process"}},
+      {"replay", {uavcov::tools::replay_command,
+                  "run the monitor again on a recording (--record) and write its report"}},
       {"report", {uavcov::tools::report_command, "(re)draw the plots and report.html of a report folder"}},
       {"certs", {uavcov::tools::certs_command,
                  "make the certificates and permissions of a secured team (DDS Security)"}},

@@ -61,6 +61,7 @@ struct RunRequest {
   wire::BusCommandLine bus;
   bool secure = false;
   std::string certs;  // --secure: where the certificates are made or reused
+  std::string record;  // the monitor's recording (MCAP), passed on
 };
 
 void append(std::vector<std::string>& to, const std::vector<std::string>& more) {
@@ -79,6 +80,7 @@ std::vector<ChildSpec> make_plan(const RunRequest& request, const Scenario& scen
                     {"discovery", "-i", "0", "-l", host, "-p", std::to_string(port)}});
   }
   std::vector<std::string> monitor_args = {"--out", request.out};
+  if (!request.record.empty()) append(monitor_args, {"--record", request.record});
   append(monitor_args, bus);
   plan.push_back({Role::monitor, "monitor", bin / "uavcov-monitor", monitor_args});
   for (const UavSpec& uav : scenario.uavs) {
@@ -131,7 +133,10 @@ std::optional<int> parse_request(const std::vector<std::string>& args, RunReques
       ("secure", po::bool_switch(&r.secure),
        "DDS Security: make or reuse the team's certificates (see --certs) and pass --security "
        "to every process")
-      ("certs", po::value(&r.certs), "--secure: certificate folder (default: <out>/certs)");
+      ("certs", po::value(&r.certs), "--secure: certificate folder (default: <out>/certs)")
+      ("record", po::value(&r.record),
+       "the monitor records every sample it reads into this MCAP file (uavcov replay FILE, or "
+       "open it in Foxglove)");
   po::options_description bus_options("bus options, passed to every process unchanged");
   wire::add_bus_options(bus_options, r.bus, true);
   options.add(bus_options);
