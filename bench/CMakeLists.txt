@@ -4,3 +4,9 @@ add_executable(uavcov_kernels_bench
   terrain_visibility_bench.cpp
 )
 target_link_libraries(uavcov_kernels_bench PRIVATE uavcov_nodes uavcov_input benchmark::benchmark uavcov_warnings)
+
+# The monitor's recording (tools/record), per sample; bench/record.sh measures whole runs.
+add_executable(uavcov_record_bench
+  record_bench.cpp
+)
+target_link_libraries(uavcov_record_bench PRIVATE uavcov_record benchmark::benchmark uavcov_warnings)
