@@ -7,6 +7,7 @@
 #   shell    the skeleton of the node executables' mains (bus options, signals)
 #   mcap     MCAP recordings: the writer and reader of the file format
 #   record   recordings of the bus in the monitor, and their replay (`uavcov replay`)
+#   foxglove the monitor's live view: a Foxglove WebSocket server and what it publishes
 #   monitor  `uavcov-monitor`
 # setup.sh and isolated are scripts (README).
 add_subdirectory(mcap)
@@ -15,6 +16,10 @@ if(UAVCOV_BUILD_TESTS)
 endif()
 add_subdirectory(shell)
 add_subdirectory(record)
+add_subdirectory(foxglove)
+if(UAVCOV_BUILD_TESTS)
+  add_subdirectory(foxglove/test)
+endif()
 add_subdirectory(launch)
 add_subdirectory(sweep)
 add_subdirectory(plot)

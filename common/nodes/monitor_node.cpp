@@ -170,6 +170,10 @@ void MonitorNode::record(Tick k) {
   }
   last_recorded_ = k;
   uavs_alive_ = clock.states.size();
+  if (config_.on_tick) {
+    config_.on_tick(
+        {*mission_, *terrain_, clock, **find(truth_, k), recorder_->tau_so_far(k), topics_});
+  }
 }
 
 void MonitorNode::advance() {

@@ -7,6 +7,7 @@
 #include "node.hpp"
 
 #include <deque>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -14,10 +15,21 @@
 
 namespace uavcov::nodes {
 
+// One tick as the monitor recorded it, for a live view (tools/foxglove): valid during the call.
+struct MonitorTick {
+  const MissionSample& mission;
+  const TerrainSample& terrain;
+  const ClockSample& clock;  // with the states the world used
+  const TruthSample& truth;
+  double tau_so_far = 0.0;   // s
+  const std::map<std::string, TopicAccount>& topics;  // received, and expected up to this tick
+};
+
 struct MonitorConfig {
   double finish_grace = 3.0;      // s to wait for missing data after the world says finished
   double progress_period = 5.0;   // s between progress lines
   std::string runner = "distributed";  // what the report says ran the mission
+  std::function<void(const MonitorTick&)> on_tick = {};  // after each recorded tick, if set
 };
 
 class MonitorNode final : public Node {

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Installs the npm packages the record tests read recordings with (the field's own readers:
-# @mcap/core, @foxglove/omgidl-parser and -serialization), at the versions pinned in
+# Installs the npm packages the record tests read recordings and the live view with (the field's
+# own readers: @mcap/core, @foxglove/omgidl-*, @foxglove/ws-protocol), at the versions pinned in
 # package-lock.json beside this script, from the npm registry into DEST/node_modules (the build
 # tree: node_modules is never committed). Does nothing when DEST already has exactly these.
 #   npm_setup.sh DEST

@@ -5,13 +5,16 @@
 #   lockstep   a figure 9 lockstep run recorded; replayed to the same report, byte for byte; bad
 #              recordings refused. Leaves the recording and its run's report in WORK/lockstep.
 #   readers    WORK/lockstep's recording read by @mcap/core and decoded by
-#              @foxglove/omgidl-serialization, its poses equal to trajectories.csv (npm_setup.sh
-#              installs them into WORK/node; exit 77, a skip, when the registry is out of reach)
+#              @foxglove/omgidl-serialization, its poses equal to trajectories.csv (from WORK/node;
+#              exit 77, a skip, when the npm case could not install them)
 #   lossy      a real-time run over a lossy network of namespaces, recorded and replayed to the
 #              same report, losses included
+#   foxglove   the monitor's live view (--foxglove), received by @foxglove/ws-protocol's client
+#              while a lockstep mission flies, against the run's report (exit 77 as readers)
+#   npm        not a check: installs the npm packages (npm_setup.sh) for readers and foxglove
 #   record_test.sh CASE BIN_DIR PROJECT_SOURCE_DIR WORK_DIR
-# lockstep runs inside tools/isolated; lossy makes its own namespaces (tests/net).
-# Waits are on process exits, each bounded by `timeout`.
+# lockstep and foxglove run inside tools/isolated; lossy makes its own namespaces (tests/net).
+# Waits are on log lines or process exits, each bounded by `timeout`.
 set -uo pipefail
 [[ $# -eq 4 ]] || { echo "usage: $0 CASE BIN_DIR PROJECT_SOURCE_DIR WORK_DIR" >&2; exit 2; }
 case=$1
@@ -27,6 +30,17 @@ source "$src/tests/process_helpers.sh"
 json() { python3 -c "import json,sys; r=json.load(open(sys.argv[1])); print($2)" "$1"; }
 # The files of a report folder that the replay must write as the live monitor did.
 report_files=(visits.csv gaps.csv losses.csv trajectories.csv report.json report.md)
+
+# The npm packages record_npm_setup installed into WORK/node, or a skip (exit 77) saying why not.
+npm_packages() {
+  if [[ ! -d $work/node/node_modules/@mcap/core ]] || ! command -v node >/dev/null ||
+     ! cmp -s "$here/package-lock.json" "$work/node/package-lock.json"; then
+    echo "SKIP [$case]: the npm packages of package-lock.json are not in $work/node" \
+      "(record_npm_setup installs them when npm and its registry are reachable; it says why not)"
+    exit 77
+  fi
+  export NODE_PATH=$work/node/node_modules
+}
 
 case $case in
   lockstep)
@@ -61,18 +75,26 @@ case $case in
     fi
     ;;
 
-  readers)
-    [[ -f $work/lockstep/fig9.mcap ]] || { fail "no recording in $work/lockstep (record_lockstep makes it)"; exit 1; }
-    if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
-      echo "SKIP [$case]: node and npm are not installed (tools/setup.sh installs them)"
-      exit 77
+  npm)
+    # Not a check of uavcov: the set-up of the cases that use the npm readers. When npm or its
+    # registry is out of reach it says so and those cases skip (exit 77).
+    if ! command -v npm >/dev/null; then
+      echo "record_npm_setup: npm is not installed (tools/setup.sh installs it): the npm cases will be skipped"
+      exit 0
     fi
     if ! bash "$here/npm_setup.sh" "$work/node" >"$dir/npm.log" 2>&1; then
-      echo "SKIP [$case]: the npm packages could not be installed (is the npm registry reachable?):"
+      echo "record_npm_setup: the npm packages could not be installed (is the npm registry reachable?);" \
+        "the npm cases will be skipped:"
       tail -n 5 "$dir/npm.log"
-      exit 77
+      rm -rf "$work/node/node_modules"
+      exit 0
     fi
-    export NODE_PATH=$work/node/node_modules
+    cat "$dir/npm.log"
+    ;;
+
+  readers)
+    [[ -f $work/lockstep/fig9.mcap ]] || { fail "no recording in $work/lockstep (record_lockstep makes it)"; exit 1; }
+    npm_packages
     node "$here/check_recording.js" "$work/lockstep/fig9.mcap" "$work/lockstep/live" uavcov/mission \
       uavcov/terrain uavcov/clock uavcov/target_truth uavcov/team_belief >"$dir/check.log" 2>&1 ||
       fail "the npm readers refused the recording: $(cat "$dir/check.log")"
@@ -110,6 +132,31 @@ case $case in
     [[ -f $r ]] && echo "RESULT dropped_packets=$drops" \
       "uav_states=$(json "$r" "'%d/%d' % (r['topics']['uav_state']['received'], r['topics']['uav_state']['expected'])")" \
       "ticks_missed=$(json "$r" "r['ticks_missed']")"
+    ;;
+
+  foxglove)
+    npm_packages
+    # The monitor alone first, its live view on the protocol's usual port; a client connects and
+    # subscribes; then the mission flies (lockstep) and the client takes what comes until the
+    # monitor closes the connection.
+    start monitor "$bin/uavcov-monitor" --foxglove 8765 --out "$dir/report"
+    wait_line monitor "live view on ws://127.0.0.1:8765" 30 || fail "the monitor did not serve its live view"
+    # On loopback only, by default.
+    ss -Hltn "sport = :8765" | grep -q "127.0.0.1:8765" || fail "not listening on 127.0.0.1:8765: $(ss -Hltn)"
+    start client node "$here/foxglove_client.js" ws://127.0.0.1:8765 "$dir/received.jsonl" 150
+    wait_line client "subscribed 4 channels" 30 || fail "the client did not subscribe"
+    start uav1 "$bin/uavcov-uav" --id 1
+    start uav2 "$bin/uavcov-uav" --id 2
+    start world "$bin/uavcov-world" "$fig9" --seed 3 --barrier-timeout 20 --set duration=200
+    wait_exit "$pid_world" 120; rc=$?
+    ((rc == 0)) || fail "the world exited with $rc"
+    wait_exit "$pid_monitor" 60; rc=$?
+    ((rc == 0)) || fail "the monitor exited with $rc"
+    wait_exit "$pid_client" 30; rc=$?
+    ((rc == 0)) || fail "the client exited with $rc: $(cat "$dir/client.log")"
+    node "$here/check_live_view.js" "$dir/received.jsonl" "$dir/report" >"$dir/check.log" 2>&1 ||
+      fail "the live view does not match the run: $(cat "$dir/check.log")"
+    cat "$dir/check.log"
     ;;
 
   *) echo "unknown case $case" >&2; exit 2 ;;

@@ -61,7 +61,9 @@ struct RunRequest {
   wire::BusCommandLine bus;
   bool secure = false;
   std::string certs;  // --secure: where the certificates are made or reused
-  std::string record;  // the monitor's recording (MCAP), passed on
+  std::string record;    // the monitor's recording, passed on
+  std::string foxglove;  // the monitor's live view: port, and address
+  std::string foxglove_address;
 };
 
 void append(std::vector<std::string>& to, const std::vector<std::string>& more) {
@@ -81,6 +83,10 @@ std::vector<ChildSpec> make_plan(const RunRequest& request, const Scenario& scen
   }
   std::vector<std::string> monitor_args = {"--out", request.out};
   if (!request.record.empty()) append(monitor_args, {"--record", request.record});
+  if (!request.foxglove.empty()) append(monitor_args, {"--foxglove", request.foxglove});
+  if (!request.foxglove_address.empty()) {
+    append(monitor_args, {"--foxglove-address", request.foxglove_address});
+  }
   append(monitor_args, bus);
   plan.push_back({Role::monitor, "monitor", bin / "uavcov-monitor", monitor_args});
   for (const UavSpec& uav : scenario.uavs) {
@@ -136,7 +142,11 @@ std::optional<int> parse_request(const std::vector<std::string>& args, RunReques
       ("certs", po::value(&r.certs), "--secure: certificate folder (default: <out>/certs)")
       ("record", po::value(&r.record),
        "the monitor records every sample it reads into this MCAP file (uavcov replay FILE, or "
-       "open it in Foxglove)");
+       "open it in Foxglove)")
+      ("foxglove", po::value(&r.foxglove),
+       "the monitor serves a live view on this port (Foxglove WebSocket protocol)")
+      ("foxglove-address", po::value(&r.foxglove_address),
+       "--foxglove: the address to listen on (the monitor's default: 127.0.0.1)");
   po::options_description bus_options("bus options, passed to every process unchanged");
   wire::add_bus_options(bus_options, r.bus, true);
   options.add(bus_options);

@@ -2,4 +2,4 @@
 add_executable(uavcov-monitor
   main.cpp
 )
-target_link_libraries(uavcov-monitor PRIVATE uavcov_shell uavcov_record uavcov_warnings)
+target_link_libraries(uavcov-monitor PRIVATE uavcov_shell uavcov_record uavcov_foxglove uavcov_warnings)

@@ -1,7 +1,9 @@
 // uavcov-monitor: parses options, builds the monitor node (common/nodes/monitor_node), runs it
 // over the DDS bus, and writes its report folder; with --record, records what it read
-// (tools/record).
+// (tools/record); with --foxglove, serves a live view (tools/foxglove).
 #include "exit_status.hpp"
+#include "foxglove_server.hpp"
+#include "live_view.hpp"
 #include "monitor_node.hpp"
 #include "node_shell.hpp"
 #include "recorder.hpp"
@@ -21,6 +23,8 @@ int main(int argc, char** argv) {
   uavcov::nodes::MonitorConfig config;
   std::string out;
   std::filesystem::path record_file;
+  int foxglove_port = -1;
+  std::string foxglove_address;
   uavcov::shell::ShellOptions shell;
   po::options_description options(
       "uavcov-monitor [options]\n\n"
@@ -32,7 +36,12 @@ int main(int argc, char** argv) {
       ("out", po::value(&out), "report folder (default: runs/<mission id>)")
       ("record", po::value(&record_file),
        "record every sample the monitor reads, as it came off the wire, into this MCAP file "
-       "(open it in Foxglove; `uavcov replay FILE` runs the monitor on it again)");
+       "(open it in Foxglove; `uavcov replay FILE` runs the monitor on it again)")
+      ("foxglove", po::value(&foxglove_port),
+       "serve a live view of the mission on this port, over the Foxglove WebSocket protocol "
+       "(Foxglove: Open connection, ws://ADDRESS:PORT; 0: any free port, logged)")
+      ("foxglove-address", po::value(&foxglove_address)->default_value("127.0.0.1"),
+       "the address the live view listens on (0.0.0.0: every interface)");
   uavcov::shell::add_shell_options(options, shell);
   uavcov::wire::BusOptions bus_options;
   try {
@@ -43,6 +52,10 @@ int main(int argc, char** argv) {
       return 0;
     }
     po::notify(vm);
+    if (vm.count("foxglove") && (foxglove_port < 0 || foxglove_port > 65535)) {
+      throw std::invalid_argument("--foxglove: a port from 0 to 65535, got " +
+                                  std::to_string(foxglove_port));
+    }
     bus_options = uavcov::wire::to_bus_options(shell.bus, "monitor", "uavcov-monitor");
   } catch (const std::exception& e) {
     std::cerr << "uavcov-monitor: " << e.what() << "\n";
@@ -50,6 +63,28 @@ int main(int argc, char** argv) {
   }
   uavcov::shell::StderrLog log("monitor", shell.quiet);
   config.progress_period = isatty(STDERR_FILENO) != 0 ? 0.5 : 5.0;
+  std::optional<uavcov::foxglove::Server> server;
+  std::optional<uavcov::foxglove::LiveView> view;
+  int clients_told = 0;
+  if (foxglove_port >= 0) {
+    try {
+      server.emplace(foxglove_address, static_cast<std::uint16_t>(foxglove_port), "uavcov-monitor",
+                     uavcov::foxglove::view_channels());
+    } catch (const std::exception& e) {
+      std::cerr << "uavcov-monitor: --foxglove: " << e.what() << "\n";
+      return uavcov::kExitUsage;
+    }
+    view.emplace(*server);
+    config.on_tick = [&](const uavcov::nodes::MonitorTick& tick) {
+      view->on_tick(tick);
+      if (const int clients = server->clients(); clients != clients_told) {
+        clients_told = clients;
+        log.info("live view: " + std::to_string(clients) + " client(s) connected");
+      }
+    };
+    log.info("live view on ws://" + foxglove_address + ":" + std::to_string(server->port()) +
+             " (Foxglove: Open connection)");
+  }
   // While recording, the monitor's clock is the recording's (recorder.hpp says why).
   uavcov::shell::SteadyTimebase steady;
   std::optional<uavcov::record::RecordingTimebase> recording_time;
@@ -97,6 +132,8 @@ int main(int argc, char** argv) {
     uavcov::write_report_folder(folder, *report);
     log.info("report written to " + folder.string() + " (tau = " +
              std::to_string(report->max_revisit) + " s)");
+    // The viewers get the mission's last tick before the connections close.
+    if (server) server->shutdown(2.0);
     return recorded ? uavcov::kExitOk : uavcov::kExitFailure;
   } catch (const std::exception& e) {
     std::cerr << "uavcov-monitor: " << e.what() << "\n";
