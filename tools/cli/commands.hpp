@@ -17,5 +17,6 @@ int report_command(const std::vector<std::string>& args);
 int paper_command(const std::vector<std::string>& args);
 int certs_command(const std::vector<std::string>& args);
 int replay_command(const std::vector<std::string>& args);
+int compose_command(const std::vector<std::string>& args);
 
 }  // namespace uavcov::tools

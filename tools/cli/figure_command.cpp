@@ -5,10 +5,12 @@
 #include "figures.hpp"
 #include "plot_script.hpp"
 #include "report_files.hpp"
+#include "resources.hpp"
 #include "scenario_loader.hpp"
 #include "scenario_options.hpp"
 
 #include <iostream>
+#include <optional>
 
 namespace po = boost::program_options;
 namespace fs = std::filesystem;
@@ -55,7 +57,8 @@ int figure_command(const std::vector<std::string>& args) {
       ("set", po::value(&r.overrides)->composing(), "override a scenario key in every run (repeatable)")
       ("jobs,j", po::value(&jobs), "worker threads (default: the number of cores)")
       ("scenarios", po::value(&scenario_dir),
-       "folder of fig6.yaml ... fig12.yaml (default: $UAVCOV_SCENARIOS, else the source tree's)")
+       "folder of fig6.yaml ... fig12.yaml (default: $UAVCOV_SCENARIOS, else the shipped ones "
+       "in share/uavcov/scenarios beside uavcov's bin/)")
       ("quiet,q", po::bool_switch(&r.quiet), "no progress, only the summary");
   bool help = false;
   if (!parse_command_line(args, options, "figure", &help)) return kExitUsage;
@@ -77,7 +80,12 @@ int figure_command(const std::vector<std::string>& args) {
     std::cerr << "uavcov figure: --duration must be positive\n";
     return kExitUsage;
   }
-  r.scenario_dir = scenario_dir.empty() ? default_scenario_dir() : fs::path(scenario_dir);
+  try {
+    r.scenario_dir = scenario_dir.empty() ? default_scenario_dir() : fs::path(scenario_dir);
+  } catch (const ResourceError& e) {
+    std::cerr << "uavcov figure: scenarios: " << e.what() << "; or pass --scenarios DIR\n";
+    return kExitUsage;
+  }
   for (const char* needed : {spec->scenario, spec->number == 7 ? "fig6.yaml" : spec->scenario}) {
     const fs::path scenario = r.scenario_dir / needed;
     if (!fs::is_regular_file(scenario)) {
@@ -90,8 +98,11 @@ int figure_command(const std::vector<std::string>& args) {
   try {
     const FigurePlan plan = plan_figure(*spec, r);
     std::cout << spec->title << "\n";
+    std::optional<PlotScript> plot;
+    if (r.plots) plot.emplace(plan.plot_args);  // loads matplotlib while the missions fly
     BatchProgressDisplay progress("figure " + std::to_string(number), r.quiet);
-    const FigureResults results = finish_figure(plan, r, run_batch(plan.jobs, jobs, std::ref(progress)));
+    const FigureResults results = finish_figure(plan, r, run_batch(plan.jobs, jobs, std::ref(progress)),
+                                                plot ? &*plot : nullptr);
     print_figure_summary(*spec, results);
     std::cout << "  paper: " << spec->paper << "\n  figure: " << (r.out / ("figure" + std::to_string(number) + ".png")).string()
               << "\n  page: " << (r.out / "report.html").string() << "\n";
