@@ -7,3 +7,9 @@ add_executable(uavcov_kernels_bench
 target_link_libraries(uavcov_kernels_bench PRIVATE uavcov_nodes uavcov_input benchmark::benchmark uavcov_warnings)
 # The loop benchmark flies the shipped scenarios.
 target_compile_definitions(uavcov_kernels_bench PRIVATE UAVCOV_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+
+# The monitor's recording (tools/record), per sample; bench/record.sh measures whole runs.
+add_executable(uavcov_record_bench
+  record_bench.cpp
+)
+target_link_libraries(uavcov_record_bench PRIVATE uavcov_record benchmark::benchmark uavcov_warnings)

@@ -201,6 +201,9 @@ void MonitorNode::record(Tick k) {
   }
   const std::vector<TargetTruth>& truth = (*find(truth_, k))->targets;
   take(k, truth, clock.states);
+  if (config_.on_tick) {
+    config_.on_tick({*mission_, *terrain_, clock, **find(truth_, k), recorder_->tau_so_far(k), topics_});
+  }
   if (checkpoint_) {
     checkpoint_->tick(k, truth, clock.states);
     commit_checkpoint(false);

@@ -11,12 +11,23 @@
 #include <filesystem>
 
 #include <deque>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
 #include <string>
 
 namespace uavcov::nodes {
+
+// One tick as the monitor recorded it, for a live view (tools/foxglove): valid during the call.
+struct MonitorTick {
+  const MissionSample& mission;
+  const TerrainSample& terrain;
+  const ClockSample& clock;  // with the states the world used
+  const TruthSample& truth;
+  double tau_so_far = 0.0;   // s
+  const std::map<std::string, TopicAccount>& topics;  // received, and expected up to this tick
+};
 
 struct MonitorConfig {
   double finish_grace = 3.0;      // s to wait for missing data after the world says finished
@@ -26,6 +37,7 @@ struct MonitorConfig {
   // restarted with the same file merges with what it holds. Empty: none.
   std::filesystem::path checkpoint;
   double checkpoint_period = 0.5;  // s between commits of the checkpoint (wall time)
+  std::function<void(const MonitorTick&)> on_tick = {};  // after each recorded tick, if set
 };
 
 class MonitorNode final : public Node {

@@ -1,4 +1,4 @@
-# uavcov: the front door (sim, check, run, figure, paper, sweep, report, certs, compose).
+# uavcov: the front door (sim, check, run, figure, paper, sweep, replay, report, certs, compose).
 add_executable(uavcov
   certs_command.cpp
   check_command.cpp
@@ -9,6 +9,7 @@ add_executable(uavcov
   main.cpp
   paper.cpp
   paper_command.cpp
+  replay_command.cpp
   report_command.cpp
   report_plots.cpp
   run_command.cpp
@@ -19,4 +20,5 @@ add_executable(uavcov
 )
 target_link_libraries(uavcov PRIVATE
   uavcov_nodes uavcov_input uavcov_sweep uavcov_plot uavcov_certs uavcov_launch uavcov_shell
-  uavcov_compose uavcov_resources uavcov_warnings Boost::program_options nlohmann_json::nlohmann_json)
+  uavcov_compose uavcov_resources uavcov_record uavcov_warnings Boost::program_options
+  nlohmann_json::nlohmann_json)
