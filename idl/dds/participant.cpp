@@ -116,7 +116,7 @@ std::pair<std::string, std::uint16_t> parse_host_port(const std::string& text) {
   return {text.substr(0, colon), static_cast<std::uint16_t>(port)};
 }
 
-Participant::Participant(const BusOptions& options) {
+Participant::Participant(const BusOptions& options) : naming_(options.naming) {
   auto* factory = dds::DomainParticipantFactory::get_instance();
   std::lock_guard<std::mutex> lock(factory_mutex());
   if (!options.profile_file.empty()) {
@@ -174,13 +174,16 @@ dds::Topic* Participant::topic_with(const char* name, dds::TopicDataType* (*make
   const auto it = topics_.find(name);
   if (it != topics_.end()) return it->second;
   dds::TypeSupport type(make());
-  const std::string type_name = type.get_type_name();
+  // Registered under the naming's type name: that is the name the topic announces and a
+  // foreign reader or writer must use.
+  const std::string type_name = dds_type_name(type.get_type_name(), naming_);
   if (types_.find(type_name) == types_.end()) {
-    type.register_type(participant_);
+    type.register_type(participant_, type_name);
     types_.emplace(type_name, type);
   }
-  dds::Topic* topic = participant_->create_topic(name, type_name, dds::TOPIC_QOS_DEFAULT);
-  if (topic == nullptr) throw std::runtime_error(std::string("cannot create topic ") + name);
+  const std::string topic_name = dds_topic_name(name, naming_);
+  dds::Topic* topic = participant_->create_topic(topic_name, type_name, dds::TOPIC_QOS_DEFAULT);
+  if (topic == nullptr) throw std::runtime_error("cannot create topic " + topic_name);
   topics_.emplace(name, topic);
   return topic;
 }
@@ -190,7 +193,8 @@ dds::DataWriter* Participant::writer(dds::Topic* topic, const dds::DataWriterQos
   dds::DataWriter* w = publisher_->create_datawriter(topic, qos, listener);
   if (w == nullptr) {
     throw std::runtime_error("cannot create a writer on " + topic->get_name() +
-                             " (with --security: does this identity's permission allow it?)");
+                             " (with --security: does this identity's permission allow it? with "
+                             "--dds-profile: is the topic's profile consistent?)");
   }
   return w;
 }
@@ -200,7 +204,8 @@ dds::DataReader* Participant::reader(dds::Topic* topic, const dds::DataReaderQos
   dds::DataReader* r = subscriber_->create_datareader(topic, qos, listener);
   if (r == nullptr) {
     throw std::runtime_error("cannot create a reader on " + topic->get_name() +
-                             " (with --security: does this identity's permission allow it?)");
+                             " (with --security: does this identity's permission allow it? with "
+                             "--dds-profile: is the topic's profile consistent?)");
   }
   return r;
 }

@@ -2,6 +2,8 @@
 // A process's connection to the bus: one DomainParticipant with the project's transport choice,
 // its publisher and subscriber, and the topics of the wire contract. Owns every entity it
 // creates and deletes them in its destructor (the Fast DDS example skeleton).
+#include "topics.hpp"
+
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
@@ -23,7 +25,8 @@ enum class Transport {
 };
 
 struct BusOptions {
-  int domain = 0;
+  int domain = kDefaultDomain;
+  Naming naming = Naming::uavcov;  // topic and type names on the wire (topics.hpp)
   // Unset with a profile file: the profile's transports apply. Unset otherwise: local.
   std::optional<Transport> transport;
   std::string profile_file;      // Fast DDS XML profiles; the default participant profile applies
@@ -52,7 +55,8 @@ class Participant {
   eprosima::fastdds::dds::Publisher* publisher() { return publisher_; }
   eprosima::fastdds::dds::Subscriber* subscriber() { return subscriber_; }
 
-  // The topic of the given name with the type of `PubSubType`, created on first use.
+  // The topic `name` (one of topics.hpp's) with the type of `PubSubType`, created on first use,
+  // under the names of the options' naming (topics.hpp).
   template <typename PubSubType>
   eprosima::fastdds::dds::Topic* topic(const char* name) {
     return topic_with(name, []() -> eprosima::fastdds::dds::TopicDataType* { return new PubSubType(); });
@@ -74,6 +78,7 @@ class Participant {
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  Naming naming_;
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
   std::map<std::string, eprosima::fastdds::dds::TypeSupport> types_;
 };

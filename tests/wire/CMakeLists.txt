@@ -2,6 +2,7 @@
 # against the code's: pure functions, no DDS participant.
 add_executable(uavcov_wire_tests
   architecture_doc_test.cpp
+  naming_test.cpp
   terrain_wire_test.cpp
   wire_convert_test.cpp
 )

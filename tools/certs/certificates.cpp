@@ -316,9 +316,15 @@ void make_identity(const fs::path& dir, const std::string& identity) {
   sign(dir, xml_file, f.permissions);
 }
 
+// Each topic under both namings (topics.hpp), so that one set of permissions serves a team
+// started with or without --ros2-names.
 std::string topic_list(const std::vector<std::string>& names, const char* indent) {
   std::string text;
-  for (const std::string& n : names) text += std::string(indent) + "<topic>" + n + "</topic>\n";
+  for (const auto naming : {wire::Naming::uavcov, wire::Naming::ros2}) {
+    for (const std::string& n : names) {
+      text += std::string(indent) + "<topic>" + wire::dds_topic_name(n, naming) + "</topic>\n";
+    }
+  }
   return text;
 }
 
@@ -330,11 +336,30 @@ std::vector<std::string> team_identities(const std::vector<int>& uav_ids) {
   return ids;
 }
 
+// The access rule of the topics named by `expression`.
+std::string topic_rule(const std::string& expression) {
+  return R"(        <topic_rule>
+          <topic_expression>)" + expression + R"(</topic_expression>
+          <enable_discovery_protection>true</enable_discovery_protection>
+          <enable_liveliness_protection>true</enable_liveliness_protection>
+          <enable_read_access_control>true</enable_read_access_control>
+          <enable_write_access_control>true</enable_write_access_control>
+          <metadata_protection_kind>ENCRYPT</metadata_protection_kind>
+          <data_protection_kind>ENCRYPT</data_protection_kind>
+        </topic_rule>
+)";
+}
+
 std::string governance_xml() {
-  // Every uavcov topic: discovery and liveliness protected, read and write access checked
-  // against the permissions, submessages and payloads encrypted. Whole RTPS messages are signed
-  // (not encrypted a second time): the payloads are already secret, and the signature is what
-  // keeps a stranger from forging the unprotected parts (headers, INFO_TS/INFO_DST) of a message.
+  // Every uavcov topic, under both namings (topics.hpp): discovery and liveliness protected,
+  // read and write access checked against the permissions, submessages and payloads encrypted.
+  // Whole RTPS messages are signed (not encrypted a second time): the payloads are already
+  // secret, and the signature is what keeps a stranger from forging the unprotected parts
+  // (headers, INFO_TS/INFO_DST) of a message.
+  std::string rules;
+  for (const auto naming : {wire::Naming::uavcov, wire::Naming::ros2}) {
+    rules += topic_rule(wire::dds_topic_name("uavcov/*", naming));
+  }
   return R"(<?xml version="1.0" encoding="UTF-8"?>
 <!-- uavcov governance, written by 'uavcov certs': only authenticated team members join. -->
 <dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
@@ -350,16 +375,7 @@ std::string governance_xml() {
       <liveliness_protection_kind>ENCRYPT</liveliness_protection_kind>
       <rtps_protection_kind>SIGN</rtps_protection_kind>
       <topic_access_rules>
-        <topic_rule>
-          <topic_expression>uavcov/*</topic_expression>
-          <enable_discovery_protection>true</enable_discovery_protection>
-          <enable_liveliness_protection>true</enable_liveliness_protection>
-          <enable_read_access_control>true</enable_read_access_control>
-          <enable_write_access_control>true</enable_write_access_control>
-          <metadata_protection_kind>ENCRYPT</metadata_protection_kind>
-          <data_protection_kind>ENCRYPT</data_protection_kind>
-        </topic_rule>
-      </topic_access_rules>
+)" + rules + R"(      </topic_access_rules>
     </domain_rule>
   </domain_access_rules>
 </dds>

@@ -10,18 +10,25 @@ void add_bus_options(po::options_description& options, BusCommandLine& cli, bool
   auto* server = po::value(&cli.discovery_server);
   if (launcher) server->implicit_value(kStartDiscoveryServer);
   options.add_options()
-      ("domain", po::value(&cli.domain)->default_value(0), "DDS domain id (0-232)")
+      ("domain", po::value(&cli.domain)->default_value(kDefaultDomain),
+       "DDS domain id (0-232); not ROS 2's 0 by default (docs/interop.md)")
       ("transport", po::value(&cli.transport),
        "local: shared memory + UDP on loopback (default, one host); "
        "udp: UDP on every interface, no shared memory (several hosts or containers)")
       ("dds-profile", po::value(&cli.profile_file),
-       "Fast DDS XML profile file; its default participant profile is used")
+       "Fast DDS XML profile file: its default participant profile, and data_writer and "
+       "data_reader profiles named after a topic (uavcov/uav_state) on top of uavcov's QoS of "
+       "that topic (docs/interop.md)")
       ("discovery-server", server,
        launcher ? "HOST:PORT of a 'fastdds discovery' server, for networks without multicast; "
                   "without a value, start one on 127.0.0.1:11811 for this run"
                 : "HOST:PORT of a 'fastdds discovery' server, for networks without multicast")
       ("security", po::value(&cli.security_dir),
-       "folder made by 'uavcov certs': authenticate, encrypt and check permissions");
+       "folder made by 'uavcov certs': authenticate, encrypt and check permissions")
+      ("ros2-names", po::bool_switch(&cli.ros2_names),
+       "name topics and types as ROS 2 does (rt/uavcov/..., uavcov_msgs::msg::dds_::X_), so "
+       "that ROS 2 tools with the uavcov_msgs package see them (docs/interop.md); every "
+       "process of a team must agree");
 }
 
 BusOptions to_bus_options(const BusCommandLine& cli, const std::string& identity,
@@ -42,6 +49,7 @@ BusOptions to_bus_options(const BusCommandLine& cli, const std::string& identity
   if (!cli.discovery_server.empty()) parse_host_port(cli.discovery_server);  // fail early
   o.discovery_server = cli.discovery_server;
   o.security_dir = cli.security_dir;
+  o.naming = cli.ros2_names ? Naming::ros2 : Naming::uavcov;
   o.identity = identity;
   o.name = name;
   return o;
@@ -55,6 +63,7 @@ std::vector<std::string> bus_arguments(const BusCommandLine& cli) {
     args.insert(args.end(), {"--discovery-server", cli.discovery_server});
   }
   if (!cli.security_dir.empty()) args.insert(args.end(), {"--security", cli.security_dir});
+  if (cli.ros2_names) args.emplace_back("--ros2-names");
   return args;
 }
 

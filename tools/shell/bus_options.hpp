@@ -1,6 +1,7 @@
 #pragma once
 // The bus options every executable takes (--domain, --transport, --dds-profile,
-// --discovery-server, --security), parsed by Boost.Program_options into BusOptions.
+// --discovery-server, --security, --ros2-names), parsed by Boost.Program_options into
+// BusOptions.
 #include "participant.hpp"
 
 #include <boost/program_options.hpp>
@@ -11,11 +12,12 @@
 namespace uavcov::wire {
 
 struct BusCommandLine {
-  int domain = 0;
+  int domain = kDefaultDomain;
   std::string transport;  // empty: the default (local, or the profile's)
   std::string profile_file;
   std::string discovery_server;
   std::string security_dir;
+  bool ros2_names = false;
 };
 
 // The launcher's own command line (`launcher`) also accepts --discovery-server without a value:
