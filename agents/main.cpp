@@ -2,6 +2,7 @@
 // DDS bus.
 #include "exit_status.hpp"
 #include "node_shell.hpp"
+#include "version.hpp"
 #include "uav_node.hpp"
 
 #include <boost/program_options.hpp>
@@ -39,7 +40,12 @@ int main(int argc, char** argv) {
       std::cout << options << '\n';
       return 0;
     }
+    if (vm.count("version")) {
+      std::cout << uavcov::shell::version_text("uavcov-uav") << '\n';
+      return 0;
+    }
     po::notify(vm);
+    uavcov::shell::check_shell_options(shell);
     if (config.id <= 0) throw po::error("--id must be a positive integer");
     if (!(config.identity_check >= 0.0) || !std::isfinite(config.identity_check)) {
       throw po::error("--id-check must be 0 or more seconds");
@@ -60,7 +66,7 @@ int main(int argc, char** argv) {
   }
   try {
     config.session = uavcov::shell::random_session();
-    uavcov::shell::StderrLog log("uav " + std::to_string(config.id), shell.quiet);
+    uavcov::shell::StderrLog log("uav " + std::to_string(config.id), shell.log);
     uavcov::shell::SteadyTimebase time;
     uavcov::wire::DdsBus bus(bus_options, stop.doorbell(), log);
     uavcov::nodes::UavNode node(config, bus, time, log);

@@ -19,7 +19,7 @@ HERE = pathlib.Path(__file__).resolve().parent
 SOURCE = HERE.parent
 PROBE = SOURCE.parent / "shared" / "probes" / "barrier" / "run.sh"
 
-WORLD_RATE = re.compile(r"world: (\d+) ticks in ([\d.]+) s \(([\d.]+) ticks/s\), (\d+) barrier timeouts")
+WORLD_RATE = re.compile(r"\[world\]: (\d+) ticks in ([\d.]+) s \(([\d.]+) ticks/s\), (\d+) barrier timeouts")
 
 
 def run_distributed(uavcov, scenario, out, extra=()):

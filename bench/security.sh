@@ -17,7 +17,7 @@ trap 'rm -rf "$work"' EXIT
 "$build/bin/uavcov" certs "$work/certs" --uavs 2 >/dev/null
 
 rate() {  # rate LOG: the world's ticks/s
-  sed -n -E 's/.*world: [0-9]+ ticks in [0-9.]+ s \(([0-9.]+) ticks\/s\).*/\1/p' "$1" | tail -1
+  sed -n -E 's/.*\[world\]: [0-9]+ ticks in [0-9.]+ s \(([0-9.]+) ticks\/s\).*/\1/p' "$1" | tail -1
 }
 
 declare -A rates=([open]="" [secure]="")

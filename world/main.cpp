@@ -3,6 +3,7 @@
 #include "default_mission.hpp"
 #include "exit_status.hpp"
 #include "node_shell.hpp"
+#include "version.hpp"
 #include "scenario_loader.hpp"
 #include "terrain_factory.hpp"
 #include "world_node.hpp"
@@ -65,7 +66,12 @@ int main(int argc, char** argv) {
       std::cout << options << '\n';
       return 0;
     }
+    if (vm.count("version")) {
+      std::cout << uavcov::shell::version_text("uavcov-world") << '\n';
+      return 0;
+    }
     po::notify(vm);
+    uavcov::shell::check_shell_options(shell);
     if (vm.count("seed")) overrides.push_back("seed=" + std::to_string(vm["seed"].as<std::uint64_t>()));
     const auto parsed = uavcov::parse_enum<uavcov::TimeMode>(mode);
     if (!parsed) throw po::error("--mode must be lockstep or realtime, got '" + mode + "'");
@@ -96,7 +102,7 @@ int main(int argc, char** argv) {
   try {
     config.terrain = uavcov::make_terrain(config.scenario);
     config.mission_id = make_mission_id(config.scenario.name);
-    uavcov::shell::StderrLog log("world", shell.quiet);
+    uavcov::shell::StderrLog log("world", shell.log);
     uavcov::shell::SteadyTimebase time;
     uavcov::wire::DdsBus bus(bus_options, stop.doorbell(), log);
     uavcov::nodes::WorldNode node(std::move(config), bus, time, log);

@@ -28,6 +28,8 @@ class ManualTimebase final : public Timebase {
   double now_ = 0.0;
 };
 
+// From the most severe; a log shows the levels up to a threshold (--quiet: errors, --verbose:
+// everything).
 enum class Level { error, warning, info, progress, debug };
 
 class Log {
@@ -37,6 +39,7 @@ class Log {
   void error(std::string_view line) { write(Level::error, line); }
   void warning(std::string_view line) { write(Level::warning, line); }
   void info(std::string_view line) { write(Level::info, line); }
+  void debug(std::string_view line) { write(Level::debug, line); }
 };
 
 class NullLog final : public Log {

@@ -172,7 +172,7 @@ case $case in
     # monitor saw is written.
     # A domain of its own, so that its processes can be told from other tests' (same PID space).
     start run "$bin/uavcov" run "$fig9" --mode realtime --rate 5 --domain 77 --out "$dir/report" --no-plots
-    wait_line run "\[monitor\] monitor: t = " 60 || fail "no progress line from the monitor"
+    wait_line run "^\[monitor\] \[INFO\] \[[0-9.]+\] \[monitor\]: t = " 60 || fail "no progress line from the monitor"
     kill -INT "$pid_run"
     wait_exit "$pid_run" 30; rc=$?
     ((rc == 130)) || fail "uavcov run exited with $rc after SIGINT, expected 130"

@@ -60,7 +60,7 @@ wait_new() {
 wait_sim() {
   # (Not awk: mawk reads a pipe in blocks and would see the line late.)
   timeout "$3" bash -c 'while IFS= read -r line; do
-      [[ $line =~ monitor:\ t\ =\ +([0-9]+) ]] && ((BASH_REMATCH[1] >= $1)) && exit 0
+      [[ $line =~ \[monitor\]:\ t\ =\ +([0-9]+) ]] && ((BASH_REMATCH[1] >= $1)) && exit 0
     done; exit 1' wait_sim "$2" < <(tail -n +1 -F "$dir/$1.log" 2>/dev/null)
 }
 

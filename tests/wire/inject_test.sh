@@ -19,7 +19,7 @@ json() { python3 -c "import json,sys; r=json.load(open(sys.argv[1])); print($2)"
 "$bin/uavcov" run "$src/scenarios/fig9.yaml" --mode realtime --rate 10 --set duration=60 \
   --out "$dir/report" --no-plots >"$dir/run.log" 2>&1 &
 run=$!
-timeout 60 grep -q -m1 "world: flying" <(tail -n +1 -F "$dir/run.log" 2>/dev/null) || fail "the mission did not start"
+timeout 60 grep -q -m1 "\[world\]: flying" <(tail -n +1 -F "$dir/run.log" 2>/dev/null) || fail "the mission did not start"
 timeout 60 "$bin/uavcov-inject" --seconds 3 >"$dir/inject.log" 2>&1 || fail "the injector failed"
 timeout 120 tail --pid="$run" -f /dev/null || fail "the mission did not end"
 wait "$run" || fail "uavcov run exited with $?"
@@ -32,12 +32,12 @@ for topic in clock target_truth team_belief uav_state; do
   ((n > 0)) || fail "the monitor dropped no malformed $topic sample"
 done
 world=$(grep -o "[0-9]* malformed states dropped" "$dir/run.log" | awk '{print $1}')
-((${world:-0} > 0)) || fail "the world dropped no malformed state: $(grep 'world:' "$dir/run.log" | tail -1)"
+((${world:-0} > 0)) || fail "the world dropped no malformed state: $(grep '\[world\]:' "$dir/run.log" | tail -1)"
 for uav in 1 2; do
-  grep -q "\[uav $uav\] uav $uav: dropped a malformed clock sample" "$dir/run.log" ||
+  grep -Eq "^\[uav $uav\] \[WARN\] \[[0-9.]+\] \[uav $uav\]: dropped a malformed clock sample" "$dir/run.log" ||
     fail "UAV $uav dropped no malformed clock sample"
 done
-grep -q "\[uav 1\] uav 1: dropped a malformed UAV state" "$dir/run.log" ||
+grep -Eq "^\[uav 1\] \[WARN\] \[[0-9.]+\] \[uav 1\]: dropped a malformed UAV state" "$dir/run.log" ||
   fail "UAV 1 dropped no malformed teammate state"
 [[ $(json "$report" "all(t['visits'] > 0 for t in r['targets']) and 0 < r['max_revisit_s'] < 60") == True ]] ||
   fail "the report is not sane: tau $(json "$report" "r['max_revisit_s']")"

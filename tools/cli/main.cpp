@@ -1,5 +1,6 @@
 // uavcov: the front door. Dispatches to a subcommand; each parses its own options.
 #include "commands.hpp"
+#include "version.hpp"
 
 #include <cstring>
 #include <functional>
@@ -34,7 +35,8 @@ const std::map<std::string, Command>& commands() {
 }
 
 void usage(std::ostream& out) {
-  out << "usage: uavcov COMMAND [options]   (uavcov COMMAND --help for its options)\n\ncommands:\n";
+  out << "usage: uavcov COMMAND [options]   (uavcov COMMAND --help for its options)\n"
+         "       uavcov --version\n\ncommands:\n";
   for (const auto& [name, c] : commands()) out << "  " << name << std::string(10 - name.size(), ' ') << c.summary << '\n';
 }
 
@@ -44,6 +46,10 @@ int main(int argc, char** argv) {
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
     usage(argc < 2 ? std::cerr : std::cout);
     return argc < 2 ? uavcov::kExitUsage : uavcov::kExitOk;
+  }
+  if (!std::strcmp(argv[1], "--version")) {
+    std::cout << uavcov::shell::version_text("uavcov") << '\n';
+    return uavcov::kExitOk;
   }
   const auto it = commands().find(argv[1]);
   if (it == commands().end()) {

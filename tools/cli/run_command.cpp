@@ -5,6 +5,7 @@
 #include "certificates.hpp"
 #include "commands.hpp"
 #include "launcher.hpp"
+#include "node_shell.hpp"
 #include "report_plots.hpp"
 #include "report_reader.hpp"
 #include "run_summary.hpp"
@@ -57,6 +58,8 @@ struct RunRequest {
   std::optional<std::filesystem::path> discovery_server;  // --discovery-server alone: fastdds to start
   double timeout_s = 0;
   bool quiet = false;
+  bool verbose = false;
+  std::string dds_log;  // empty: the children's default
   bool no_plots = false;
   wire::BusCommandLine bus;
   bool secure = false;
@@ -71,14 +74,18 @@ void append(std::vector<std::string>& to, const std::vector<std::string>& more) 
 // world last, because it waits for the others.
 std::vector<ChildSpec> make_plan(const RunRequest& request, const Scenario& scenario,
                                  const std::filesystem::path& bin) {
-  const std::vector<std::string> bus = wire::bus_arguments(request.bus);
+  std::vector<std::string> bus = wire::bus_arguments(request.bus);
+  // Log options go to every node process, like the bus options.
+  if (request.verbose) bus.push_back("--verbose");
+  if (!request.dds_log.empty()) append(bus, {"--dds-log", request.dds_log});
   std::vector<ChildSpec> plan;
   if (request.discovery_server) {
     const auto [host, port] = wire::parse_host_port(request.bus.discovery_server);
     plan.push_back({Role::server, "discovery server", *request.discovery_server,
                     {"discovery", "-i", "0", "-l", host, "-p", std::to_string(port)}});
   }
-  std::vector<std::string> monitor_args = {"--out", request.out};
+  // The summary is ours to print, on stdout, once.
+  std::vector<std::string> monitor_args = {"--out", request.out, "--no-summary"};
   append(monitor_args, bus);
   plan.push_back({Role::monitor, "monitor", bin / "uavcov-monitor", monitor_args});
   for (const UavSpec& uav : scenario.uavs) {
@@ -126,6 +133,10 @@ std::optional<int> parse_request(const std::vector<std::string>& args, RunReques
       ("timeout", po::value(&r.timeout_s)->default_value(0),
        "stop everything and fail if the run has not ended after this many seconds (0: no limit)")
       ("quiet,q", po::bool_switch(&r.quiet), "print only errors and the summary")
+      ("verbose,v", po::bool_switch(&r.verbose),
+       "every process prints its debug lines too (uavcov-world --help: --verbose)")
+      ("dds-log", po::value(&r.dds_log),
+       "Fast DDS's own log level in every process: off, error (default), warning or info")
       ("no-plots", po::bool_switch(&r.no_plots),
        "do not draw snapshots.{png,svg} after the run (uavcov report DIR draws them later)")
       ("secure", po::bool_switch(&r.secure),
@@ -159,6 +170,15 @@ Exit status: 0 done, 1 a process failed, 2 bad usage or scenario, 130/143 interr
   }
   if (!r.rate.empty() && !positive_number(r.rate)) {
     std::cerr << "uavcov run: --rate must be a positive number, got '" << r.rate << "'\n";
+    return kExitUsage;
+  }
+  if (r.quiet && r.verbose) {
+    std::cerr << "uavcov run: give --quiet or --verbose, not both\n";
+    return kExitUsage;
+  }
+  if (!r.dds_log.empty() && !shell::is_dds_log_level(r.dds_log)) {
+    std::cerr << "uavcov run: --dds-log must be off, error, warning or info, got '" << r.dds_log
+              << "'\n";
     return kExitUsage;
   }
   if (!(r.timeout_s >= 0) || !std::isfinite(r.timeout_s)) {

@@ -3,7 +3,9 @@
 #include "exit_status.hpp"
 #include "monitor_node.hpp"
 #include "node_shell.hpp"
+#include "version.hpp"
 #include "report_files.hpp"
+#include "report_format.hpp"
 
 #include <boost/program_options.hpp>
 
@@ -17,15 +19,19 @@ int main(int argc, char** argv) {
   uavcov::wire::StopSignal stop;  // first: before any thread exists
   uavcov::nodes::MonitorConfig config;
   std::string out;
+  bool no_summary = false;
   uavcov::shell::ShellOptions shell;
   po::options_description options(
       "uavcov-monitor [options]\n\n"
       "Listens to the bus, computes coverage and revisit statistics from ground truth, prints\n"
-      "live progress, and writes the report folder when the mission ends (or on Ctrl-C).\n\n"
+      "live progress, and writes the report folder when the mission ends (or on Ctrl-C); then\n"
+      "prints the summary uavcov sim and uavcov run print, on stdout.\n\n"
       "Options");
   options.add_options()
       ("help,h", "show this help")
-      ("out", po::value(&out), "report folder (default: runs/<mission id>)");
+      ("out", po::value(&out), "report folder (default: runs/<mission id>)")
+      ("no-summary", po::bool_switch(&no_summary),
+       "do not print the end-of-run summary on stdout (uavcov run prints it itself)");
   uavcov::shell::add_shell_options(options, shell);
   uavcov::wire::BusOptions bus_options;
   try {
@@ -35,14 +41,19 @@ int main(int argc, char** argv) {
       std::cout << options << '\n';
       return 0;
     }
+    if (vm.count("version")) {
+      std::cout << uavcov::shell::version_text("uavcov-monitor") << '\n';
+      return 0;
+    }
     po::notify(vm);
+    uavcov::shell::check_shell_options(shell);
     bus_options = uavcov::wire::to_bus_options(shell.bus, "monitor", "uavcov-monitor");
   } catch (const std::exception& e) {
     std::cerr << "uavcov-monitor: " << e.what() << "\n";
     return uavcov::kExitUsage;
   }
   try {
-    uavcov::shell::StderrLog log("monitor", shell.quiet);
+    uavcov::shell::StderrLog log("monitor", shell.log);
     uavcov::shell::SteadyTimebase time;
     config.progress_period = isatty(STDERR_FILENO) != 0 ? 0.5 : 5.0;
     uavcov::wire::DdsBus bus(bus_options, stop.doorbell(), log);
@@ -61,7 +72,11 @@ int main(int argc, char** argv) {
                     : std::filesystem::path(out);
     uavcov::write_report_folder(folder, *report);
     log.info("report written to " + folder.string() + " (tau = " +
-             std::to_string(report->max_revisit) + " s)");
+             uavcov::fixed(report->max_revisit, uavcov::report_decimals::kSeconds) + " s)");
+    if (!no_summary) {
+      std::cout << uavcov::summary_text(*report) << "  report: " << (folder / "report.md").string()
+                << std::endl;
+    }
     return uavcov::kExitOk;
   } catch (const std::exception& e) {
     std::cerr << "uavcov-monitor: " << e.what() << "\n";

@@ -17,27 +17,51 @@
 
 namespace uavcov::shell {
 
+// How much the log tells (--quiet, --verbose) and how much of Fast DDS's own log it passes on
+// (--dds-log).
+struct LogOptions {
+  bool quiet = false;    // errors only
+  bool verbose = false;  // debug lines too
+  std::string dds_log = "error";  // off, error, warning or info
+};
+
 struct ShellOptions {
   wire::BusCommandLine bus;
-  bool quiet = false;
+  LogOptions log;
   std::filesystem::path status_file;  // empty: none
 };
 
-// --quiet, --status-file and the bus options (bus_options.hpp).
+// --version, --quiet, --verbose, --dds-log, --status-file and the bus options (bus_options.hpp).
 void add_shell_options(boost::program_options::options_description& options, ShellOptions& shell);
 
-// The process's log: "<prefix>: <line>" on stderr; progress lines redrawn in place on a terminal.
+// Whether `name` is a --dds-log level.
+bool is_dds_log_level(const std::string& name);
+
+// Checks what add_shell_options parsed. @throws boost::program_options::error
+void check_shell_options(const ShellOptions& shell);
+
+// The process's log on stderr, one line per message in the ROS 2 console format,
+//   [INFO] [1734533112.123456789] [world]: flying 5000 ticks (lockstep)
+// (severity, wall-clock seconds since the epoch, the process's name), so that tools reading
+// ROS 2 logs read ours. On a terminal a progress line is redrawn in place instead. Fast DDS's
+// own log goes through it too, as "[WARN] [...] [world]: Fast DDS RTPS_EDP: ...", from the
+// verbosity of LogOptions::dds_log up. Thread-safe: Fast DDS logs from its own thread.
 class StderrLog final : public nodes::Log {
  public:
-  StderrLog(std::string prefix, bool quiet);
+  // Also routes Fast DDS's log here (its default consumer printed to stdout in its own format).
+  StderrLog(std::string name, const LogOptions& options);
   void write(nodes::Level level, std::string_view line) override;
 
  private:
-  std::string prefix_;
-  bool quiet_;
+  std::string name_;
+  nodes::Level shown_;  // the least severe level written
   bool tty_;
-  bool progress_shown_ = false;
 };
+
+// One log line as StderrLog writes it (without its newline), at `epoch_ns` nanoseconds since
+// the Unix epoch.
+std::string log_line(nodes::Level level, std::int64_t epoch_ns, std::string_view name,
+                     std::string_view text);
 
 class SteadyTimebase final : public nodes::Timebase {
  public:

@@ -1,0 +1,74 @@
+// The log's lines (ROS 2's console format: severity, wall-clock stamp, name), the checks of
+// --quiet, --verbose and --dds-log, and what --version prints.
+#include "node_shell.hpp"
+#include "version.hpp"
+
+#include <boost/program_options.hpp>
+#include <gtest/gtest.h>
+
+#include <fastrtps/config.h>
+
+#include <regex>
+#include <string>
+
+namespace uavcov::shell {
+namespace {
+
+TEST(LogLine, SeverityStampNameText) {
+  EXPECT_EQ(log_line(nodes::Level::info, 1734533112'123456789, "world", "flying 5000 ticks"),
+            "[INFO] [1734533112.123456789] [world]: flying 5000 ticks");
+  EXPECT_EQ(log_line(nodes::Level::warning, 5'000000007, "uav 2", "x"),
+            "[WARN] [5.000000007] [uav 2]: x");
+  EXPECT_EQ(log_line(nodes::Level::error, 0, "monitor", "y"), "[ERROR] [0.000000000] [monitor]: y");
+  EXPECT_EQ(log_line(nodes::Level::debug, 1'000000000, "m", "z"), "[DEBUG] [1.000000000] [m]: z");
+  // Progress is information, as ROS 2 knows it.
+  EXPECT_EQ(log_line(nodes::Level::progress, 1'000000000, "m", "t"), "[INFO] [1.000000000] [m]: t");
+}
+
+ShellOptions parse(std::vector<const char*> args) {
+  ShellOptions shell;
+  boost::program_options::options_description options;
+  add_shell_options(options, shell);
+  args.insert(args.begin(), "test");
+  boost::program_options::variables_map vm;
+  boost::program_options::store(
+      boost::program_options::parse_command_line(static_cast<int>(args.size()), args.data(),
+                                                 options),
+      vm);
+  boost::program_options::notify(vm);
+  return shell;
+}
+
+TEST(ShellOptions, VerboseAndDdsLogParse) {
+  const ShellOptions plain = parse({});
+  EXPECT_FALSE(plain.log.verbose);
+  EXPECT_EQ(plain.log.dds_log, "error");
+  EXPECT_EQ(plain.bus.domain, wire::kDefaultDomain);
+  const ShellOptions verbose = parse({"--verbose", "--dds-log", "warning", "--ros2-names"});
+  EXPECT_TRUE(verbose.log.verbose);
+  EXPECT_EQ(verbose.log.dds_log, "warning");
+  EXPECT_TRUE(verbose.bus.ros2_names);
+  EXPECT_NO_THROW(check_shell_options(verbose));
+}
+
+TEST(ShellOptions, QuietWithVerboseIsRefused) {
+  EXPECT_THROW(check_shell_options(parse({"-q", "-v"})), boost::program_options::error);
+}
+
+TEST(ShellOptions, UnknownDdsLogLevelIsRefused) {
+  EXPECT_THROW(check_shell_options(parse({"--dds-log", "loud"})), boost::program_options::error);
+  for (const char* level : {"off", "error", "warning", "info"}) {
+    EXPECT_TRUE(is_dds_log_level(level)) << level;
+  }
+  EXPECT_FALSE(is_dds_log_level(""));
+}
+
+TEST(Version, NamesProgramVersionAndFastDds) {
+  const std::string text = version_text("uavcov-world");
+  EXPECT_TRUE(std::regex_match(text, std::regex(R"(uavcov-world \d+\.\d+\.\d+( \(git [^)]+\))?, Fast DDS .+)")))
+      << text;
+  EXPECT_NE(text.find(std::string("Fast DDS ") + FASTRTPS_VERSION_STR), std::string::npos) << text;
+}
+
+}  // namespace
+}  // namespace uavcov::shell
