@@ -8,4 +8,5 @@ add_library(uavcov_dds STATIC
   security.cpp
 )
 target_include_directories(uavcov_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(uavcov_dds PUBLIC uavcov_wire uavcov_nodes PRIVATE uavcov_warnings)
+# Boost.PropertyTree reads which elements a per-topic profile names (qos.cpp).
+target_link_libraries(uavcov_dds PUBLIC uavcov_wire uavcov_nodes PRIVATE Boost::headers uavcov_warnings)

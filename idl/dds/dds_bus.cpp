@@ -8,10 +8,12 @@
 #include "uavcovPubSubTypes.h"
 #include "wire_convert.hpp"
 
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
 #include <algorithm>
 #include <atomic>
+#include <cstdio>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -38,6 +40,49 @@ bus::WriterId writer_id(const dds::InstanceHandle_t& handle) {
   return x == 0 ? 1 : x;
 }
 
+// The policy of an incompatible-QoS status, as docs/interop.md names it.
+std::string policy_name(dds::QosPolicyId_t id) {
+  switch (id) {
+    case dds::DURABILITY_QOS_POLICY_ID: return "durability";
+    case dds::DEADLINE_QOS_POLICY_ID: return "deadline";
+    case dds::LATENCYBUDGET_QOS_POLICY_ID: return "latency budget";
+    case dds::OWNERSHIP_QOS_POLICY_ID: return "ownership";
+    case dds::LIVELINESS_QOS_POLICY_ID: return "liveliness";
+    case dds::RELIABILITY_QOS_POLICY_ID: return "reliability";
+    case dds::DESTINATIONORDER_QOS_POLICY_ID: return "destination order";
+    case dds::PARTITION_QOS_POLICY_ID: return "partition";
+    case dds::DATAREPRESENTATION_QOS_POLICY_ID: return "data representation";
+    case dds::TYPECONSISTENCYENFORCEMENT_QOS_POLICY_ID: return "type consistency";
+    case dds::DISABLEPOSITIVEACKS_QOS_POLICY_ID: return "disable positive acks";
+    default: return "policy " + std::to_string(static_cast<int>(id));
+  }
+}
+
+std::string signed_count(std::int32_t n) {
+  char text[16];
+  std::snprintf(text, sizeof text, "%+d", static_cast<int>(n));
+  return text;
+}
+
+// A writer's news from discovery, for the log (writers are otherwise listener-free).
+class WriterNews final : public dds::DataWriterListener {
+ public:
+  WriterNews(std::string topic, nodes::Log& log) : topic_(std::move(topic)), log_(log) {}
+  void on_publication_matched(dds::DataWriter*, const dds::PublicationMatchedStatus& s) override {
+    log_.debug("writer on " + topic_ + ": " + std::to_string(s.current_count) +
+               " readers matched (" + signed_count(s.current_count_change) + ")");
+  }
+  void on_offered_incompatible_qos(dds::DataWriter*,
+                                   const dds::OfferedIncompatibleQosStatus& s) override {
+    log_.warning("a reader of " + topic_ + " requests QoS our writer does not offer (" +
+                 policy_name(s.last_policy_id) + "): not matched (docs/interop.md)");
+  }
+
+ private:
+  std::string topic_;
+  nodes::Log& log_;
+};
+
 std::optional<MissionSample> convert(const wire::Mission& w, const Expectations&, std::string* why) {
   return from_wire(w, why);
 }
@@ -53,7 +98,8 @@ auto convert(const Wire& w, const Expectations& e, std::string* why) {
 }  // namespace
 
 struct DdsBus::Core : dds::DataReaderListener {
-  Core(DdsBus& b, std::string w, bool arrival) : bus(b), what(std::move(w)), on_arrival(arrival) {}
+  Core(DdsBus& b, std::string t, std::string w, bool arrival)
+      : bus(b), topic(std::move(t)), what(std::move(w)), on_arrival(arrival) {}
 
   // Takes every pending sample and hands it over; under the bus's lock.
   virtual void drain() = 0;
@@ -76,16 +122,29 @@ struct DdsBus::Core : dds::DataReaderListener {
   void on_liveliness_changed(dds::DataReader*, const dds::LivelinessChangedStatus&) override {
     bus.doorbell_.ring();
   }
-  void on_subscription_matched(dds::DataReader*, const dds::SubscriptionMatchedStatus&) override {
+  void on_subscription_matched(dds::DataReader*, const dds::SubscriptionMatchedStatus& s) override {
+    bus.log_.debug("reader on " + topic + ": " + std::to_string(s.current_count) +
+                   " writers matched (" + signed_count(s.current_count_change) + ")");
     bus.doorbell_.ring();
+  }
+  void on_requested_incompatible_qos(dds::DataReader*,
+                                     const dds::RequestedIncompatibleQosStatus& s) override {
+    bus.log_.warning("a writer of " + topic + " offers QoS our reader does not accept (" +
+                     policy_name(s.last_policy_id) + "): not matched (docs/interop.md)");
   }
 
   void drop(const std::string& why) {
     ++dropped[why];
-    if (told++ < kDropsTold) bus.log_.warning("dropped a malformed " + what + ": " + why);
+    const std::string line = "dropped a malformed " + what + ": " + why;
+    if (told++ < kDropsTold) {
+      bus.log_.warning(line);
+    } else {
+      bus.log_.debug(line);
+    }
   }
 
   DdsBus& bus;
+  std::string topic;
   std::string what;  // "clock sample", "UAV state": in messages
   bool on_arrival;
   std::atomic<bool> detached{false};
@@ -157,7 +216,8 @@ class DdsReader final : public bus::Reader {
 template <typename Wire, typename Sample>
 class DdsWriter final : public bus::Writer<Sample> {
  public:
-  DdsWriter(Participant& p, dds::DataWriter* w) : participant_(p), writer_(w) {}
+  DdsWriter(Participant& p, dds::DataWriter* w, std::unique_ptr<WriterNews> news)
+      : participant_(p), writer_(w), news_(std::move(news)) {}
   ~DdsWriter() override { participant_.publisher()->delete_datawriter(writer_); }
 
   using bus::Writer<Sample>::write;
@@ -181,6 +241,7 @@ class DdsWriter final : public bus::Writer<Sample> {
  private:
   Participant& participant_;
   dds::DataWriter* writer_;
+  std::unique_ptr<WriterNews> news_;  // the writer's listener: deleted after the writer
 };
 
 QosSizing sizing_of(const bus::ReaderOptions& o) { return {o.uavs, o.targets}; }
@@ -188,7 +249,11 @@ QosSizing sizing_of(const bus::ReaderOptions& o) { return {o.uavs, o.targets}; }
 }  // namespace
 
 DdsBus::DdsBus(const BusOptions& options, Doorbell& doorbell, nodes::Log& log)
-    : participant_(options), doorbell_(doorbell), log_(log) {}
+    : participant_(options),
+      profiles_(options.profile_file.empty() ? TopicProfiles()
+                                             : TopicProfiles::load(options.profile_file)),
+      doorbell_(doorbell),
+      log_(log) {}
 
 DdsBus::~DdsBus() {
   // First the entities, so that no listener is called any more; then the listeners go.
@@ -226,13 +291,15 @@ std::unique_ptr<bus::Reader> DdsBus::make_reader(const char* topic, const char* 
                                                  bus::Handler<Sample> on_sample,
                                                  bus::LostHandler on_lost) {
   refuse_on_receive_thread("making a reader");
-  auto core = std::make_shared<TypedCore<Wire, Sample>>(*this, what, options.on_arrival);
+  auto core = std::make_shared<TypedCore<Wire, Sample>>(*this, topic, what, options.on_arrival);
   core->on_sample = std::move(on_sample);
   core->on_lost = std::move(on_lost);
   core->expect.mission = options.mission;
   // The reader exists (and its listener may be called) before create_datareader returns.
   readers_.push_back(core);
-  core->reader = participant_.reader(participant_.topic<PubSub>(topic), qos, core.get());
+  dds::DataReaderQos q = qos;
+  profiles_.apply(topic, *participant_.subscriber(), q);
+  core->reader = participant_.reader(participant_.topic<PubSub>(topic), q, core.get());
   std::weak_ptr<Core> weak = core;
   return std::make_unique<DdsReader>(core, [this, weak] {
     const auto c = weak.lock();
@@ -247,8 +314,11 @@ template <typename Wire, typename PubSub, typename Sample>
 std::unique_ptr<bus::Writer<Sample>> DdsBus::make_writer(const char* topic,
                                                          const dds::DataWriterQos& qos) {
   refuse_on_receive_thread("making a writer");
-  dds::DataWriter* w = participant_.writer(participant_.topic<PubSub>(topic), qos);
-  return std::make_unique<DdsWriter<Wire, Sample>>(participant_, w);
+  dds::DataWriterQos q = qos;
+  profiles_.apply(topic, *participant_.publisher(), q);
+  auto news = std::make_unique<WriterNews>(topic, log_);
+  dds::DataWriter* w = participant_.writer(participant_.topic<PubSub>(topic), q, news.get());
+  return std::make_unique<DdsWriter<Wire, Sample>>(participant_, w, std::move(news));
 }
 
 std::unique_ptr<bus::Writer<MissionSample>> DdsBus::mission_writer() {

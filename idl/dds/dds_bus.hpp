@@ -9,6 +9,7 @@
 #include "doorbell.hpp"
 #include "node.hpp"
 #include "participant.hpp"
+#include "qos.hpp"
 
 #include <functional>
 #include <memory>
@@ -20,8 +21,11 @@ namespace uavcov::wire {
 class DdsBus final : public bus::Bus {
  public:
   // `doorbell` wakes the shell's loop (the stop signal rings it too); `log` hears of dropped
-  // samples.
-  // @throws std::runtime_error when the participant cannot be created.
+  // samples, and of matches and incompatible QoS from middleware threads (it must be
+  // thread-safe). Each topic's QoS is qos.cpp's, with the options' profile file's per-topic
+  // profiles on top (TopicProfiles).
+  // @throws std::runtime_error when the participant cannot be created or the profile file has a
+  // profile uavcov cannot apply.
   DdsBus(const BusOptions& options, Doorbell& doorbell, nodes::Log& log);
   ~DdsBus() override;
   DdsBus(const DdsBus&) = delete;
@@ -78,6 +82,7 @@ class DdsBus final : public bus::Bus {
   void delete_retired();
 
   Participant participant_;
+  TopicProfiles profiles_;
   Doorbell& doorbell_;
   nodes::Log& log_;
   std::mutex lock_;

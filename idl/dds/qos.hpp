@@ -4,8 +4,14 @@
 // losing ticks; real-time topics keep the last few (late data is just late).
 #include "bus.hpp"
 
+#include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+
+#include <map>
+#include <set>
+#include <string>
 
 namespace uavcov::wire {
 
@@ -28,6 +34,34 @@ eprosima::fastdds::dds::DataWriterQos belief_writer_qos();
 eprosima::fastdds::dds::DataReaderQos belief_reader_qos(const QosSizing& s);
 eprosima::fastdds::dds::DataWriterQos truth_writer_qos(TimeMode mode);
 eprosima::fastdds::dds::DataReaderQos truth_reader_qos(TimeMode mode);
+
+// The per-topic QoS of a --dds-profile file: data_writer and data_reader profiles named after a
+// topic of topics.hpp ("uavcov/uav_state", whatever the naming) change that topic's writers or
+// readers, on top of the QoS above. A profile replaces exactly what it names, element by element
+// (<historyQos><depth>, <reliability><kind>, ...); everything else stays as this file chooses it.
+// Fast DDS parses the values (the file must be loaded into its factory, as Participant does);
+// which elements a profile names is read from the file here, since Fast DDS's parse cannot tell
+// an element set to its default from one left out.
+class TopicProfiles {
+ public:
+  TopicProfiles() = default;  // no file: nothing changes
+  // @throws std::runtime_error naming the file, the profile and the element, for an unreadable
+  // file, an element uavcov does not apply (locators, ids, ...) or a profile named after no
+  // topic ("uavcov/..." that topics.hpp does not have).
+  static TopicProfiles load(const std::string& file);
+
+  // Applies the profile of `topic` (a topics.hpp name), if any, to `qos`.
+  void apply(const std::string& topic, eprosima::fastdds::dds::Publisher& publisher,
+             eprosima::fastdds::dds::DataWriterQos& qos) const;
+  void apply(const std::string& topic, eprosima::fastdds::dds::Subscriber& subscriber,
+             eprosima::fastdds::dds::DataReaderQos& qos) const;
+
+ private:
+  std::string file_;
+  // Per topic, the elements its profile names, as paths below the profile ("qos.reliability.kind").
+  std::map<std::string, std::set<std::string>> writers_;
+  std::map<std::string, std::set<std::string>> readers_;
+};
 
 // (bus::kLockstepWindow, bus.hpp: ticks the world may run ahead of the slowest lockstep reader.)
 // A lockstep clock or truth reader keeps all, up to this many samples: a full reader stops

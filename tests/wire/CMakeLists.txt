@@ -20,3 +20,11 @@ add_test(NAME wire_injected_malformed_samples
   COMMAND ${PROJECT_SOURCE_DIR}/tools/isolated bash ${CMAKE_CURRENT_SOURCE_DIR}/inject_test.sh
           $<TARGET_FILE_DIR:uavcov> ${PROJECT_SOURCE_DIR})
 set_tests_properties(wire_injected_malformed_samples PROPERTIES TIMEOUT 300 LABELS "distributed;bad_input")
+
+# --dds-profile's per-topic profiles and the wire names, on real participants (needs root: its
+# own network namespace). One process for the suite: Fast DDS's factory keeps what it loaded.
+add_executable(uavcov_dds_tests dds_profiles_test.cpp)
+target_link_libraries(uavcov_dds_tests PRIVATE uavcov_dds GTest::gtest_main uavcov_warnings)
+add_test(NAME wire_dds_profiles
+  COMMAND ${PROJECT_SOURCE_DIR}/tools/isolated $<TARGET_FILE:uavcov_dds_tests>)
+set_tests_properties(wire_dds_profiles PROPERTIES TIMEOUT 120 LABELS "distributed;interop")
