@@ -14,6 +14,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   libgdal-dev
+  cyclonedds-dev cyclonedds-tools
   iproute2 nftables openssl tshark
   python3 python3-matplotlib python3-numpy python3-jsonschema chromium
 )
