@@ -131,10 +131,10 @@ expect_summary
 expect_out "  report: runs/fig9-seed1/report.md"
 expect_file runs/fig9-seed1/report.json
 expect_args fastdds shm clean
-expect_args world --domain 0
-expect_args uav-1 --id 1 --id-check 0 --domain 0
-expect_args uav-2 --id 2 --id-check 0 --domain 0
-expect_args monitor --out runs/fig9-seed1 --domain 0
+expect_args world --domain 73
+expect_args uav-1 --id 1 --id-check 0 --domain 73
+expect_args uav-2 --id 2 --id-check 0 --domain 73
+expect_args monitor --out runs/fig9-seed1 --no-summary --domain 73  # uavcov run prints the summary
 expect_err "[world] world: flying"  # the world's stdout
 expect_err "[world] world: mission complete"
 expect_err "[uav 1] uav-1: flying"
@@ -147,19 +147,20 @@ expect_no_err "progress 3"
 expect_err_line "[monitor] progress 5"
 [[ -s $dir/stdout ]] && ! grep -q '^\[' "$dir/stdout" || fail "children's lines on stdout"
 
-# (e) Arguments: ids of the team, --out to the monitor, bus options to all, scenario options to
-# the world only.
+# (e) Arguments: ids of the team, --out to the monitor, bus and log options to all, scenario
+# options to the world only.
 new_case arguments happy
 bus=(--domain 7 --transport udp --dds-profile "$dir/profile.xml"
-     --discovery-server 127.0.0.1:11811 --security "$dir/certs")
+     --discovery-server 127.0.0.1:11811 --security "$dir/certs" --ros2-names)
+logs=(--verbose --dds-log warning)
 launch "$fig9" --seed 3 --set uav.vmax=0.8 --set duration=50 --mode realtime --rate 2.5 \
-  --out "$dir/report" "${bus[@]}"
+  --out "$dir/report" "${bus[@]}" "${logs[@]}"
 expect_rc 0
 expect_args world "$fig9" --seed 3 --set uav.vmax=0.8 --set duration=50 --mode realtime \
-  --rate 2.5 "${bus[@]}"
-expect_args uav-1 --id 1 --id-check 0 "${bus[@]}"
-expect_args uav-2 --id 2 --id-check 0 "${bus[@]}"
-expect_args monitor --out "$dir/report" "${bus[@]}"
+  --rate 2.5 "${bus[@]}" "${logs[@]}"
+expect_args uav-1 --id 1 --id-check 0 "${bus[@]}" "${logs[@]}"
+expect_args uav-2 --id 2 --id-check 0 "${bus[@]}" "${logs[@]}"
+expect_args monitor --out "$dir/report" --no-summary "${bus[@]}" "${logs[@]}"
 [[ $(cd "$dir" && ls started.uav-* | wc -l) == 2 ]] || fail "not exactly 2 UAVs started"
 expect_out "  report: $dir/report/report.md"
 
@@ -169,10 +170,10 @@ sed 's/^  - {id: 2, position: \[80, 80\].*/&\n  - {id: 7, position: [50, 10], he
   "$fig9" > three.yaml
 launch three.yaml --out out
 expect_rc 0
-expect_args uav-7 --id 7 --id-check 0 --domain 0
+expect_args uav-7 --id 7 --id-check 0 --domain 73
 expect_file started.uav-1 started.uav-2
 [[ $(ls started.uav-* | wc -l) == 3 ]] || fail "not exactly 3 UAVs started"
-expect_args world three.yaml --domain 0
+expect_args world three.yaml --domain 73
 
 # (b) A UAV fails: the launcher names it, shows the end of its stderr (even when quiet), stops
 # the others with SIGTERM and exits 1.

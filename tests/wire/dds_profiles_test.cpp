@@ -1,5 +1,6 @@
 // --dds-profile's per-topic profiles (qos.hpp TopicProfiles) and the naming of topics and types
 // as a real participant registers them. Starts DDS participants: run inside tools/isolated.
+#include "dds_bus.hpp"
 #include "participant.hpp"
 #include "qos.hpp"
 #include "topics.hpp"
@@ -9,10 +10,15 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <chrono>
+#include <condition_variable>
 #include <filesystem>
 #include <fstream>
+#include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace uavcov::wire {
 namespace {
@@ -122,6 +128,53 @@ TEST_F(DdsProfiles, TopicWithoutAProfileKeepsUavcovsQos) {
   const dds::DataWriterQos belief_ours = belief;
   profiles.apply(topics::kTeamBelief, *participant.publisher(), belief);
   EXPECT_TRUE(belief == belief_ours);
+}
+
+// The warnings a bus logs, from whichever middleware thread.
+class WarningLog final : public nodes::Log {
+ public:
+  void write(nodes::Level level, std::string_view line) override {
+    if (level != nodes::Level::warning) return;
+    {
+      const std::lock_guard<std::mutex> guard(mutex_);
+      lines_.emplace_back(line);
+    }
+    changed_.notify_all();
+  }
+  // Whether a warning containing `text` came within `seconds`.
+  bool wait_for(const std::string& text, double seconds) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    return changed_.wait_for(lock, std::chrono::duration<double>(seconds), [&] {
+      for (const std::string& l : lines_) {
+        if (l.find(text) != std::string::npos) return true;
+      }
+      return false;
+    });
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::vector<std::string> lines_;
+};
+
+// A profile that makes the UAV state writer best effort: uavcov's reliable state readers do not
+// match it, and both sides say which policy (docs/interop.md).
+TEST_F(DdsProfiles, IncompatibleQosIsWarnedOfOnBothSides) {
+  Doorbell bell;
+  WarningLog writer_log;
+  WarningLog reader_log;
+  DdsBus tuned(options(), bell, writer_log);
+  BusOptions plain_options;
+  plain_options.transport = Transport::local;
+  DdsBus plain(plain_options, bell, reader_log);
+  const auto reader = plain.read_states(
+      {}, [](const std::shared_ptr<const StateSample>&, bus::WriterId) {}, [](bus::WriterId) {});
+  const auto writer = tuned.state_writer(TimeMode::lockstep);
+  EXPECT_TRUE(reader_log.wait_for(
+      "a writer of uavcov/uav_state offers QoS our reader does not accept (reliability)", 20.0));
+  EXPECT_TRUE(writer_log.wait_for(
+      "a reader of uavcov/uav_state requests QoS our writer does not offer (reliability)", 20.0));
 }
 
 TEST(TopicProfilesLoad, ElementUavcovDoesNotApplyIsOneClearError) {
