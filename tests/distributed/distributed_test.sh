@@ -104,7 +104,7 @@ case $case in
     start world "$bin/uavcov-world" "$fig9" --seed 3 --barrier-timeout 20
     wait_line world "UAV 1 joined" 30 && wait_line world "UAV 2 joined" 30 ||
       fail "the world did not see both UAVs"
-    timeout 120 "$bin/uavcov-monitor" --out "$dir/report" >"$dir/monitor.log" 2>&1 ||
+    timeout 120 "$bin/uavcov-monitor" --out "$dir/report" >"$dir/monitor.out" 2>"$dir/monitor.log" ||
       fail "monitor exited with $?"
     for name in world uav1 uav2; do
       eval "pid=\$pid_$name"
@@ -112,8 +112,13 @@ case $case in
       ((rc == 0)) || fail "$name exited with $rc"
     done
     expect_complete_report "$dir/report"
-    "$bin/uavcov" sim "$fig9" --seed 3 --out "$dir/sim" -q --no-plots >/dev/null
+    "$bin/uavcov" sim "$fig9" --seed 3 --out "$dir/sim" -q --no-plots >"$dir/sim.out"
     same_files "$dir/sim" "$dir/report" visits.csv
+    # The monitor alone prints the summary uavcov sim prints (its first line names the mode, its
+    # last the report's path).
+    grep -q "^  report: $dir/report/report.md$" "$dir/monitor.out" || fail "the monitor printed no summary"
+    diff <(sed '1d;/^  report: /d' "$dir/sim.out") <(sed '1d;/^  report: /d' "$dir/monitor.out") ||
+      fail "the monitor's summary differs from uavcov sim's"
     ;;
 
   late-joiner)
