@@ -158,17 +158,32 @@ std::string losses_csv(const MissionReport& report) {
 // Straight from the report: fixed(x, d) prints what rounded(x, d) holds, and rounding every row
 // first would cost more than a short mission.
 std::string trajectories_csv(const MissionReport& r) {
-  std::ostringstream out;
-  out << "time_s,entity,id,x_m,y_m,z_m,heading_rad,speed_mps,pursuit_target,mode\n";
+  std::string out = "time_s,entity,id,x_m,y_m,z_m,heading_rad,speed_mps,pursuit_target,mode\n";
+  out.reserve(out.size() + 64 * r.trajectories.size());
+  const auto field = [&out](double value, int decimals) {
+    append_fixed(out, value, decimals);
+    out += ',';
+  };
   for (const TrajectoryRow& t : r.trajectories) {
-    out << fixed(t.time, d::kCsvTime) << ',' << (t.is_uav ? "uav" : "target") << ',' << t.id
-        << ',' << fixed(t.position.x(), d::kCsvPosition) << ','
-        << fixed(t.position.y(), d::kCsvPosition) << ',' << fixed(t.position.z(), d::kCsvPosition)
-        << ',' << fixed(t.heading, d::kCsvHeading) << ',' << fixed(t.speed, d::kCsvSpeed) << ','
-        << (t.is_uav ? std::to_string(t.pursuit) : std::string()) << ','
-        << (t.is_uav ? to_string(t.mode) : "") << '\n';
+    field(t.time, d::kCsvTime);
+    out += t.is_uav ? "uav," : "target,";
+    out += std::to_string(t.id);
+    out += ',';
+    field(t.position.x(), d::kCsvPosition);
+    field(t.position.y(), d::kCsvPosition);
+    field(t.position.z(), d::kCsvPosition);
+    field(t.heading, d::kCsvHeading);
+    field(t.speed, d::kCsvSpeed);
+    if (t.is_uav) {
+      out += std::to_string(t.pursuit);
+      out += ',';
+      out += to_string(t.mode);
+    } else {
+      out += ',';
+    }
+    out += '\n';
   }
-  return out.str();
+  return out;
 }
 
 std::string report_markdown(const MissionReport& report) {
