@@ -3,6 +3,7 @@
 #include "checked_options.hpp"
 #include "exit_status.hpp"
 #include "node_shell.hpp"
+#include "version.hpp"
 #include "uav_node.hpp"
 
 #include <boost/program_options.hpp>
@@ -45,7 +46,12 @@ int main(int argc, char** argv) {
       std::cout << options << '\n';
       return 0;
     }
+    if (vm.count("version")) {
+      std::cout << uavcov::shell::version_text("uavcov-uav") << '\n';
+      return 0;
+    }
     po::notify(vm);
+    uavcov::shell::check_shell_options(shell);
     if (config.id <= 0) throw po::error("--id must be a positive integer");
     if (vm.count("vmax")) config.agent.vmax = vm["vmax"].as<double>();
     if (vm.count("umax")) config.agent.umax = vm["umax"].as<double>();
@@ -57,7 +63,7 @@ int main(int argc, char** argv) {
   }
   try {
     config.session = uavcov::shell::random_session();
-    uavcov::shell::StderrLog log("uav " + std::to_string(config.id), shell.quiet);
+    uavcov::shell::StderrLog log("uav " + std::to_string(config.id), shell.log);
     uavcov::shell::SteadyTimebase time;
     uavcov::wire::DdsBus bus(bus_options, stop.doorbell(), log);
     uavcov::nodes::UavNode node(config, bus, time, log);

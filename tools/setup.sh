@@ -15,6 +15,7 @@ packages=(
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   libgdal-dev
   help2man file mmdebstrap podman runc containernetworking-plugins python3-yaml
+  cyclonedds-dev cyclonedds-tools
   iproute2 nftables openssl tshark
   python3 python3-matplotlib python3-numpy python3-jsonschema chromium
 )

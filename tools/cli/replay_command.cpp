@@ -40,7 +40,9 @@ recording held no complete tick, 2 not a readable uavcov recording.
     std::cerr << "uavcov replay: which recording? (uavcov replay FILE.mcap)\n";
     return kExitUsage;
   }
-  shell::StderrLog log("uavcov replay", quiet);
+  shell::LogOptions log_options;
+  log_options.quiet = quiet;
+  shell::StderrLog log("uavcov replay", log_options);
   record::ReplayResult replay;
   try {
     replay = record::replay_recording(file, log);

@@ -6,6 +6,7 @@
 #include "checked_options.hpp"
 #include "commands.hpp"
 #include "launcher.hpp"
+#include "node_shell.hpp"
 #include "report_plots.hpp"
 #include "report_reader.hpp"
 #include "resources.hpp"
@@ -49,6 +50,8 @@ struct RunRequest {
   std::optional<std::filesystem::path> discovery_server;  // --discovery-server alone: fastdds to start
   double timeout_s = 0;
   bool quiet = false;
+  bool verbose = false;
+  std::string dds_log;  // empty: the children's default
   bool no_plots = false;
   bool strict = false;  // a UAV's death stops the run
   wire::BusCommandLine bus;
@@ -67,14 +70,18 @@ void append(std::vector<std::string>& to, const std::vector<std::string>& more) 
 // world last, because it waits for the others.
 std::vector<ChildSpec> make_plan(const RunRequest& request, const Scenario& scenario,
                                  const std::filesystem::path& bin) {
-  const std::vector<std::string> bus = wire::bus_arguments(request.bus);
+  std::vector<std::string> bus = wire::bus_arguments(request.bus);
+  // Log options go to every node process, like the bus options.
+  if (request.verbose) bus.push_back("--verbose");
+  if (!request.dds_log.empty()) append(bus, {"--dds-log", request.dds_log});
   std::vector<ChildSpec> plan;
   if (request.discovery_server) {
     const auto [host, port] = wire::parse_host_port(request.bus.discovery_server);
     plan.push_back({Role::server, "discovery server", *request.discovery_server,
                     {"discovery", "-i", "0", "-l", host, "-p", std::to_string(port)}});
   }
-  std::vector<std::string> monitor_args = {"--out", request.out};
+  // The summary is ours to print, on stdout, once.
+  std::vector<std::string> monitor_args = {"--out", request.out, "--no-summary"};
   if (!request.record.empty()) append(monitor_args, {"--record", request.record});
   if (!request.foxglove.empty()) append(monitor_args, {"--foxglove", request.foxglove});
   if (!request.foxglove_address.empty()) {
@@ -132,6 +139,10 @@ std::optional<int> parse_request(const std::vector<std::string>& args, RunReques
       ("strict", po::bool_switch(&r.strict),
        "a UAV that dies during the mission stops the run (exit 1); without it the team flies on "
        "without that UAV and the run exits 3")
+      ("verbose,v", po::bool_switch(&r.verbose),
+       "every process prints its debug lines too (uavcov-world --help: --verbose)")
+      ("dds-log", po::value(&r.dds_log),
+       "Fast DDS's own log level in every process: off, error (default), warning or info")
       ("no-plots", po::bool_switch(&r.no_plots),
        "do not draw snapshots.{png,svg} after the run (uavcov report DIR draws them later)")
       ("secure", po::bool_switch(&r.secure),
@@ -177,6 +188,17 @@ Exit status: 0 done, 1 a process failed or the mission was cut short, 2 bad usag
     std::cerr << "uavcov run: --rate must be a positive number, got '" << r.rate << "'\n";
     return kExitUsage;
   }
+  if (r.quiet && r.verbose) {
+    std::cerr << "uavcov run: give --quiet or --verbose, not both\n";
+    return kExitUsage;
+  }
+  if (!r.dds_log.empty() && !shell::is_dds_log_level(r.dds_log)) {
+    std::cerr << "uavcov run: --dds-log must be off, error, warning or info, got '" << r.dds_log
+              << "'\n";
+    return kExitUsage;
+  }
+  if (!(r.timeout_s >= 0) || !std::isfinite(r.timeout_s)) {
+    std::cerr << "uavcov run: --timeout must be a number of seconds >= 0\n";
   if (!r.barrier_timeout.empty() && !options::is_positive_number(r.barrier_timeout)) {
     std::cerr << "uavcov run: --barrier-timeout must be a positive number of seconds, got '"
               << r.barrier_timeout << "'\n";

@@ -7,7 +7,9 @@
 #include "monitor_node.hpp"
 #include "node_shell.hpp"
 #include "recorder.hpp"
+#include "version.hpp"
 #include "report_files.hpp"
+#include "report_format.hpp"
 
 #include <boost/program_options.hpp>
 
@@ -25,11 +27,13 @@ int main(int argc, char** argv) {
   std::filesystem::path record_file;
   int foxglove_port = -1;
   std::string foxglove_address;
+  bool no_summary = false;
   uavcov::shell::ShellOptions shell;
   po::options_description options(
       "uavcov-monitor [options]\n\n"
       "Listens to the bus, computes coverage and revisit statistics from ground truth, prints\n"
-      "live progress, and writes the report folder when the mission ends (or on Ctrl-C).\n\n"
+      "live progress, and writes the report folder when the mission ends (or on Ctrl-C); then\n"
+      "prints the summary uavcov sim and uavcov run print, on stdout.\n\n"
       "Options");
   options.add_options()
       ("help,h", "show this help")
@@ -43,7 +47,9 @@ int main(int argc, char** argv) {
        "serve a live view of the mission on this port, over the Foxglove WebSocket protocol "
        "(Foxglove: Open connection, ws://ADDRESS:PORT; 0: any free port, logged)")
       ("foxglove-address", po::value(&foxglove_address)->default_value("127.0.0.1"),
-       "the address the live view listens on (0.0.0.0: every interface)");
+       "the address the live view listens on (0.0.0.0: every interface)")
+      ("no-summary", po::bool_switch(&no_summary),
+       "do not print the end-of-run summary on stdout (uavcov run prints it itself)");
   uavcov::shell::add_shell_options(options, shell);
   uavcov::wire::BusOptions bus_options;
   try {
@@ -53,7 +59,12 @@ int main(int argc, char** argv) {
       std::cout << options << '\n';
       return 0;
     }
+    if (vm.count("version")) {
+      std::cout << uavcov::shell::version_text("uavcov-monitor") << '\n';
+      return 0;
+    }
     po::notify(vm);
+    uavcov::shell::check_shell_options(shell);
     if (vm.count("foxglove") && (foxglove_port < 0 || foxglove_port > 65535)) {
       throw std::invalid_argument("--foxglove: a port from 0 to 65535, got " +
                                   std::to_string(foxglove_port));
@@ -63,7 +74,7 @@ int main(int argc, char** argv) {
     std::cerr << "uavcov-monitor: " << e.what() << "\n";
     return uavcov::kExitUsage;
   }
-  uavcov::shell::StderrLog log("monitor", shell.quiet);
+  uavcov::shell::StderrLog log("monitor", shell.log);
   config.progress_period = isatty(STDERR_FILENO) != 0 ? 0.5 : 5.0;
   std::optional<uavcov::foxglove::Server> server;
   std::optional<uavcov::foxglove::LiveView> view;
@@ -139,7 +150,11 @@ int main(int argc, char** argv) {
                     : std::filesystem::path(out);
     uavcov::write_report_folder(folder, *report);
     log.info("report written to " + folder.string() + " (tau = " +
-             std::to_string(report->max_revisit) + " s)");
+             uavcov::fixed(report->max_revisit, uavcov::report_decimals::kSeconds) + " s)");
+    if (!no_summary) {
+      std::cout << uavcov::summary_text(*report) << "  report: " << (folder / "report.md").string()
+                << std::endl;
+    }
     // The viewers get the mission's last tick before the connections close.
     if (server) server->shutdown(2.0);
     return recorded ? uavcov::kExitOk : uavcov::kExitFailure;
