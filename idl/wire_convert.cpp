@@ -124,7 +124,7 @@ std::vector<wire::Count> counts_to_wire(const std::map<std::string, std::int64_t
   for (const auto& [what, n] : counts) {
     wire::Count c;
     c.what(what);
-    c.count(static_cast<std::uint64_t>(std::max<std::int64_t>(n, 0)));
+    c.total(static_cast<std::uint64_t>(std::max<std::int64_t>(n, 0)));
     out.push_back(std::move(c));
   }
   return out;
@@ -135,8 +135,8 @@ bool counts_from_wire(const std::vector<wire::Count>& in, Check& c,
   if (!c.that(in.size() <= kMaxCounts, "too many counts")) return false;
   for (const wire::Count& w : in) {
     if (!c.that(!w.what().empty() && w.what().size() <= kMaxCountText, "count name empty or too long") ||
-        !c.that(w.count() <= (1ULL << 62), "count out of range") ||
-        !c.that(out->emplace(w.what(), static_cast<std::int64_t>(w.count())).second,
+        !c.that(w.total() <= (1ULL << 62), "count out of range") ||
+        !c.that(out->emplace(w.what(), static_cast<std::int64_t>(w.total())).second,
                 "a count named twice"))
       return false;
   }

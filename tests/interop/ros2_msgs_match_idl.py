@@ -14,15 +14,18 @@ import sys
 
 IDL_TYPES = {
     "double": "float64", "float": "float32", "long": "int32", "unsigned long": "uint32",
-    "unsigned long long": "uint64", "octet": "octet", "boolean": "bool", "string": "string",
+    "unsigned long long": "uint64", "long long": "int64", "octet": "octet", "boolean": "bool",
+    "string": "string",
 }
 ROS_IDL_TYPES = {
     "double": "float64", "float": "float32", "int32": "int32", "uint32": "uint32",
-    "uint64": "uint64", "uint8": "octet", "octet": "octet", "boolean": "bool", "string": "string",
+    "uint64": "uint64", "int64": "int64", "uint8": "octet", "octet": "octet", "boolean": "bool",
+    "string": "string",
 }
 MSG_TYPES = {
     "float64": "float64", "float32": "float32", "int32": "int32", "uint32": "uint32",
-    "uint64": "uint64", "uint8": "octet", "byte": "octet", "bool": "bool", "string": "string",
+    "uint64": "uint64", "int64": "int64", "uint8": "octet", "byte": "octet", "bool": "bool",
+    "string": "string",
 }
 MEMBER = re.compile(r"^(@key\s+)?(.+?)\s+([A-Za-z_][A-Za-z0-9_]*)\s*;$")
 
@@ -44,9 +47,10 @@ def idl_structs(text, basic, scope):
 
 
 def idl_type(text, basic, scope):
-    sequence = re.fullmatch(r"sequence\s*<\s*(.+?)\s*>", text)
+    sequence = re.fullmatch(r"sequence\s*<\s*(.+?)\s*(?:,\s*(\d+)\s*)?>", text)
     if sequence:
-        return "sequence<" + idl_type(sequence.group(1), basic, scope) + ">"
+        bound = f", {sequence.group(2)}" if sequence.group(2) else ""
+        return "sequence<" + idl_type(sequence.group(1), basic, scope) + bound + ">"
     text = re.sub(r"\s+", " ", text)
     if text in basic:
         return basic[text]
@@ -60,13 +64,14 @@ def msg_fields(path):
         if not line:
             continue
         parts = line.split()
-        if len(parts) != 2 or "=" in line:
+        if len(parts) != 2 or "=" in line.replace("[<=", "["):
             raise SystemExit(f"{path}: cannot read '{line}' (constants and defaults have no IDL twin)")
         type_text, field = parts
-        array = type_text.endswith("[]")
-        base = type_text[:-2] if array else type_text
+        array = re.fullmatch(r"(.+)\[(?:<=(\d+))?\]", type_text)  # T[] or bounded T[<=N]
+        base = array.group(1) if array else type_text
         base = MSG_TYPES.get(base, base)
-        fields.append((field, f"sequence<{base}>" if array else base, False))
+        bound = f", {array.group(2)}" if array and array.group(2) else ""
+        fields.append((field, f"sequence<{base}{bound}>" if array else base, False))
     return fields
 
 

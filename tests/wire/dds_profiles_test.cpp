@@ -81,7 +81,7 @@ fs::path* DdsProfiles::file_ = nullptr;
 TEST_F(DdsProfiles, WriterProfileChangesWhatItNamesAndTheWriterHasIt) {
   Participant participant(options());
   const TopicProfiles profiles = TopicProfiles::load(file_->string());
-  dds::DataWriterQos q = state_writer_qos(TimeMode::lockstep);
+  dds::DataWriterQos q = state_writer_qos(TimeMode::lockstep, RadioDelivery::reliable);
   const dds::DataWriterQos ours = q;
   ASSERT_EQ(ours.reliability().kind, dds::RELIABLE_RELIABILITY_QOS);
   profiles.apply(topics::kUavState, *participant.publisher(), q);
@@ -170,7 +170,7 @@ TEST_F(DdsProfiles, IncompatibleQosIsWarnedOfOnBothSides) {
   DdsBus plain(plain_options, bell, reader_log);
   const auto reader = plain.read_states(
       {}, [](const std::shared_ptr<const StateSample>&, bus::WriterId) {}, [](bus::WriterId) {});
-  const auto writer = tuned.state_writer(TimeMode::lockstep);
+  const auto writer = tuned.state_writer(TimeMode::lockstep, RadioDelivery::reliable);
   EXPECT_TRUE(reader_log.wait_for(
       "a writer of uavcov/uav_state offers QoS our reader does not accept (reliability)", 20.0));
   EXPECT_TRUE(writer_log.wait_for(

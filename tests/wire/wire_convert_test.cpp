@@ -89,7 +89,7 @@ TEST(WireConvert, TruthFrameRoundTripsSortedByTarget) {
 TEST(WireConvert, BeliefSnapshotRoundTripsWhole) {
   BeliefSample sent;
   sent.mission_id = "m";
-  sent.snapshot = {1, 3.0, {{2, 2.5, observation(2, 2.5), 2}, {4, 0.0, observation(4, 0.0), 0}}};
+  sent.snapshot = {1, 3.0, {{2, 2.5, observation(2, 2.5), 2}, {4, 0.0, observation(4, 0.0), 0}}, {}};
   sent.dropped["pose outside the region"] = 4;
   sent.faults["another writer publishes this UAV's id"] = 1;
   std::string why;
@@ -99,7 +99,7 @@ TEST(WireConvert, BeliefSnapshotRoundTripsWhole) {
 }
 
 TEST(WireConvert, BeliefSnapshotCarriesWhatItsUavReceivedFromWhom) {
-  BeliefSample sent{"m", {1, 3.0, {{2, 2.5, observation(2, 2.5), 2}}, {}}};
+  BeliefSample sent{"m", {1, 3.0, {{2, 2.5, observation(2, 2.5), 2}}, {}}, {}, {}};
   std::vector<std::uint32_t> ages(kAgeBins, 0);
   ages[0] = 20;
   ages[3] = 7;
@@ -113,7 +113,7 @@ TEST(WireConvert, BeliefSnapshotCarriesWhatItsUavReceivedFromWhom) {
 
 TEST(WireConvert, InconsistentLinkReceiptsAreDropped) {
   const auto dropped = [](const uavcov::LinkReceipt& r) {
-    const BeliefSample sent{"m", {1, 3.0, {}, {r}}};
+    const BeliefSample sent{"m", {1, 3.0, {}, {r}}, {}, {}};
     std::string why;
     const bool refused = !from_wire(to_wire(sent), kExpect, &why).has_value();
     return refused && !why.empty();

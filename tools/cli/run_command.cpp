@@ -197,8 +197,6 @@ Exit status: 0 done, 1 a process failed or the mission was cut short, 2 bad usag
               << "'\n";
     return kExitUsage;
   }
-  if (!(r.timeout_s >= 0) || !std::isfinite(r.timeout_s)) {
-    std::cerr << "uavcov run: --timeout must be a number of seconds >= 0\n";
   if (!r.barrier_timeout.empty() && !options::is_positive_number(r.barrier_timeout)) {
     std::cerr << "uavcov run: --barrier-timeout must be a positive number of seconds, got '"
               << r.barrier_timeout << "'\n";

@@ -122,7 +122,9 @@ class ReplayBus final : public bus::Bus {
   std::unique_ptr<bus::Writer<TerrainSample>> terrain_writer() override { return refuse<TerrainSample>(); }
   std::unique_ptr<bus::Writer<ClockSample>> clock_writer(TimeMode) override { return refuse<ClockSample>(); }
   std::unique_ptr<bus::Writer<TruthSample>> truth_writer(TimeMode) override { return refuse<TruthSample>(); }
-  std::unique_ptr<bus::Writer<StateSample>> state_writer(TimeMode) override { return refuse<StateSample>(); }
+  std::unique_ptr<bus::Writer<StateSample>> state_writer(TimeMode, RadioDelivery) override {
+    return refuse<StateSample>();
+  }
   std::unique_ptr<bus::Writer<BeliefSample>> belief_writer() override { return refuse<BeliefSample>(); }
 
   std::unique_ptr<bus::Reader> read_missions(bus::Handler<MissionSample> h) override {

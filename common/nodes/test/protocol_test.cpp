@@ -146,7 +146,7 @@ class Protocol : public ::testing::Test {
     return *liar_;
   }
   void lie(const StateSample& sample) {
-    if (!liar_states_) liar_states_ = liar().state_writer(TimeMode::realtime);
+    if (!liar_states_) liar_states_ = liar().state_writer(TimeMode::realtime, RadioDelivery::reliable);
     liar_states_->write(sample);
   }
   void lie(const ClockSample& sample) {

@@ -6,3 +6,4 @@ bool finished              # the mission is over: processes write their reports 
 uint64 barrier_timeouts    # lockstep: ticks that went on without some UAV, so far
 UavState[] states          # the UAVs live at this tick: the states the camera used
 CameraFrame[] frames       # what each of them saw at this tick
+Count[] dropped            # what the world dropped so far, by reason

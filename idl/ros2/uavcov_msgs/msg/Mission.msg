@@ -28,5 +28,6 @@ float64 trajectory_period_s
 uint8 terrain_kind         # 0 flat, 1 procedural, 2 grid (heights on /uavcov/terrain)
 float64 z_safe_m
 float64 terrain_max_height_m  # procedural: its highest point
+LinkModel comm
 UavBrief[] team
 TargetBrief[] targets
