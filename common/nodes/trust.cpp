@@ -151,6 +151,12 @@ std::optional<bus::WriterId> WriterBinding::holder(UavId id) const {
   return it->second;
 }
 
+Tick tick_window(const MissionSample& mission) {
+  if (mission.mode == TimeMode::lockstep) return kTickWindow;
+  const double ticks = kRealtimeLag * mission.rate / mission.mission.scenario.dt;
+  return std::max<Tick>(kTickWindow, static_cast<Tick>(std::ceil(ticks)));
+}
+
 bus::ReaderOptions reader_options(const MissionSample& mission) {
   const Scenario& s = mission.mission.scenario;
   const auto roster = static_cast<std::int32_t>(s.uavs.size());

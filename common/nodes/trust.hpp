@@ -54,6 +54,13 @@ inline constexpr const char* kIdInUse = "another writer publishes this UAV's id"
 // Ticks a receiver accepts ahead of its own clock: a teammate's clock may run ahead of ours by
 // the samples in flight. (The world takes a UAV's state at most one tick ahead.)
 inline constexpr Tick kTickWindow = bus::kLockstepWindow;
+// Real time: wall seconds a receiver may lag its teammates (descheduled on a loaded machine, its
+// clock samples taken after their states). 32 ticks are 0.16 s at rate 20; at 50 % loss in
+// net_loss-team4-50 such lags dropped whole links as "from the future".
+inline constexpr double kRealtimeLag = 2.0;
+
+// How far ahead of its own clock a receiver of this mission accepts a tick.
+Tick tick_window(const MissionSample& mission);
 // Frames and published states kept to check sightings and relayed states against.
 inline constexpr Tick kFramesKept = 2 * bus::kLockstepWindow;
 

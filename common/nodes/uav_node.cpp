@@ -407,8 +407,8 @@ bool UavNode::take_teammate(const StateSample& sample, bus::WriterId writer) {
   Teammate& t = it->second;
   const bool same_process = !fresh && bus::participant_of(t.writer) == bus::participant_of(writer);
   if (same_process && s.tick <= t.latest.tick) return true;  // an older state, or one we have
-  if (const char* why =
-          trust_->state(s, same_process ? &t.latest : nullptr, clock_tick() + kTickWindow)) {
+  const Tick newest_believable = clock_tick() + tick_window(*mission_);
+  if (const char* why = trust_->state(s, same_process ? &t.latest : nullptr, newest_believable)) {
     ++dropped_[why];
     if (fresh) team_.erase(it);
     return false;
@@ -481,7 +481,8 @@ void UavNode::on_belief(const std::shared_ptr<const BeliefSample>& sample, bus::
     return;
   }
   const Scenario& s = mission_->mission.scenario;
-  if (const char* why = trust_->belief(sample->snapshot, s.time_of(clock_tick() + kTickWindow))) {
+  const double newest_believable = s.time_of(clock_tick() + tick_window(*mission_));
+  if (const char* why = trust_->belief(sample->snapshot, newest_believable)) {
     ++dropped_[why];
     return;
   }

@@ -37,6 +37,6 @@ mkdir "$work/empty"
 expect_exit 2 "fig10.yaml does not exist" -- "$uavcov" figure 10 --scenarios "$work/empty" --out "$work/x"
 [[ ! -e $work/x ]] || fail "a failed figure left an output folder"
 expect_exit 2 "from 6 to 12" -- "$uavcov" figure 5
-expect_exit 2 "must be positive" -- "$uavcov" figure 6 --duration 0
+expect_exit 2 "--duration must be a finite number in (0, inf)" -- "$uavcov" figure 6 --duration 0
 expect_exit 2 "seeds" -- "$uavcov" figure 6 --seeds 0
 echo "figure test passed"

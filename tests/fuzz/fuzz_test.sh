@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds the scenario-loader fuzzer with clang (libFuzzer + AddressSanitizer + UBSan) against
-# common/input/scenario_loader.cpp and common/model/scenario.cpp, then fuzzes for a bounded time from the
+# common/input/scenario_loader.cpp and what it calls (common/model/scenario.cpp, the camera's
+# footprint, the input file checks), then fuzzes for a bounded time from the
 # seeds in corpus/ (kept in the repo). Fails on any crash, leak, timeout or foreign exception.
 #   fuzz_test.sh PROJECT_SOURCE_DIR SECONDS [CLANGXX]
 set -euo pipefail
@@ -8,9 +9,11 @@ src=$(readlink -f "$1"); seconds=$2; cxx=${3:-clang++}
 work=$(mktemp -d "${TMPDIR:-/tmp}/uavcov-fuzz.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 "$cxx" -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
-  -I"$src/common/model" -I"$src/common/input" $(pkg-config --cflags eigen3 yaml-cpp) \
+  -I"$src/common/model" -I"$src/common/world" -I"$src/common/input" \
+  $(pkg-config --cflags eigen3 yaml-cpp) \
   "$src/tests/fuzz/scenario_loader_fuzzer.cpp" "$src/common/input/scenario_loader.cpp" \
-  "$src/common/model/scenario.cpp" \
+  "$src/common/input/input_file.cpp" "$src/common/model/scenario.cpp" "$src/common/world/camera.cpp" \
+  "$src/common/world/grid_terrain.cpp" \
   $(pkg-config --libs yaml-cpp) -o "$work/fuzzer"
 # New inputs go to a scratch corpus; the seeds in the repo stay as they are.
 mkdir "$work/corpus"
