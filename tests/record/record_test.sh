@@ -127,7 +127,14 @@ case $case in
     ((drops > 0)) || fail "the loss rules dropped nothing: the case tests no loss"
     timeout 120 "$bin/uavcov" replay "$dir/lossy.mcap" --out "$dir/replay" -q --no-plots \
       >"$dir/replay.log" 2>&1 || fail "uavcov replay exited with $?"
-    same_files "$dir/live" "$dir/replay" "${report_files[@]}"
+    same_files "$dir/live" "$dir/replay" visits.csv gaps.csv losses.csv trajectories.csv
+    # The reports too, but for the monitor's wall time: in real time the live monitor's last
+    # clock reading can fall a millisecond after the last recorded event (seen once in 3 suite
+    # runs under -j2; open in the issue 17 note), which only the wall-time counter shows.
+    for f in report.json report.md; do
+      diff <(grep -v wall_time_s "$dir/live/$f") <(grep -v wall_time_s "$dir/replay/$f") >/dev/null ||
+        fail "$f differs between live and replay beyond the wall time"
+    done
     r=$dir/live/report.json
     [[ -f $r ]] && echo "RESULT dropped_packets=$drops" \
       "uav_states=$(json "$r" "'%d/%d' % (r['topics']['uav_state']['received'], r['topics']['uav_state']['expected'])")" \
