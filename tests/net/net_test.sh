@@ -4,6 +4,9 @@
 # with nftables on the receiving host, partitions by taking a link down. One case per CTest
 # entry; each prints its measurements as "RESULT key=value ..." lines (docs/reliability.md).
 #   net_test.sh CASE BIN_DIR PROJECT_SOURCE_DIR
+# For repeated runs (bench/net_vs_model.sh), the loss cases take UAVCOV_NET_SEED (the mission's
+# seed) and UAVCOV_NET_DURATION (simulated seconds) from the environment, and any case leaves
+# its report folder and the processes' logs in UAVCOV_NET_KEEP if set.
 # Waiting is on log lines (grep on a followed file) or on process exit, always under `timeout`.
 set -uo pipefail
 [[ $# -eq 3 ]] || { echo "usage: $0 CASE BIN_DIR PROJECT_SOURCE_DIR" >&2; exit 2; }
@@ -27,6 +30,9 @@ cleanup() {
   net_down
   if ((failures > 0)); then
     for log in "$dir"/*.log; do [[ -f $log ]] && { echo "---- $log" >&2; tail -n 25 "$log" >&2; }; done
+  fi
+  if [[ -n ${UAVCOV_NET_KEEP:-} && -d $dir/report ]]; then
+    mkdir -p "$UAVCOV_NET_KEEP" && cp -r "$dir/report/." "$dir"/*.log "$UAVCOV_NET_KEEP/"
   fi
   rm -rf "$dir"
 }
@@ -129,6 +135,8 @@ case $case in
       done; done
     fi
     radio_set=(); [[ $radio == best_effort ]] && radio_set=(--set comm.radio=best_effort)
+    [[ -n ${UAVCOV_NET_SEED:-} ]] && radio_set+=(--seed "$UAVCOV_NET_SEED")
+    [[ -n ${UAVCOV_NET_DURATION:-} ]] && radio_set+=(--set "duration=$UAVCOV_NET_DURATION")
     fly "$scenario" "$n" --mode realtime --rate "$rate" "${radio_set[@]}"
     finish 200
     expect_sane_report "$dir/report" 400
