@@ -82,6 +82,13 @@ int figure_command(const std::vector<std::string>& args) {
     return kExitUsage;
   }
   r.seeds = seeds.value;
+  for (const std::string& o : r.overrides) {
+    if (o.substr(0, o.find('=')) == "seed") {
+      // Each run's seed is its number in 1..--seeds: a seed set here would be overridden.
+      std::cerr << "uavcov figure: --set " << o << ": the figure flies seeds 1..N; give N with --seeds\n";
+      return kExitUsage;
+    }
+  }
   try {
     r.scenario_dir = scenario_dir.empty() ? default_scenario_dir() : fs::path(scenario_dir);
   } catch (const ResourceError& e) {

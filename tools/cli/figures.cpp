@@ -253,9 +253,9 @@ FigurePlan plan_figure(const FigureSpec& f, const FigureRequest& r) {
     }
     case FigureKind::tau_against_limits:
       plan.vmax =
-          plan_sweep(scenario.string(), run_overrides(r), {parse_sweep_axis(kVmaxRange)}, r.seeds);
+          plan_sweep(scenario.string(), run_overrides(r), {parse_sweep_axis(kVmaxRange)}, {1, r.seeds});
       plan.umax =
-          plan_sweep(scenario.string(), run_overrides(r), {parse_sweep_axis(kUmaxRange)}, r.seeds);
+          plan_sweep(scenario.string(), run_overrides(r), {parse_sweep_axis(kUmaxRange)}, {1, r.seeds});
       plan.jobs = plan.vmax.jobs;
       plan.first_part = plan.jobs.size();
       plan.jobs.insert(plan.jobs.end(), plan.umax.jobs.begin(), plan.umax.jobs.end());

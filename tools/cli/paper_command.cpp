@@ -58,8 +58,8 @@ class PaperBatch {
       experiment_at_.push_back(add(experiment_jobs(e, request_)));
     }
     const std::string fig11 = scenario_file(request_, "fig11.yaml").string();
-    fig11_vmax_ = plan_sweep(fig11, {}, {parse_sweep_axis(kVmaxRange)}, 10);
-    fig11_umax_ = plan_sweep(fig11, {}, {parse_sweep_axis(kUmaxRange)}, 10);
+    fig11_vmax_ = plan_sweep(fig11, {}, {parse_sweep_axis(kVmaxRange)}, {1, 10});
+    fig11_umax_ = plan_sweep(fig11, {}, {parse_sweep_axis(kUmaxRange)}, {1, 10});
     vmax_at_ = add(fig11_vmax_.jobs);
     umax_at_ = add(fig11_umax_.jobs);
     for (const FigureSpec& f : paper_figures()) {

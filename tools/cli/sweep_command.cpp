@@ -156,7 +156,7 @@ int sweep_command(const std::vector<std::string>& args) {
   if (!args.empty() && args.front() == "merge") return merge_command({args.begin() + 1, args.end()});
   std::string scenario_file;
   std::vector<std::string> sets;
-  options::Unsigned seeds{10};
+  std::string seeds_text = "10";
   options::Unsigned jobs{default_threads()};
   std::string out, shard_text;
   bool quiet = false, no_plot = false, keep_runs = false;
@@ -169,8 +169,9 @@ int sweep_command(const std::vector<std::string>& args) {
       ("set", po::value(&sets)->composing(),
        "key=FIRST:LAST:STEP (inclusive), key=a,b,c, or key=value (fixed); repeatable, the "
        "sweep is the cartesian product")
-      ("seeds", po::value(&seeds)->notifier(options::count_in("--seeds", 1, options::kMaxSeeds)),
-       "seeds 1..N for every combination (default 10)")
+      ("seeds", po::value(&seeds_text),
+       "N: seeds 1..N for every combination (default 10); FIRST:LAST: seeds FIRST..LAST "
+       "(held-out seeds, e.g. 11:30)")
       ("jobs,j", po::value(&jobs)->notifier(options::count_in("--jobs", 1, options::kMaxJobs)),
        "worker threads (default: the number of cores)")
       ("shard", po::value(&shard_text),
@@ -198,9 +199,12 @@ int sweep_command(const std::vector<std::string>& args) {
   std::vector<SweepAxis> axes;
   std::vector<std::string> fixed_overrides;
   SweepShard shard;
+  SeedRange seeds;
   try {
+    seeds = parse_sweep_seeds(seeds_text, options::kMaxSeeds);
     for (const std::string& s : sets) {
       SweepAxis axis = parse_sweep_axis(s);
+      refuse_seed_override(axis.key);
       if (axis.values.size() == 1) {
         fixed_overrides.push_back(axis.key + "=" + axis.values.front());
       } else {
@@ -233,12 +237,12 @@ int sweep_command(const std::vector<std::string>& args) {
     manifest.scenario = scenario_file;
     manifest.fixed_overrides = fixed_overrides;
     manifest.axes = axes;
-    manifest.seeds = seeds.value;
+    manifest.seeds = seeds;
     manifest.shard = shard;
-    manifest.grid_runs = sweep_points(axes, seeds.value).size();
+    manifest.grid_runs = sweep_points(axes, seeds).size();
     const auto start = std::chrono::steady_clock::now();
     BatchProgressDisplay progress("sweep", quiet);
-    const std::vector<SweepRun> runs = run_sweep(scenario_file, fixed_overrides, axes, seeds.value,
+    const std::vector<SweepRun> runs = run_sweep(scenario_file, fixed_overrides, axes, seeds,
                                                  static_cast<unsigned>(jobs.value), std::ref(progress),
                                                  keep_runs ? folder / "runs" : "", shard);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -44,6 +44,16 @@ std::vector<std::string> split(const std::string& text, char separator) {
   return parts;
 }
 
+// Up to nine digits and nothing else: a count or an index typed on the command line.
+bool whole_number(const std::string& digits, std::uint64_t* value) {
+  if (digits.empty() || digits.size() > 9 ||
+      digits.find_first_not_of("0123456789") != std::string::npos) {
+    return false;
+  }
+  *value = std::stoull(digits);
+  return true;
+}
+
 }  // namespace
 
 SweepAxis parse_sweep_axis(const std::string& argument) {
@@ -87,7 +97,35 @@ SweepAxis parse_sweep_axis(const std::string& argument) {
   return axis;
 }
 
-std::vector<SweepPoint> sweep_points(const std::vector<SweepAxis>& axes, std::uint64_t seeds) {
+SeedRange parse_sweep_seeds(const std::string& text, std::uint64_t max_count) {
+  const auto fail = [&](const std::string& why) {
+    return SweepSyntaxError("--seeds " + text + ": " + why);
+  };
+  const auto number = whole_number;
+  SeedRange seeds;
+  const auto colon = text.find(':');
+  if (colon == std::string::npos) {
+    if (!number(text, &seeds.last)) throw fail("expected N (seeds 1..N) or FIRST:LAST, whole numbers");
+  } else if (!number(text.substr(0, colon), &seeds.first) ||
+             !number(text.substr(colon + 1), &seeds.last)) {
+    throw fail("expected FIRST:LAST, two whole numbers (seeds FIRST..LAST)");
+  }
+  if (seeds.first < 1) throw fail("seeds start at 1");
+  if (seeds.last < seeds.first) throw fail("LAST must not be below FIRST");
+  if (seeds.count() > max_count) {
+    throw fail("more than " + std::to_string(max_count) + " seeds");
+  }
+  return seeds;
+}
+
+void refuse_seed_override(const std::string& key) {
+  if (key == "seed") {
+    throw SweepSyntaxError("--set seed=...: the sweep sets each run's seed; give them with --seeds "
+                           "N (1..N) or --seeds FIRST:LAST");
+  }
+}
+
+std::vector<SweepPoint> sweep_points(const std::vector<SweepAxis>& axes, const SeedRange& seeds) {
   std::vector<std::vector<std::string>> combos{{}};
   for (const SweepAxis& axis : axes) {
     std::vector<std::vector<std::string>> next;
@@ -101,7 +139,7 @@ std::vector<SweepPoint> sweep_points(const std::vector<SweepAxis>& axes, std::ui
   }
   std::vector<SweepPoint> points;
   for (const auto& c : combos) {
-    for (std::uint64_t s = 1; s <= seeds; ++s) points.push_back({c, s});
+    for (std::uint64_t s = seeds.first; s <= seeds.last; ++s) points.push_back({c, s});
   }
   return points;
 }
@@ -111,14 +149,7 @@ SweepShard parse_sweep_shard(const std::string& text) {
     return SweepSyntaxError("--shard " + text + ": " + why);
   };
   const auto slash = text.find('/');
-  const auto number = [](const std::string& digits, std::uint64_t* value) {
-    if (digits.empty() || digits.size() > 9 ||
-        digits.find_first_not_of("0123456789") != std::string::npos) {
-      return false;
-    }
-    *value = std::stoull(digits);
-    return true;
-  };
+  const auto number = whole_number;
   SweepShard shard;
   if (slash == std::string::npos || !number(text.substr(0, slash), &shard.index) ||
       !number(text.substr(slash + 1), &shard.count)) {
@@ -131,8 +162,10 @@ SweepShard parse_sweep_shard(const std::string& text) {
 }
 
 SweepPlan plan_sweep(const std::string& scenario_file, const std::vector<std::string>& fixed_overrides,
-                     const std::vector<SweepAxis>& axes, std::uint64_t seeds,
+                     const std::vector<SweepAxis>& axes, const SeedRange& seeds,
                      const std::filesystem::path& folders, const SweepShard& shard) {
+  for (const std::string& o : fixed_overrides) refuse_seed_override(o.substr(0, o.find('=')));
+  for (const SweepAxis& a : axes) refuse_seed_override(a.key);
   SweepPlan plan;
   const std::vector<SweepPoint> grid = sweep_points(axes, seeds);
   for (std::size_t i = 0; i < grid.size(); ++i) {
@@ -165,7 +198,7 @@ std::vector<SweepRun> sweep_runs(const SweepPlan& plan, std::vector<BatchResult>
 
 std::vector<SweepRun> run_sweep(const std::string& scenario_file,
                                 const std::vector<std::string>& fixed_overrides,
-                                const std::vector<SweepAxis>& axes, std::uint64_t seeds,
+                                const std::vector<SweepAxis>& axes, const SeedRange& seeds,
                                 unsigned threads, const BatchProgress& progress,
                                 const std::filesystem::path& folders, const SweepShard& shard) {
   const SweepPlan plan = plan_sweep(scenario_file, fixed_overrides, axes, seeds, folders, shard);
@@ -334,7 +367,8 @@ std::string sweep_manifest_json(const SweepManifest& m) {
   j["scenario_digest"] = m.scenario_digest;
   j["fixed"] = m.fixed_overrides;
   j["axes"] = axes;
-  j["seeds"] = m.seeds;
+  j["seeds"] = m.seeds.count();
+  j["first_seed"] = m.seeds.first;
   j["grid_runs"] = m.grid_runs;
   j["shard"] = Json{{"index", m.shard.index}, {"count", m.shard.count}};
   j["timings"] = timings;
@@ -362,7 +396,15 @@ SweepManifest parse_sweep_manifest(const std::string& json_text, const std::stri
       m.axes.push_back({a.at("key").get<std::string>(), a.at("values").get<std::vector<std::string>>()});
     }
     key = "seeds";
-    m.seeds = j.at(key).get<std::uint64_t>();
+    const auto count = j.at(key).get<std::uint64_t>();
+    // Sweeps written before seed ranges ran seeds 1..N.
+    key = "first_seed";
+    m.seeds.first = j.contains(key) ? j.at(key).get<std::uint64_t>() : 1;
+    if (count < 1 || m.seeds.first < 1) {
+      throw SweepMergeError(source + ": seeds " + std::to_string(m.seeds.first) + " + " +
+                            std::to_string(count) + " is not a range of seeds from 1");
+    }
+    m.seeds.last = m.seeds.first + count - 1;
     key = "grid_runs";
     m.grid_runs = j.at(key).get<std::size_t>();
     key = "shard";

@@ -39,9 +39,26 @@ struct SweepRun {
   BatchResult result;
 };
 
-// Every combination of the axes' values (the first axis varies slowest), each with seeds
-// 1..seeds.
-std::vector<SweepPoint> sweep_points(const std::vector<SweepAxis>& axes, std::uint64_t seeds);
+// The seeds every combination flies with, first..last inclusive: held-out seeds (11..30) are
+// as easy to ask for as the first ten.
+struct SeedRange {
+  std::uint64_t first = 1;
+  std::uint64_t last = 10;
+  std::uint64_t count() const { return last - first + 1; }
+  bool operator==(const SeedRange&) const = default;
+};
+
+// "N" (seeds 1..N) or "FIRST:LAST" (inclusive), whole numbers from 1, at most `max_count` seeds.
+// @throws SweepSyntaxError naming the argument and what is wrong.
+SeedRange parse_sweep_seeds(const std::string& text, std::uint64_t max_count);
+
+// The sweep itself sets each run's seed: `--set seed=...` would be overridden without a word.
+// @throws SweepSyntaxError when `key` is the scenario's seed.
+void refuse_seed_override(const std::string& key);
+
+// Every combination of the axes' values (the first axis varies slowest), each with every seed of
+// `seeds`.
+std::vector<SweepPoint> sweep_points(const std::vector<SweepAxis>& axes, const SeedRange& seeds);
 
 // One share of a grid, so that machines can each run one (`--shard I/N`): shard `index` of
 // `count` holds the runs r (1-based, grid order) with (r - 1) mod count = index - 1. Dealt round
@@ -68,7 +85,7 @@ struct SweepPlan {
 // `folders`: when not empty, each run writes its report folder under it.
 // @throws ScenarioError for the first point whose scenario does not validate.
 SweepPlan plan_sweep(const std::string& scenario_file, const std::vector<std::string>& fixed_overrides,
-                     const std::vector<SweepAxis>& axes, std::uint64_t seeds,
+                     const std::vector<SweepAxis>& axes, const SeedRange& seeds,
                      const std::filesystem::path& folders = {}, const SweepShard& shard = {});
 
 // The plan's points with the results of its jobs (in job order).
@@ -78,7 +95,7 @@ std::vector<SweepRun> sweep_runs(const SweepPlan& plan, std::vector<BatchResult>
 // @throws ScenarioError for the first point whose scenario does not validate.
 std::vector<SweepRun> run_sweep(const std::string& scenario_file,
                                 const std::vector<std::string>& fixed_overrides,
-                                const std::vector<SweepAxis>& axes, std::uint64_t seeds,
+                                const std::vector<SweepAxis>& axes, const SeedRange& seeds,
                                 unsigned threads, const BatchProgress& progress,
                                 const std::filesystem::path& folders = {},
                                 const SweepShard& shard = {});
@@ -103,7 +120,7 @@ struct SweepManifest {
   std::string scenario_digest;  // FNV-1a 64 of the file's bytes, hex: the same file elsewhere
   std::vector<std::string> fixed_overrides;
   std::vector<SweepAxis> axes;
-  std::uint64_t seeds = 0;
+  SeedRange seeds;
   SweepShard shard;             // {1, 1}: the whole grid
   std::size_t grid_runs = 0;    // runs in the whole grid
   // The run(s) that made the CSV: one for a sweep or a shard, one per shard after a merge.

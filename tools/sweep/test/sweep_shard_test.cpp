@@ -1,4 +1,5 @@
-// Shards of a sweep grid, and joining their CSVs and manifests back into the whole sweep's.
+// Shards of a sweep grid, its seed ranges, and joining shards' CSVs and manifests back into the
+// whole sweep's.
 #include "sweep.hpp"
 
 #include <gtest/gtest.h>
@@ -52,6 +53,38 @@ TEST(SweepShard, EveryRunIsInExactlyOneShardAndTheSharesDifferByOneAtMost) {
   EXPECT_EQ(held, (std::vector<std::size_t>{2, 5, 8}));
 }
 
+TEST(SweepSeeds, ParsesACountOrARange) {
+  EXPECT_EQ(parse_sweep_seeds("10", 100), (SeedRange{1, 10}));
+  EXPECT_EQ(parse_sweep_seeds("11:30", 100), (SeedRange{11, 30}));
+  EXPECT_EQ(parse_sweep_seeds("7:7", 100), (SeedRange{7, 7}));
+  EXPECT_EQ(parse_sweep_seeds("11:30", 100).count(), 20u);
+  for (const char* bad : {"0", "0:3", "5:4", "", ":", "3:", ":3", "-1", "1.5", "a", "1:2:3", " 4",
+                          "1:1000000000"}) {
+    EXPECT_THROW(parse_sweep_seeds(bad, 100), SweepSyntaxError) << bad;
+  }
+  EXPECT_THROW(parse_sweep_seeds("1:101", 100), SweepSyntaxError);  // one seed over the limit
+  EXPECT_NO_THROW(parse_sweep_seeds("2:101", 100));
+}
+
+TEST(SweepSeeds, EveryCombinationFliesEverySeedOfTheRange) {
+  const std::vector<SweepPoint> points = sweep_points({{"uav.vmax", {"0.5", "1.0"}}}, {11, 13});
+  ASSERT_EQ(points.size(), 6u);
+  std::vector<std::uint64_t> seeds;
+  for (const SweepPoint& p : points) seeds.push_back(p.seed);
+  EXPECT_EQ(seeds, (std::vector<std::uint64_t>{11, 12, 13, 11, 12, 13}));
+  EXPECT_EQ(points[3].values, (std::vector<std::string>{"1.0"}));
+}
+
+TEST(SweepSeeds, TheScenarioSeedCannotBeSetBesideThem) {
+  // The sweep gives every run its seed: a --set seed=... would be overridden without a word.
+  EXPECT_THROW(refuse_seed_override("seed"), SweepSyntaxError);
+  EXPECT_NO_THROW(refuse_seed_override("seeds"));
+  EXPECT_NO_THROW(refuse_seed_override("uav.vmax"));
+  EXPECT_THROW(plan_sweep("unused.yaml", {"seed=4"}, {{"uav.vmax", {"0.5", "1.0"}}}, {1, 2}),
+               SweepSyntaxError);
+  EXPECT_THROW(plan_sweep("unused.yaml", {}, {{"seed", {"1", "2"}}}, {1, 2}), SweepSyntaxError);
+}
+
 const std::string kBase = "run,uav.vmax,seed,tau_s,error";
 
 TEST(MergeSweepCsvs, JoinsRowsByRunAndTheUnionOfTargetColumns) {
@@ -94,7 +127,7 @@ SweepManifest shard(std::uint64_t index, std::uint64_t count) {
   m.scenario_digest = "0123456789abcdef";
   m.fixed_overrides = {"duration=60"};
   m.axes = {{"uav.vmax", {"0.5", "1.0"}}};
-  m.seeds = 2;
+  m.seeds = {11, 12};
   m.shard = {index, count};
   m.grid_runs = 4;
   m.timings = {{index, 2, 0.5, 2, 4.0, "host"}};
@@ -117,6 +150,9 @@ TEST(MergeSweepManifests, TheShardsOfOneSweepEachOnce) {
   other.axes[0].values.back() = "1.5";
   EXPECT_THROW(merge_sweep_manifests({shard(1, 2), other}, {"a", "b"}), SweepMergeError);
   other = shard(2, 2);
+  other.seeds = {1, 2};  // as many seeds, but other ones
+  EXPECT_THROW(merge_sweep_manifests({shard(1, 2), other}, {"a", "b"}), SweepMergeError);
+  other = shard(2, 2);
   other.scenario = "/elsewhere/fig9.yaml";  // the same file on another machine: fine
   EXPECT_NO_THROW(merge_sweep_manifests({shard(1, 2), other}, {"a", "b"}));
 }
@@ -130,7 +166,7 @@ TEST(SweepManifest, RoundTripsThroughItsJson) {
   ASSERT_EQ(back.axes.size(), 1u);
   EXPECT_EQ(back.axes[0].key, "uav.vmax");
   EXPECT_EQ(back.axes[0].values, m.axes[0].values);
-  EXPECT_EQ(back.seeds, 2u);
+  EXPECT_EQ(back.seeds, (SeedRange{11, 12}));
   EXPECT_EQ(back.grid_runs, 4u);
   EXPECT_EQ(back.shard.index, 1u);
   EXPECT_EQ(back.shard.count, 2u);
@@ -138,6 +174,12 @@ TEST(SweepManifest, RoundTripsThroughItsJson) {
   EXPECT_EQ(back.timings[0].missions_per_s, 4.0);
   EXPECT_EQ(back.timings[0].host, "host");
   EXPECT_THROW(parse_sweep_manifest("{}", "empty"), SweepMergeError);
+  // A manifest from before seed ranges ("seeds": N, no "first_seed") ran seeds 1..N.
+  std::string old = sweep_manifest_json(m);
+  const auto first = old.find("\"first_seed\"");
+  ASSERT_NE(first, std::string::npos);
+  old.erase(first, old.find('\n', first) - first + 1);
+  EXPECT_EQ(parse_sweep_manifest(old, "old").seeds, (SeedRange{1, 2}));
   EXPECT_THROW(parse_sweep_manifest("not json", "text"), SweepMergeError);
 }
 
