@@ -1,5 +1,5 @@
 # Shared by the end-to-end test scripts that start real processes (tests/distributed,
-# tests/security). Before sourcing: `case` (the case name) and `dir` (a scratch folder, removed
+# tests/security, tests/interop, tests/record). Before sourcing: `case` (the case name) and `dir` (a scratch folder, removed
 # at exit). Gives background jobs with logs in $dir, bounded waits on their log lines or exits,
 # and a cleanup that stops them all and shows their logs when something failed.
 set -m  # background jobs get their own process group and keep SIGINT (bash ignores it otherwise)
@@ -17,6 +17,9 @@ cleanup() {
 trap cleanup EXIT
 
 fail() { echo "FAIL [$case]: $*" >&2; failures=$((failures + 1)); }
+
+# json FILE EXPR: evaluates a Python expression over a JSON file (a report: `r`).
+json() { python3 -c "import json,sys; r=json.load(open(sys.argv[1])); print($2)" "$1"; }
 
 # start NAME CMD...: runs CMD in the background with its output in $dir/NAME.log.
 start() {

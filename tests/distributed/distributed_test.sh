@@ -14,9 +14,6 @@ fig9=$src/scenarios/fig9.yaml
 dir=$(mktemp -d "${TMPDIR:-/tmp}/uavcov-distributed-$case.XXXXXX")
 source "$(dirname "${BASH_SOURCE[0]}")/../process_helpers.sh"
 
-# json FILE EXPR: evaluates a Python expression over the report (`r`).
-json() { python3 -c "import json,sys; r=json.load(open(sys.argv[1])); print($2)" "$1"; }
-
 # Every topic's samples received equal its expected count, and no tick missed.
 expect_complete_report() {
   local report=$1/report.json

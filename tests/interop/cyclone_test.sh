@@ -19,8 +19,6 @@ fig9=$src/scenarios/fig9.yaml
 dir=$(mktemp -d "${TMPDIR:-/tmp}/uavcov-interop-$case.XXXXXX")
 source "$(dirname "${BASH_SOURCE[0]}")/../process_helpers.sh"
 
-json() { python3 -c "import json,sys; r=json.load(open(sys.argv[1])); print($2)" "$1"; }
-
 # expect_exit NAME SECONDS: NAME's background job ends with 0 within SECONDS.
 expect_exit() {
   local pid_var=pid_$1 rc

@@ -27,7 +27,6 @@ fig9=$src/scenarios/fig9.yaml
 dir=$(mktemp -d "${TMPDIR:-/tmp}/uavcov-record-$case.XXXXXX")
 source "$src/tests/process_helpers.sh"
 
-json() { python3 -c "import json,sys; r=json.load(open(sys.argv[1])); print($2)" "$1"; }
 # The files of a report folder that the replay must write as the live monitor did.
 report_files=(visits.csv gaps.csv losses.csv trajectories.csv report.json report.md)
 
