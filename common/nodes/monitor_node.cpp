@@ -334,6 +334,8 @@ void MonitorNode::resume_from_checkpoint() {
     if (const auto it = s.counters.find("worst_state_age_s"); it != s.counters.end()) {
       worst_state_age_ = it->second;
     }
+    const auto before = s.counters.find("monitor_restarts");
+    restarts_ = (before != s.counters.end() ? static_cast<std::uint64_t>(before->second) : 0) + 1;
     resumed_up_to_ = last_recorded_;
     log_.info("resumed from the checkpoint: " + std::to_string(earlier->ticks.size()) +
               " ticks recorded up to t = " +
@@ -352,6 +354,7 @@ CheckpointSummary MonitorNode::summary() const {
   s.topics = topics_;
   s.counters["barrier_timeouts"] = static_cast<double>(barrier_timeouts_);
   s.counters["worst_state_age_s"] = worst_state_age_;
+  if (restarts_ > 0) s.counters["monitor_restarts"] = static_cast<double>(restarts_);
   return s;
 }
 
@@ -406,6 +409,8 @@ std::optional<MissionReport> MonitorNode::report(double wall_seconds) {
   report.counters["barrier_timeouts"] = static_cast<double>(barrier_timeouts_);
   report.counters["worst_state_age_s"] = worst_state_age_;
   report.counters["wall_time_s"] = wall_seconds;
+  // A report merged from a crashed monitor's checkpoint says so; what it lost is in ticks_missed.
+  if (restarts_ > 0) report.counters["monitor_restarts"] = static_cast<double>(restarts_);
   // How it ended: the world's last clock, or an earlier one, or none (the monitor was stopped).
   const Tick last = trust_->last_tick();
   report.end.complete = finished_at_ && *finished_at_ == last;

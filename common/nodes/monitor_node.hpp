@@ -117,6 +117,7 @@ class MonitorNode final : public Node {
   double last_commit_ = 0.0;
   Tick uncommitted_ = 0;             // ticks written to the checkpoint since its last commit
   std::optional<Tick> resumed_up_to_;  // the checkpoint's last tick: older ones are not news
+  std::uint64_t restarts_ = 0;         // monitors before this one that wrote the checkpoint
   std::shared_ptr<const TerrainSample> terrain_;
   std::optional<MissionRecorder> recorder_;
 

@@ -41,6 +41,20 @@ Json tick_ranges(const std::vector<Tick>& ticks) {
   return ranges;
 }
 
+// The stretches of missed ticks in mission time ("t = 30.1-32.0 s, ..."), the first few: a
+// restarted monitor's lost interval is one of them.
+std::string missed_stretches(const MissionReport& r) {
+  const Json ranges = tick_ranges(r.ticks_missed);
+  constexpr std::size_t kShown = 3;
+  std::string text;
+  for (std::size_t i = 0; i < ranges.size() && i < kShown; ++i) {
+    text += (i == 0 ? "t = " : ", ") + fixed(ranges[i][0].get<double>() * r.dt, 1) + "-" +
+            fixed((ranges[i][1].get<double>() + 1) * r.dt, 1) + " s";
+  }
+  if (ranges.size() > kShown) text += " and " + std::to_string(ranges.size() - kShown) + " more";
+  return text;
+}
+
 std::string end_text(const MissionEnd& end) {
   if (end.complete) return "flown to its last tick";
   if (end.by == "world_stopped") return "**cut short: the world stopped before the last tick**";
@@ -233,7 +247,11 @@ std::string report_markdown(const MissionReport& report) {
   out << "| period observed | " << fixed(r.observed_from, 1) << " s to " << fixed(r.observed_to, 1)
       << " s |\n";
   out << "| ticks recorded / missed | " << r.ticks_recorded << " / " << r.ticks_missed.size()
-      << " |\n";
+      << (r.ticks_missed.empty() ? "" : " (" + missed_stretches(r) + ")") << " |\n";
+  if (const auto it = r.counters.find("monitor_restarts"); it != r.counters.end()) {
+    out << "| **monitor restarted** | **" << fixed(it->second, 0)
+        << " time(s): the report merges the checkpoint; what it lost is among the missed ticks** |\n";
+  }
   out << "| end | " << end_text(r.end) << " |\n";
   out << "| **max revisit time tau** | **" << fixed(r.max_revisit, 1) << " s** |\n";
   out << "| tau the UAVs claim | " << fixed(r.max_claimed_revisit, 1) << " s |\n";
@@ -374,7 +392,12 @@ std::string summary_text(const MissionReport& report) {
   }
   // The distributed monitor can miss ticks (the in-process runner cannot); say so beside tau.
   if (!r.ticks_missed.empty()) {
-    out << "  the monitor missed " << r.ticks_missed.size() << " ticks of the world's clock\n";
+    out << "  the monitor missed " << r.ticks_missed.size() << " ticks of the world's clock ("
+        << missed_stretches(r) << ")\n";
+  }
+  if (const auto it = r.counters.find("monitor_restarts"); it != r.counters.end()) {
+    out << "  the monitor was restarted " << fixed(it->second, 0)
+        << " time(s); its report merges what the earlier ones wrote\n";
   }
   // Only what went wrong is told: a mission flown to its end by the whole team adds nothing.
   for (const TeamChange& c : r.team_changes) {

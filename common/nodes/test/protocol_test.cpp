@@ -640,5 +640,42 @@ TEST_F(Protocol, AMonitorRestartedAfterACrashMergesWithItsCheckpoint) {
   EXPECT_GE(report->ticks_recorded, 300);
   std::filesystem::remove_all(folder);
 }
+TEST_F(Protocol, AMonitorRestartedInRealTimeSaysSoAndExpectsOnlyTheStatesItCouldHear) {
+  const std::filesystem::path folder = ::testing::TempDir() + "uavcov-checkpoint-realtime-test";
+  std::filesystem::remove_all(folder);
+  std::filesystem::create_directories(folder);
+  const std::filesystem::path file = folder / kCheckpointFile;
+  // GIVEN a real-time mission on a lossless bus whose monitor writes its statistics as it goes
+  MonitorNode& first = monitor(file);
+  uav(1);
+  uav(2);
+  WorldNode& w = world(fig9(60.0), "checkpoint-rt", TimeMode::realtime, 5.0);
+  ASSERT_TRUE(run_until([&] { return w.tick() >= 200; }, 60.0)) << trace();
+  // WHEN the monitor's process dies, the mission flies on 10 s, and another starts on the file
+  kill(first);
+  ASSERT_TRUE(run_until([&] { return w.tick() >= 300; }, 30.0)) << trace();
+  MonitorNode& second = monitor(file);
+  ASSERT_TRUE(run_to_the_end(120.0)) << trace();
+  const auto report = second.report(0.0);
+  ASSERT_TRUE(report);
+  // THEN the report covers the mission from tick 0, says that it was restarted, and names what
+  // it lost: one stretch, ending where the second monitor's clock history began
+  EXPECT_EQ(report->observed_from, 0.0);
+  EXPECT_DOUBLE_EQ(report->observed_to, 60.0);
+  EXPECT_EQ(report->counters.at("monitor_restarts"), 1.0);
+  ASSERT_FALSE(report->ticks_missed.empty());
+  EXPECT_EQ(report->ticks_missed.back() - report->ticks_missed.front() + 1,
+            static_cast<Tick>(report->ticks_missed.size())) << "not one stretch";
+  EXPECT_LE(report->ticks_missed.front(), 200 + 1);
+  EXPECT_GE(report->ticks_missed.back(), 300 - bus::kLockstepWindow - 1);
+  EXPECT_EQ(report->ticks_recorded + static_cast<Tick>(report->ticks_missed.size()), 601);
+  // and, on a lossless bus, every state it expected it received: none of the states flown while
+  // no monitor listened is counted as expected, nor is any counted twice
+  for (const auto& [topic, account] : report->topics) {
+    if (topic == "team_belief") continue;
+    EXPECT_EQ(account.received, account.expected) << topic;
+  }
+  std::filesystem::remove_all(folder);
+}
 }  // namespace
 }  // namespace uavcov::nodes
