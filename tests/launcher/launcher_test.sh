@@ -200,6 +200,47 @@ expect_err "uavcov run: the mission flew to its end without uav 2, lost during i
 expect_out "max revisit time tau"
 expect_no_file term.uav-1 term.world term.monitor
 
+# (b1m) Without --strict, a monitor that dies in flight is started again with the same arguments
+# (so that it merges the checkpoint in --out); the report it writes says so and which ticks it
+# lacks, and a restart that lost ticks exits 5.
+new_case monitor_dies monitor_dies
+launch "$fig9" --out out
+expect_rc 5
+expect_err "uavcov run: the monitor died during the mission (killed by signal 9"
+expect_err "[monitor] monitor: recording"
+expect_err "uavcov run: starting the monitor again (1 of at most 3)"
+expect_err "uavcov run: the monitor was restarted 1 time(s) during the mission and its report lacks 20 ticks"
+expect_out "the monitor missed 20 ticks of the world's clock (t = 30.0-32.0 s)"
+expect_out "the monitor was restarted 1 time(s)"
+expect_out "max revisit time tau"
+[[ $(cat "$dir/restarts.monitor" 2>/dev/null) == "--out out --no-summary --domain 73" ]] ||
+  fail "the monitor was not started again once with its arguments: $(cat "$dir/restarts.monitor" 2>/dev/null)"
+expect_no_file term.world
+
+# ... a restart whose merged report lacks no tick is a success,
+new_case monitor_dies_clean monitor_dies_clean
+launch "$fig9" --out out
+expect_rc 0
+expect_err "uavcov run: the monitor was restarted 1 time(s) during the mission; its report lacks no tick"
+expect_no_err "ticks of the world's clock"
+
+# ... a monitor that keeps dying is given up after 3 restarts (exit 1, the others stopped),
+new_case monitor_keeps_dying monitor_keeps_dying
+launch "$fig9" --out out
+expect_rc 1
+expect_err "uavcov run: starting the monitor again (3 of at most 3)"
+expect_no_err "(4 of at most 3)"
+expect_err_line "uavcov run: monitor failed (exit 1):"
+[[ $(wc -l < "$dir/restarts.monitor") == 3 ]] || fail "not exactly 3 restarts"
+expect_file term.world
+
+# ... and --strict stops the run at the first death.
+new_case monitor_dies_strict monitor_dies
+launch "$fig9" --out out --strict
+expect_rc 1
+expect_err "uavcov run: monitor failed (killed by signal 9"
+expect_no_file restarts.monitor
+
 # (b1') A report that says the mission was cut short is a failure (exit 1), summary printed.
 new_case cut_short cut_short
 launch "$fig9" --out out

@@ -53,7 +53,7 @@ struct RunRequest {
   bool verbose = false;
   std::string dds_log;  // empty: the children's default
   bool no_plots = false;
-  bool strict = false;  // a UAV's death stops the run
+  bool strict = false;  // a UAV's or the monitor's death stops the run
   wire::BusCommandLine bus;
   bool secure = false;
   std::string certs;  // --secure: where the certificates are made or reused
@@ -137,8 +137,9 @@ std::optional<int> parse_request(const std::vector<std::string>& args, RunReques
        "stop everything and fail if the run has not ended after this many seconds (0: no limit)")
       ("quiet,q", po::bool_switch(&r.quiet), "print only errors and the summary")
       ("strict", po::bool_switch(&r.strict),
-       "a UAV that dies during the mission stops the run (exit 1); without it the team flies on "
-       "without that UAV and the run exits 3")
+       "a UAV or the monitor that dies during the mission stops the run (exit 1); without it the "
+       "team flies on without that UAV (exit 3), and a dead monitor is started again (exit 5 if "
+       "its report lacks ticks)")
       ("verbose,v", po::bool_switch(&r.verbose),
        "every process prints its debug lines too (uavcov-world --help: --verbose)")
       ("dds-log", po::value(&r.dds_log),
@@ -172,11 +173,13 @@ or in $UAVCOV_BIN_DIR.
 When the mission has ended, the monitor's report folder gets its plots (snapshots.png, .svg)
 and a report.html that shows them, unless --no-plots.
 Ctrl-C stops every process cleanly (the monitor writes the report of what it saw). A process
-that fails stops the run, and its last lines of stderr are shown; a UAV that dies during the
-mission is the exception: the team flies on without it and the report names it (--strict
-stops the run instead).
+that fails stops the run, and its last lines of stderr are shown. Two exceptions (--strict
+stops the run instead): a UAV that dies during the mission leaves the team, which flies on
+without it, and the report names it; a monitor that dies during the mission is started again
+with the same --out (at most 3 times), and merges the statistics the dead one checkpointed.
 Exit status: 0 done, 1 a process failed or the mission was cut short, 2 bad usage or scenario,
-3 the mission flew to its end but a UAV was lost during it, 130/143 interrupted.
+3 the mission flew to its end but a UAV was lost during it, 5 the monitor was restarted and its
+report lacks some ticks (it says which), 130/143 interrupted.
 )";
     return kExitOk;
   }
@@ -303,7 +306,10 @@ int run_command(const std::vector<std::string>& args) {
           std::chrono::duration<double>(request.timeout_s));
     }
     const int status = launcher.run(plan, request.out, limit);
-    if ((status != kExitOk && status != kExitUavLost) || request.no_plots) return status;
+    if ((status != kExitOk && status != kExitUavLost && status != kExitStatisticsLost) ||
+        request.no_plots) {
+      return status;
+    }
     // The monitor wrote the report folder; the plots are the front door's, as for `uavcov sim`.
     const MissionReport report = read_report_folder(request.out);
     return plot_report_folder(request.out, report, "uavcov run") ? status : kExitFailure;

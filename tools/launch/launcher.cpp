@@ -183,7 +183,33 @@ void Launcher::on_exit(Child& c) {
       return;
     }
   }
+  // A monitor that dies in flight loses only the statistics since its last checkpoint commit and
+  // while no monitor listens: a new one merges what it wrote. Once the world has ended there is
+  // no mission left to join, and a monitor that keeps dying is a failure.
+  if (c.spec.role == Role::monitor && !strict_ && !world_ended_ &&
+      monitor_restarts_ < kMaxMonitorRestarts) {
+    console_.error("uavcov run: the monitor died during the mission (" + status.describe() + ")" +
+                   tail_text(c));
+    monitor_to_restart_ = &c;
+    return;
+  }
   if (failure_ == nullptr) failure_ = &c;
+}
+
+bool Launcher::restart_monitor() {
+  const ChildSpec spec = monitor_to_restart_->spec;
+  monitor_to_restart_ = nullptr;
+  ++monitor_restarts_;
+  console_.note("uavcov run: starting the monitor again (" + std::to_string(monitor_restarts_) +
+                " of at most " + std::to_string(kMaxMonitorRestarts) +
+                "); it merges what the dead one checkpointed (--strict stops the run instead)");
+  try {
+    start(spec);
+  } catch (const std::system_error& e) {
+    console_.error(std::string("uavcov run: ") + e.what());
+    return false;
+  }
+  return true;
 }
 
 void Launcher::terminate(Child& c) {
@@ -286,6 +312,10 @@ int Launcher::run(const std::vector<ChildSpec>& plan, const std::filesystem::pat
   for (;;) {
     if (stop_signal_ != 0) return interrupted(out, before);
     if (failure_ != nullptr) return failed(out, before);
+    if (monitor_to_restart_ != nullptr && !restart_monitor()) {
+      stop_all(kStopGrace);
+      return kExitFailure;
+    }
     const Clock::time_point now = Clock::now();
     if (limit && now >= started + *limit) {
       console_.error("uavcov run: the run did not end within --timeout; stopping it");
@@ -389,6 +419,20 @@ int Launcher::finish(const std::filesystem::path& out, const FileStamp& before) 
     return kExitFailure;
   }
   if (monitor_overdue_) return kExitFailure;
+  // A restarted monitor's report stands for what it covers, but a statistic over ticks it lacks
+  // is not the mission's: a restart that lost no tick is a success, one that lost some is not.
+  if (monitor_restarts_ > 0) {
+    const std::string restarts = "the monitor was restarted " + std::to_string(monitor_restarts_) +
+                                 " time(s) during the mission";
+    if (summary.ticks_missed > 0) {
+      console_.error("uavcov run: " + restarts + " and its report lacks " +
+                     std::to_string(summary.ticks_missed) +
+                     " ticks (the summary says which; exit status " +
+                     std::to_string(kExitStatisticsLost) + ")");
+      return kExitStatisticsLost;
+    }
+    console_.note("uavcov run: " + restarts + "; its report lacks no tick");
+  }
   if (!lost_.empty()) {
     std::string labels;
     for (const Child* c : lost_) labels += (labels.empty() ? "" : ", ") + c->spec.label;

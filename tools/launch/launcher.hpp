@@ -40,6 +40,7 @@ struct FileStamp {
 struct RunSummary {
   std::string text;
   bool complete = true;
+  std::size_t ticks_missed = 0;  // ticks of the world's clock the report lacks
 };
 
 struct Child;
@@ -56,15 +57,20 @@ class Launcher {
 
   // Runs `fastdds shm clean`, bounded. Its failure is only a warning: the run may still work.
   void clean_shared_memory(const std::filesystem::path& fastdds);
-  // A UAV that dies during the mission stops the run (exit 1), as every other child does. By
-  // default the team flies on without it and the run exits kExitUavLost at the end.
+  // A UAV or the monitor that dies during the mission stops the run (exit 1), as every other
+  // child does. By default the team flies on without the UAV (the run exits kExitUavLost at the
+  // end), and the monitor is started again with the same arguments, so that it merges the
+  // checkpoint the dead one wrote into its --out folder (at most kMaxMonitorRestarts times).
   void set_strict(bool strict) { strict_ = strict; }
+  static constexpr int kMaxMonitorRestarts = 3;
   // Starts the plan in order, waits for the mission, and returns the exit code of `uavcov run`.
   int run(const std::vector<ChildSpec>& plan, const std::filesystem::path& out,
           std::optional<Clock::duration> limit);
 
  private:
   Child& start(const ChildSpec& spec);
+  // The monitor died during the mission: another one, on the same --out.
+  bool restart_monitor();
   // Waits for output, exits or signals until `deadline` (no deadline: until something happens)
   // and handles what came.
   void pump(std::optional<Clock::time_point> deadline);
@@ -86,6 +92,8 @@ class Launcher {
   std::function<RunSummary(const std::filesystem::path&)> summarize_;
   bool strict_ = false;
   std::vector<const Child*> lost_;  // UAVs that died during the mission (not strict)
+  const Child* monitor_to_restart_ = nullptr;  // died in flight; started again by run()
+  int monitor_restarts_ = 0;
   std::vector<std::unique_ptr<Child>> children_;
   int stop_signal_ = 0;   // the first SIGINT/SIGTERM/SIGHUP received
   int stop_signals_ = 0;  // how many
