@@ -16,7 +16,7 @@ packages=(
   libgdal-dev
   help2man file mmdebstrap podman runc containernetworking-plugins python3-yaml
   cyclonedds-dev cyclonedds-tools
-  iproute2 nftables openssl tshark
+  iproute2 nftables openssl libssl-dev tshark
   python3 python3-matplotlib python3-numpy python3-jsonschema chromium
 )
 # The record tests read recordings with the field's readers from npm (tests/record); a Node.js

@@ -16,6 +16,7 @@
 #include <atomic>
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -43,6 +44,18 @@ bus::WriterId writer_id(const dds::InstanceHandle_t& handle) {
   std::uint32_t entity = 0;
   for (std::size_t i = 12; i < 16; ++i) entity = (entity << 8) | handle.value[i];
   return (static_cast<bus::WriterId>(prefix == 0 ? 1 : prefix) << 32) | entity;
+}
+
+// On a secured bus, a sample that speaks for a UAV (its state, its belief) must come from a
+// participant holding that UAV's certificate (security.hpp, identity_key): another UAV's
+// certificate may write the topic, but not as this id.
+constexpr const char* kNotItsCertificate = "id not its writer's certificate";
+
+std::optional<UavId> claimed_uav(const StateSample& s) { return s.state.uav; }
+std::optional<UavId> claimed_uav(const BeliefSample& s) { return s.snapshot.uav; }
+template <typename Sample>
+std::optional<UavId> claimed_uav(const Sample&) {
+  return std::nullopt;
 }
 
 // The policy of an incompatible-QoS status, as docs/interop.md names it.
@@ -177,6 +190,10 @@ struct TypedCore final : DdsBus::Core {
         drop(why);
         continue;
       }
+      if (const auto uav = claimed_uav(*sample); uav && !bus.certified(*uav, info.publication_handle)) {
+        drop(kNotItsCertificate);
+        continue;
+      }
       const bus::WriterId writer = writer_id(info.publication_handle);
       if (on_lost) writers[info.instance_handle] = writer;
       on_sample(std::make_shared<const Sample>(std::move(*sample)), writer);
@@ -261,7 +278,18 @@ DdsBus::DdsBus(const BusOptions& options, Doorbell& doorbell, nodes::Log& log)
       profiles_(options.profile_file.empty() ? TopicProfiles()
                                              : TopicProfiles::load(options.profile_file)),
       doorbell_(doorbell),
-      log_(log) {}
+      log_(log),
+      secured_(!options.security_dir.empty()) {}
+
+bool DdsBus::certified(UavId uav, const dds::InstanceHandle_t& writer) {
+  if (!secured_) return true;
+  auto it = uav_keys_.find(uav);
+  if (it == uav_keys_.end()) it = uav_keys_.emplace(uav, identity_key("uav" + std::to_string(uav))).first;
+  for (std::size_t i = 0; i < it->second.size(); ++i) {
+    if (writer.value[i] != it->second[i]) return false;
+  }
+  return true;
+}
 
 DdsBus::~DdsBus() {
   // First the entities, so that no listener is called any more; then the listeners go.

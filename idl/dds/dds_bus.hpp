@@ -10,10 +10,14 @@
 #include "node.hpp"
 #include "participant.hpp"
 #include "qos.hpp"
+#include "security.hpp"
+
+#include <fastdds/dds/common/InstanceHandle.hpp>
 
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <vector>
@@ -79,6 +83,9 @@ class DdsBus final : public bus::Bus {
   // (tools/record); set it before the first reader is made.
   void tap(std::function<void(const WireSample&)> tap) { tap_ = std::move(tap); }
 
+  // Whether `writer` belongs to a participant holding uav<N>'s certificate; always on an open
+  // bus. Under the lock (it caches the keys).
+  bool certified(UavId uav, const eprosima::fastdds::dds::InstanceHandle_t& writer);
   // The raw participant, for the few tools that need Fast DDS itself.
   Participant& participant() { return participant_; }
 
@@ -104,6 +111,8 @@ class DdsBus final : public bus::Bus {
   std::mutex lock_;
   std::function<void()> after_arrival_;
   std::function<void(const WireSample&)> tap_;
+  bool secured_;                             // DDS Security: ids are bound to certificates
+  std::map<UavId, IdentityKey> uav_keys_;    // GUID prefix heads of uav<N>'s certificate
   std::vector<std::shared_ptr<Core>> readers_;
   // Readers the node let go of: their DDS reader is deleted outside any handler, and their
   // listener lives as long as the bus, since the middleware may still be calling it.

@@ -1,7 +1,10 @@
 #include "security.hpp"
 
+#include <openssl/evp.h>
+#include <openssl/x509.h>
 #include <unistd.h>
 
+#include <memory>
 #include <stdexcept>
 
 namespace uavcov::wire {
@@ -41,6 +44,29 @@ std::vector<std::pair<std::string, std::string>> security_properties(
       {"dds.sec.access.builtin.Access-Permissions.permissions", uri(f.permissions)},
       {"dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC"},
   };
+}
+
+IdentityKey identity_key(const std::string& identity) {
+  const std::unique_ptr<X509_NAME, decltype(&X509_NAME_free)> name(X509_NAME_new(), X509_NAME_free);
+  const auto add = [&](const char* field, const std::string& value) {
+    return name && X509_NAME_add_entry_by_txt(name.get(), field, MBSTRING_UTF8,
+                                              reinterpret_cast<const unsigned char*>(value.c_str()),
+                                              -1, -1, 0) == 1;
+  };
+  unsigned char md[EVP_MAX_MD_SIZE];
+  unsigned int length = 0;
+  // The subject in the certificate's order: O first, then CN (tools/certs).
+  if (!add("O", kCertificateOrganisation) || !add("CN", identity) ||
+      X509_NAME_digest(name.get(), EVP_sha256(), md, &length) != 1 || length < 6) {
+    throw std::runtime_error("cannot hash the certificate subject of '" + identity + "'");
+  }
+  // DDS Security 1.1, 9.3.2.5.2: the top bit set, then the digest's first 47 bits.
+  IdentityKey key{};
+  key[0] = static_cast<std::uint8_t>(0x80 | (md[0] >> 1));
+  for (std::size_t i = 1; i < key.size(); ++i) {
+    key[i] = static_cast<std::uint8_t>((md[i - 1] << 7) | (md[i] >> 1));
+  }
+  return key;
 }
 
 }  // namespace uavcov::wire

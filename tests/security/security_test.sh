@@ -30,6 +30,8 @@ run() {
 }
 
 
+json() { python3 -c "import json,sys; r=json.load(open(sys.argv[1])); print($2)" "$1"; }
+
 # intruder_counts NAME: "MATCHED SAMPLES FAKE_READERS" from an intruder's last line.
 intruder_counts() {
   sed -n -E 's/^intruder: matched ([0-9]+) samples ([0-9]+) fake_readers ([0-9]+).*/\1 \2 \3/p' "$dir/$1.log"
@@ -171,6 +173,57 @@ case $case in
       rtps=$(tshark -n -r "$dir/$mode.pcap" -Y rtps 2>/dev/null | wc -l)
       ((rtps > 100)) || fail "the $mode capture holds only $rtps RTPS packets"
       echo "[$case] $mode capture: $size bytes, $rtps RTPS packets, marker found on $hits lines of the file"
+    done
+    ;;
+
+  liar)
+    # A participant holding a valid UAV certificate (uav1's) sends the well-formed lies of issue 21
+    # during a real-time mission: far-future ticks, forged poses under another UAV's id, ids
+    # outside the roster, every target "seen" at the mission's end, a 'finished' clock. Secured,
+    # the states and beliefs it writes for any id but 1 are dropped at the edge (their writer's
+    # GUID does not come from that UAV's certificate, or, for ids outside the roster, by the
+    # wire's validation before that); its own id's lies are dropped by the
+    # receivers' plausibility checks; its clock writer is refused. Control: the same liar on the
+    # open bus, where only the plausibility checks stand. Either way the team, the end and the
+    # coverage are those of a mission without it, and the report counts the drops by reason.
+    "$bin/uavcov" certs "$dir/certs" --uavs 2 >/dev/null 2>&1 || fail "certificates not made"
+    for mode in secure open; do
+      bus=(); liar=()
+      [[ $mode == secure ]] && { bus=(--secure --certs "$dir/certs"); liar=(--security "$dir/certs" --as uav1); }
+      start "run_$mode" timeout 180 "$bin/uavcov" run "$fig9" --seed 3 --mode realtime --rate 10 \
+        --set duration=60 --out "$dir/$mode" --no-plots "${bus[@]}"
+      wait_line "run_$mode" "\[world\]: flying" 60 || fail "$mode: the mission did not start"
+      timeout 60 "$bin/uavcov-inject" --lies --seconds 4 "${liar[@]}" >"$dir/liar_$mode.log" 2>&1 ||
+        fail "$mode: the liar failed ($?)"
+      eval "pid=\$pid_run_$mode"
+      wait_exit "$pid" 150 || fail "$mode: uavcov run exited badly (the mission must be unaffected)"
+      grep -Eq "wrote [1-9][0-9]* lies" "$dir/liar_$mode.log" || fail "$mode: the liar wrote nothing"
+      r=$dir/$mode/report.json
+      [[ -f $r ]] || { fail "$mode: no report"; continue; }
+      [[ $(json "$r" "r['end']['complete'] and r['team_changes'] == []") == True ]] ||
+        fail "$mode: the team or the end changed: $(json "$r" "(r['end'], r['team_changes'])")"
+      [[ $(json "$r" "all(t['visits'] > 0 for t in r['targets']) and 0 < r['max_revisit_s'] < 60") == True ]] ||
+        fail "$mode: coverage suffered: tau $(json "$r" "r['max_revisit_s']")"
+      # count RECEIVER REASON: how many the report says RECEIVER dropped for REASON (0 if none).
+      count() { json "$r" "r.get('dropped', {}).get('$1', {}).get(\"$2\", 0)"; }
+      certified=$(count world "malformed: id not its writer's certificate")
+      # Ids outside the roster: the wire's validation knows the roster, the nodes check it again.
+      roster=$(($(count world "malformed: unknown UAV id") + $(count world "id outside the roster")))
+      held=$(count world "id held by another writer")
+      echo "[$case] $mode: the world dropped $certified (certificate), $roster (outside the roster), $held (another writer)"
+      # The liar's own id (and, open, any id a roster UAV flies) is held by the true UAV's writer.
+      ((held > 0)) || fail "$mode: no lie dropped as an id held by another writer: $(json "$r" "r.get('dropped')")"
+      if [[ $mode == secure ]]; then
+        ((certified > 0)) || fail "secure: uav1's certificate wrote other ids unchecked: $(json "$r" "r.get('dropped')")"
+        grep -q "cannot create a writer on uavcov/clock" "$dir/liar_$mode.log" ||
+          fail "secure: uav1's certificate wrote the clock: $(cat "$dir/liar_$mode.log")"
+      else
+        ((certified == 0 && roster > 0)) ||
+          fail "open: expected drops outside the roster and of held ids only: $(json "$r" "r.get('dropped')")"
+        grep -Eq "and [1-9][0-9]* 'finished' clocks" "$dir/liar_$mode.log" || fail "open: no 'finished' clock written"
+        (($(count monitor "not from the mission's world") + $(count uav1 "not from the mission's world") > 0)) ||
+          fail "open: the 'finished' clocks were not dropped as not from the world: $(json "$r" "r.get('dropped')")"
+      fi
     done
     ;;
 

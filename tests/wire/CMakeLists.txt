@@ -3,6 +3,7 @@
 add_executable(uavcov_wire_tests
   architecture_doc_test.cpp
   naming_test.cpp
+  security_key_test.cpp
   terrain_wire_test.cpp
   wire_convert_test.cpp
 )

@@ -35,7 +35,7 @@ using wire::SecurityFiles;
 constexpr int kCaDays = 3650;
 constexpr int kIdentityDays = 365;
 constexpr int kRenewWithinSeconds = 86400;  // a file expiring within a day is remade
-constexpr const char* kOrganisation = "uavcov";
+constexpr const char* kOrganisation = wire::kCertificateOrganisation;
 
 // Topic names of topics.hpp.
 struct Grant {
