@@ -4,7 +4,7 @@
 add_executable(uavcov-intruder intruder.cpp)
 target_link_libraries(uavcov-intruder PRIVATE uavcov_shell uavcov_input uavcov_warnings Boost::program_options)
 
-foreach(case certs same-report intruders refused-writer capture liar)
+foreach(case certs same-report intruders refused-writer capture liar liar-first)
   add_test(NAME security_${case}
     COMMAND ${PROJECT_SOURCE_DIR}/tools/isolated bash ${CMAKE_CURRENT_SOURCE_DIR}/security_test.sh
             ${case} $<TARGET_FILE_DIR:uavcov> ${PROJECT_SOURCE_DIR})

@@ -227,6 +227,36 @@ case $case in
     done
     ;;
 
+  liar-first)
+    # Before UAV 2 has started, a participant holding uav1's valid certificate announces UAV 2 at
+    # its roster start pose at tick 0: a state every plausibility check accepts, and the first
+    # writer of an id holds it. Secured, the world never takes it for UAV 2 (its GUID does not
+    # come from uav2's certificate); open (the control), the world takes the liar for UAV 2.
+    "$bin/uavcov" certs "$dir/certs" --uavs 2 >/dev/null 2>&1 || fail "certificates not made"
+    for mode in secure open; do
+      sec=(); as=()
+      [[ $mode == secure ]] && { sec=(--security "$dir/certs"); as=(--as uav1); }
+      start "world_$mode" "$bin/uavcov-world" "$fig9" --mode realtime --rate 10 --set duration=30 \
+        --start-timeout 60 "${sec[@]}"
+      start "uav1_$mode" "$bin/uavcov-uav" --id 1 "${sec[@]}"
+      wait_line "world_$mode" "UAV 1 joined" 30 || fail "$mode: UAV 1 did not join"
+      timeout 30 "$bin/uavcov-inject" --lies --seconds 5 "${sec[@]}" "${as[@]}" >"$dir/liar_$mode.log" 2>&1 ||
+        fail "$mode: the liar failed ($?)"
+      grep -Eq "wrote [1-9][0-9]* lies" "$dir/liar_$mode.log" || fail "$mode: the liar wrote nothing"
+      if [[ $mode == secure ]]; then
+        ! grep -q "UAV 2 joined" "$dir/world_$mode.log" || fail "secure: the world took uav1's certificate for UAV 2"
+        ! grep -q "teammate 2 joined" "$dir/uav1_$mode.log" || fail "secure: UAV 1 took uav1's certificate for UAV 2"
+        # (Each reader tells its first few drops, whichever lie came first.)
+        cat "$dir/world_$mode.log" "$dir/uav1_$mode.log" | grep -q "id not its writer's certificate" ||
+          fail "secure: neither the world nor UAV 1 said why it dropped the liar's UAV 2"
+      else
+        grep -q "UAV 2 joined" "$dir/world_$mode.log" || fail "control: on the open bus the liar did not pass for UAV 2"
+      fi
+      stop "world_$mode" >/dev/null
+      stop "uav1_$mode" >/dev/null
+    done
+    ;;
+
   *) echo "unknown case $case" >&2; exit 2 ;;
 esac
 
