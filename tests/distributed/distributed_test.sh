@@ -225,6 +225,43 @@ case $case in
     pgrep -f -- "--domain 77" >/dev/null && fail "children still running: $(pgrep -af -- "--domain 77")"
     ;;
 
+  monitor-dies)
+    # The monitor's process dies in flight (SIGKILL) under `uavcov run`: the launcher starts
+    # another on the same --out, which merges the dead one's checkpoint, and the mission flies on.
+    # The report covers the mission from tick 0, says that the monitor was restarted and which
+    # stretch it lacks, and the run exits 5 (statistics lost).
+    start run "$bin/uavcov" run "$fig9" --seed 3 --mode realtime --rate 10 --set duration=120 \
+      --out "$dir/report" --no-plots
+    wait_line run "^\[monitor\] \[INFO\] \[[0-9.]+\] \[monitor\]: t = " 60 || fail "no progress line from the monitor"
+    monitor=$(pgrep -P "$pid_run" -x uavcov-monitor)
+    [[ -n $monitor ]] || { fail "no uavcov-monitor child of uavcov run"; exit 1; }
+    t_kill=$(date +%s.%N)
+    kill -KILL "$monitor"
+    wait_line run "resumed from the checkpoint" 30 || fail "the monitor started again did not resume"
+    t_resumed=$(date +%s.%N)
+    wait_exit "$pid_run" 120; rc=$?
+    ((rc == 5)) || fail "uavcov run exited with $rc after the monitor's death, expected 5"
+    grep -q "uavcov run: starting the monitor again (1 of at most 3)" "$dir/run.log" || fail "no restart said"
+    report=$dir/report/report.json
+    [[ -f $report ]] || { fail "no report"; exit 1; }
+    [[ $(json "$report" "r['counters'].get('monitor_restarts')") == 1 ]] || fail "the report does not say the monitor was restarted"
+    [[ $(json "$report" "(r['observed_from_s'], r['observed_to_s'], r['end']['complete'])") == "(0.0, 120.0, True)" ]] ||
+      fail "report period or end: $(json "$report" "(r['observed_from_s'], r['observed_to_s'], r['end'])")"
+    [[ $(json "$report" "r['ticks_recorded'] + r['ticks_missed']") == 1201 ]] || fail "ticks recorded + missed != 1201"
+    # One stretch lost, of at most a few wall seconds (x10 real time: 10 mission seconds each).
+    [[ $(json "$report" "len(r['missed_tick_ranges']) == 1 and r['ticks_missed'] * r['dt_s'] <= 60") == True ]] ||
+      fail "lost: $(json "$report" "r['missed_tick_ranges']")"
+    grep -q "the monitor missed .* ticks of the world's clock (t = " "$dir/run.log" || fail "the summary does not say what was lost"
+    grep -q "the monitor was restarted 1 time(s)" "$dir/run.log" || fail "the summary does not say the monitor was restarted"
+    # On loopback no state the world used goes unheard by the monitors: received >= expected
+    # (more: states the world skipped, and the writers' history the new reader got for ticks of
+    # the lost stretch; docs/reliability.md).
+    short=$(json "$report" "[(k, v['received'], v['expected']) for k, v in r['topics'].items() if k.startswith('uav_state') and v['received'] < v['expected']]")
+    [[ $short == "[]" ]] || fail "states used by the world but not received: $short"
+    echo "RESULT monitor-dies lost_ticks=$(json "$report" "r['missed_tick_ranges']") restart_s=$(python3 -c "print(round($t_resumed - $t_kill, 2))")" \
+      "states_received_expected=$(json "$report" "[(k, v['received'], v['expected']) for k, v in sorted(r['topics'].items()) if k.startswith('uav_state')]")"
+    ;;
+
   *) echo "unknown case $case" >&2; exit 2 ;;
 esac
 
