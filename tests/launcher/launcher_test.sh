@@ -234,6 +234,14 @@ expect_err_line "uavcov run: monitor failed (exit 1):"
 [[ $(wc -l < "$dir/restarts.monitor") == 3 ]] || fail "not exactly 3 restarts"
 expect_file term.world
 
+# ... a monitor that refuses its arguments (exit 2) is not started again,
+new_case monitor_refused monitor_refused
+launch "$fig9" --out out
+expect_rc 1
+expect_err_line "uavcov run: monitor failed (exit 2):"
+expect_no_err "starting the monitor again"
+expect_no_file restarts.monitor
+
 # ... and --strict stops the run at the first death.
 new_case monitor_dies_strict monitor_dies
 launch "$fig9" --out out --strict

@@ -185,8 +185,10 @@ void Launcher::on_exit(Child& c) {
   }
   // A monitor that dies in flight loses only the statistics since its last checkpoint commit and
   // while no monitor listens: a new one merges what it wrote. Once the world has ended there is
-  // no mission left to join, and a monitor that keeps dying is a failure.
-  if (c.spec.role == Role::monitor && !strict_ && !world_ended_ &&
+  // no mission left to join, and a monitor that keeps dying is a failure; so is one refused its
+  // arguments, or one that ended its report and then failed leaving the bus (as before).
+  const bool died = status.signal != 0 || (status.code != kExitUsage && status.code != kExitTeardown);
+  if (c.spec.role == Role::monitor && died && !strict_ && !world_ended_ &&
       monitor_restarts_ < kMaxMonitorRestarts) {
     console_.error("uavcov run: the monitor died during the mission (" + status.describe() + ")" +
                    tail_text(c));
