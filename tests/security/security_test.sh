@@ -30,8 +30,6 @@ run() {
 }
 
 
-json() { python3 -c "import json,sys; r=json.load(open(sys.argv[1])); print($2)" "$1"; }
-
 # intruder_counts NAME: "MATCHED SAMPLES FAKE_READERS" from an intruder's last line.
 intruder_counts() {
   sed -n -E 's/^intruder: matched ([0-9]+) samples ([0-9]+) fake_readers ([0-9]+).*/\1 \2 \3/p' "$dir/$1.log"
