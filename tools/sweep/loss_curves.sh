@@ -14,6 +14,12 @@ shift $(($# >= 3 ? 3 : 2))
 extra=("$@")
 src=$(dirname "$(readlink -f "$0")")/../..
 mkdir -p "$out"
+# The interpreter and the script uavcov itself draws with (docs/figures.md): Debian's python3
+# has matplotlib where a python3 earlier on the PATH may not, and the script lives in
+# share/uavcov/plot beside bin/ (bin/plot/ was an old build's copy).
+python=${UAVCOV_PYTHON:-/usr/bin/python3}
+plot=${UAVCOV_PLOT_SCRIPT:-$bin/../share/uavcov/plot/uavcov_plot.py}
+[[ -f $plot ]] || { echo "$0: no plot script at $plot (set UAVCOV_PLOT_SCRIPT)" >&2; exit 2; }
 
 sweep() {  # sweep NAME SCENARIO --set ...
   local name=$1 scenario=$2; shift 2
@@ -30,14 +36,13 @@ for scenario in fig9 team4; do
     --set comm.range.radius=10,20,30,40,60,80,120,160,220
 done
 
-plot=$bin/plot/uavcov_plot.py
 for what in loss burst range; do
-  python3 "$plot" boxes --out "$out/$what" --label "figure 9 (2 UAVs)" --label "team4 (4 UAVs)" \
+  "$python" "$plot" boxes --out "$out/$what" --label "figure 9 (2 UAVs)" --label "team4 (4 UAVs)" \
     "$out/fig9-$what/sweep.csv" "$out/team4-$what/sweep.csv"
 done
 
 # The ratio table: median tau at p = 0.1, 0.3, 0.5 over the median at p = 0.
-python3 - "$out" <<'PY'
+"$python" - "$out" <<'PY'
 import csv, statistics, sys
 out = sys.argv[1]
 print("| scenario | median τ at 0 % (s) | 10 % | 30 % | 50 % |")
