@@ -283,7 +283,10 @@ struct CommSpec {
   BurstSpec burst;
   RangeSpec range;
   LatencySpec latency;
-  double max_age = 1.5;         // s: a teammate's state older than this is not used
+  // s: a teammate's state older than this is not used. A silent teammate keeps flying its cell,
+  // so its last state stays a better guess than none for a long time (docs/reliability.md
+  // "Loss curves": 30 s against 1.5 s under bursts and short radio range).
+  double max_age = 30.0;
   bool dead_reckoning = true;   // a teammate's old state is flown forward to now
   RadioDelivery radio = RadioDelivery::reliable;  // real time: the QoS of the UAV states
 

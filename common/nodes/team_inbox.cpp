@@ -117,6 +117,11 @@ void TeamInbox::forget(UavId id) {
   it->second.newest.reset();
 }
 
+bool TeamInbox::holds(UavId id) const {
+  const auto it = peers_.find(id);
+  return it != peers_.end() && it->second.newest.has_value();
+}
+
 std::vector<LinkReceipt> TeamInbox::receipts() const {
   std::vector<LinkReceipt> out;
   for (const auto& [id, p] : peers_) {

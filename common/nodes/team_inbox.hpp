@@ -37,8 +37,12 @@ class TeamInbox {
   // sightings of every state of it delivered since the last call. Call once per tick stepped.
   std::vector<UavState> team_at(Tick k);
 
-  // A teammate that left (real time: liveliness lost): its held states go; its counts stay.
+  // A teammate that left (real time: liveliness lost; lockstep: missing from the clock): its
+  // held states go; its counts stay.
   void forget(UavId id);
+  // Whether a state of this teammate is held for the decisions (delivered and not forgotten;
+  // team_at() still leaves it out once older than max_age).
+  bool holds(UavId id) const;
 
   // What this UAV received from each teammate so far, by sender id.
   std::vector<LinkReceipt> receipts() const;

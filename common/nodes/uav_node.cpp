@@ -320,6 +320,15 @@ void UavNode::step(const ClockSample& clock, const CameraFrame& frame) {
     for (const UavState& teammate : clock.states) {
       inbox_->offer(teammate, frame.tick, agent_->state().position);
     }
+    // The clock relays the newest state of every UAV the world has live: one missing from it
+    // has left the team (not been lost on a link), so it leaves the partition now, not once
+    // comm.max_age stops trusting its last state.
+    for (const UavSpec& u : s.uavs) {
+      const auto relayed = [&](const UavState& t) { return t.uav == u.id; };
+      if (u.id != config_.id && std::none_of(clock.states.begin(), clock.states.end(), relayed)) {
+        inbox_->forget(u.id);
+      }
+    }
   } else {
     heard = heard_team();
   }

@@ -285,6 +285,29 @@ TEST_F(Protocol, AUavWhoseProcessDiesLeavesTheTeamAndTheOthersFinish) {
   EXPECT_FALSE(report->team_changes[0].back);
 }
 
+TEST_F(Protocol, UnderALinkModelALockstepUavThatDiesLeavesThePartitionAtOnce) {
+  // GIVEN a lockstep mission of two UAVs whose link model trusts a silent teammate's last state
+  // for a minute (a lost state is not a dead UAV)
+  Scenario s = fig9(100.0);
+  s.comm.enabled = true;
+  s.comm.max_age = 60.0;
+  monitor();
+  UavNode& survivor = uav(1);
+  UavNode& doomed = uav(2);
+  WorldNode& w = world(s, "death-comm", TimeMode::lockstep, 5.0);
+  ASSERT_TRUE(run_until([&] { return w.tick() >= 100; }, 10.0)) << trace();
+  ASSERT_TRUE(survivor.inbox()->holds(2));
+  // WHEN UAV 2's process dies and the world drops it
+  kill(doomed);
+  ASSERT_TRUE(run_until([&] { return w.live_uavs() == ids({1}); }, 1.0)) << trace();
+  const Tick dropped_at = w.tick();
+  // THEN UAV 1 lets it go with the next clock that lacks it, not a minute later
+  ASSERT_TRUE(run_until([&] { return !survivor.inbox()->holds(2); }, 1.0)) << trace();
+  EXPECT_LE(survivor.agent()->state().tick, dropped_at + 5);  // not 600 ticks later
+  ASSERT_TRUE(run_to_the_end(60.0)) << trace();
+  EXPECT_TRUE(survivor.flew_to_the_end());
+}
+
 TEST_F(Protocol, ARestartedWorldIsANewMissionAndTheTeamIsRebriefedFromTickZero) {
   // GIVEN a real-time mission flying
   UavNode& a = uav(1);
