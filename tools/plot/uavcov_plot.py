@@ -17,7 +17,7 @@ hand. Every plot is written as PNG and SVG.
       the second parameter when there is one).
   uavcov_plot.py tau-pair --out STEM --title TEXT CSV_A CSV_B
       figure 12: tau against Vmax and tau against Umax on the same tau axis.
-  uavcov_plot.py boxes --out STEM [--title TEXT] [--label TEXT ...] CSV...
+  uavcov_plot.py boxes --out STEM [--title TEXT] [--label TEXT ...] [--reference S ...] CSV...
       tau against the first swept parameter as box plots, one panel per CSV (the loss curves
       of docs/reliability.md), with the median at the parameter's first value as a dashed line.
 
@@ -421,9 +421,10 @@ def tau_pair_figure(csv_a, csv_b, title, stem):
     save(fig, stem)
 
 
-def tau_boxes(ax, params, rows, colour):
+def tau_boxes(ax, params, rows, colour, reference=None):
     """Box plots of tau at every value of params[0] (whiskers to the range, every run a dot),
-    the first value's median as a dashed reference line."""
+    a dashed reference line: `reference` seconds (the lossless median of a loss curve) if
+    given, else the first value's median."""
     x_name = params[0]
     by_x = defaultdict(list)
     for row in rows:
@@ -440,7 +441,11 @@ def tau_boxes(ax, params, rows, colour):
         box.set(facecolor=colour, alpha=0.35, edgecolor=colour)
     for xi, v in zip(pos, data):
         ax.plot([xi] * len(v), v, ".", color=colour, ms=3, alpha=0.6)
-    if data:
+    if reference is not None:
+        ax.axhline(reference, color="grey", ls="--", lw=0.8,
+                   label=f"lossless median: {reference:.0f} s")
+        ax.legend(fontsize=7)
+    elif data:
         ref = float(np.median(data[0]))
         ax.axhline(ref, color="grey", ls="--", lw=0.8, label=f"median at {keys[0]}: {ref:.0f} s")
         ax.legend(fontsize=7)
@@ -451,11 +456,12 @@ def tau_boxes(ax, params, rows, colour):
     ax.grid(alpha=0.3, axis="y")
 
 
-def boxes_figure(csv_paths, labels, title, stem):
+def boxes_figure(csv_paths, labels, title, stem, references=()):
     fig, axes = plt.subplots(1, len(csv_paths), figsize=(5.5 * len(csv_paths), 4.2), squeeze=False)
     for k, (ax, path) in enumerate(zip(axes.flat, csv_paths)):
         params, rows = read_sweep(path)
-        tau_boxes(ax, params, rows, UAV_COLOURS[k % len(UAV_COLOURS)])
+        reference = references[k] if k < len(references) else None
+        tau_boxes(ax, params, rows, UAV_COLOURS[k % len(UAV_COLOURS)], reference)
         seeds = len({row["seed"] for row in rows})
         label = labels[k] if k < len(labels) else os.path.basename(os.path.dirname(path))
         ax.set_title(f"{label} ({seeds} seeds per box)", fontsize=9)
@@ -499,6 +505,8 @@ def main(argv):
     p.add_argument("--out", required=True)
     p.add_argument("--title", default="")
     p.add_argument("--label", action="append", default=[], help="panel title, one per CSV")
+    p.add_argument("--reference", action="append", default=[], type=float,
+                   help="tau (s) of the dashed line, one per CSV (default: the first box's median)")
     p.add_argument("csvs", nargs="+")
     args = parser.parse_args(argv)
     if args.wait and sys.stdin.readline().strip() != "go":
@@ -517,7 +525,7 @@ def main(argv):
         elif args.command == "sweep":
             sweep_figure(args.csv, args.title, args.out)
         elif args.command == "boxes":
-            boxes_figure(args.csvs, args.label, args.title, args.out)
+            boxes_figure(args.csvs, args.label, args.title, args.out, args.reference)
         else:
             tau_pair_figure(args.csv_a, args.csv_b, args.title, args.out)
     except (OSError, KeyError, ValueError, json.JSONDecodeError) as e:

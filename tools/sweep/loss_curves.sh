@@ -36,23 +36,46 @@ for scenario in fig9 team4; do
     --set comm.range.radius=10,20,30,40,60,80,120,160,220
 done
 
+# Every panel's dashed line is the lossless median (p = 0 of the loss sweep).
+lossless() {
+  "$python" -c 'import csv, statistics, sys
+print(statistics.median(float(r["tau_s"]) for r in csv.DictReader(open(sys.argv[1]))
+                        if not r["error"] and float(r["comm.loss"]) == 0))' "$out/$1-loss/sweep.csv"
+}
+refs=(--reference "$(lossless fig9)" --reference "$(lossless team4)")
 for what in loss burst range; do
   "$python" "$plot" boxes --out "$out/$what" --label "figure 9 (2 UAVs)" --label "team4 (4 UAVs)" \
-    "$out/fig9-$what/sweep.csv" "$out/team4-$what/sweep.csv"
+    "${refs[@]}" "$out/fig9-$what/sweep.csv" "$out/team4-$what/sweep.csv"
 done
 
-# The ratio table: median tau at p = 0.1, 0.3, 0.5 over the median at p = 0.
-"$python" - "$out" <<'PY'
+# The ratio tables: median tau at p = 0.1, 0.3, 0.5 over the median at p = 0 (the lossless
+# median); then the same ratio at every burst length and every radio range. Also in OUT/ratios.md.
+"$python" - "$out" <<'PY' | tee "$out/ratios.md"
 import csv, statistics, sys
 out = sys.argv[1]
+
+def medians(scenario, what, key):
+    taus = {}
+    for row in csv.DictReader(open(f"{out}/{scenario}-{what}/sweep.csv")):
+        if not row["error"]:
+            taus.setdefault(round(float(row[key]), 2), []).append(float(row["tau_s"]))
+    return {x: statistics.median(t) for x, t in sorted(taus.items())}
+
+lossless = {}
 print("| scenario | median τ at 0 % (s) | 10 % | 30 % | 50 % |")
 print("| --- | ---: | ---: | ---: | ---: |")
 for scenario in ("fig9", "team4"):
-    taus = {}
-    for row in csv.DictReader(open(f"{out}/{scenario}-loss/sweep.csv")):
-        if not row["error"]:
-            taus.setdefault(round(float(row["comm.loss"]), 2), []).append(float(row["tau_s"]))
-    base = statistics.median(taus[0.0])
-    cells = " | ".join(f"{statistics.median(taus[p]) / base:.2f}" for p in (0.1, 0.3, 0.5))
-    print(f"| {scenario} | {base:.1f} | {cells} |")
+    m = medians(scenario, "loss", "comm.loss")
+    lossless[scenario] = m[0.0]
+    cells = " | ".join(f"{m[p] / m[0.0]:.2f}" for p in (0.1, 0.3, 0.5))
+    print(f"| {scenario} | {m[0.0]:.1f} | {cells} |")
+for what, key, head in (("burst", "comm.burst.mean_length", "mean burst length (ticks), 30 % loss"),
+                        ("range", "comm.range.radius", "disk radius (m)")):
+    print()
+    rows = {s: medians(s, what, key) for s in ("fig9", "team4")}
+    xs = list(rows["fig9"])
+    print(f"| {head}: median τ / lossless | " + " | ".join(f"{x:g}" for x in xs) + " |")
+    print("| --- |" + " ---: |" * len(xs))
+    for s, m in rows.items():
+        print(f"| {s} | " + " | ".join(f"{m[x] / lossless[s]:.2f}" for x in xs) + " |")
 PY
