@@ -19,7 +19,8 @@ hand. Every plot is written as PNG and SVG.
       figure 12: tau against Vmax and tau against Umax on the same tau axis.
   uavcov_plot.py boxes --out STEM [--title TEXT] [--label TEXT ...] [--reference S ...] CSV...
       tau against the first swept parameter as box plots, one panel per CSV (the loss curves
-      of docs/reliability.md), with the median at the parameter's first value as a dashed line.
+      of docs/reliability.md), with a dashed line at --reference (one per CSV; default the median at
+      the parameter's first value).
 
 Input files are those of common/report_files.cpp: report.json, gaps.csv, trajectories.csv,
 and the sweep CSV of tools/sweep_command.cpp.

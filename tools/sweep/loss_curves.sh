@@ -3,6 +3,7 @@
 # length and radio range (docs/scenario.md "comm") on figure 9 and team4, SEEDS seeds a point,
 # as box plots, and the table of median tau at 10, 30 and 50 % loss over the lossless median.
 #   tools/sweep/loss_curves.sh BIN_DIR OUT_DIR [SEEDS [--set key=value ...]]
+# SEEDS is uavcov sweep's --seeds: N (seeds 1 … N, default 20) or FIRST:LAST (held-out seeds).
 # Extra --set arguments go to every sweep (comm.dead_reckoning=false and comm.max_age=1e9 give
 # the paper's rules on lossy links: the last state heard, used as it is, however old).
 set -euo pipefail
