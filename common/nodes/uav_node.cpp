@@ -424,7 +424,13 @@ bool UavNode::take_teammate(const StateSample& sample, bus::WriterId writer) {
   }
   // Real time: the link model applies on receipt, on top of what the network lost.
   if (inbox_ && !inbox_->offer(s, std::max<Tick>(last_stepped_, 0), agent_->state().position)) {
-    if (fresh) team_.erase(it);
+    // The modelled radio lost it, yet the process lives: not silent. How long its last delivered
+    // state is trusted is comm.max_age's to say, as in lockstep.
+    if (fresh) {
+      team_.erase(it);
+    } else {
+      t.heard = time_.now();
+    }
     return false;
   }
   if (fresh && state_writer_) {

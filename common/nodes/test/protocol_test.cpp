@@ -354,6 +354,24 @@ TEST_F(Protocol, InRealTimeTheLinkModelAppliesOnReceiptAndTheLinksAreMeasured) {
   }
 }
 
+TEST_F(Protocol, InRealTimeATeammateWhoseStatesTheLinkModelLosesIsNotTakenForSilent) {
+  // GIVEN a real-time mission whose link model loses 99 % of what UAVs send each other and
+  // trusts a teammate's last delivered state for a minute
+  Scenario s = fig9(300.0);
+  s.comm.enabled = true;
+  s.comm.loss = 0.99;
+  s.comm.max_age = 60.0;
+  monitor();
+  UavNode& a = uav(1);
+  uav(2);
+  world(s, "lossy-99", TimeMode::realtime, 5.0);
+  ASSERT_TRUE(run_until([&] { return a.inbox() != nullptr && a.inbox()->holds(2); }, 30.0))
+      << trace();
+  // WHEN it flies on, with gaps of well over 1.5 leases between delivered states
+  // THEN UAV 2 stays in UAV 1's team: its process is alive, only the modelled radio lost it
+  EXPECT_FALSE(run_until([&] { return !a.inbox()->holds(2); }, 20.0)) << trace();
+}
+
 TEST_F(Protocol, ALockstepWorldWaitsForAMonitorSoThatTheReportCoversTickZero) {
   // GIVEN a lockstep world and its team, and no monitor yet
   uav(1);
