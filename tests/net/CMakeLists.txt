@@ -16,8 +16,9 @@ foreach(case IN LISTS net_cases)
   set_tests_properties(net_${case} PROPERTIES TIMEOUT 300 LABELS net PROCESSORS 2)
 endforeach()
 # The real network against the link model, once at 30 % loss with each radio QoS: the bench
-# script of docs/reliability.md, in its --check mode (a 200 s fig9 mission per QoS, about 1 min).
+# script of docs/reliability.md, in its --check mode (a whole fig9 mission per QoS, about 70 s:
+# with 200 s, 10 wall seconds at x20, a UAV once did not discover its teammate in time).
 add_test(NAME net_vs_model
   COMMAND bash ${PROJECT_SOURCE_DIR}/bench/net_vs_model.sh $<TARGET_FILE_DIR:uavcov>
-    ${CMAKE_CURRENT_BINARY_DIR}/net_vs_model --repeats 1 --loss 30 --duration 200 --check)
+    ${CMAKE_CURRENT_BINARY_DIR}/net_vs_model --repeats 1 --loss 30 --check)
 set_tests_properties(net_vs_model PROPERTIES TIMEOUT 300 LABELS net PROCESSORS 2)
