@@ -131,6 +131,7 @@ void RolloutSelection(benchmark::State& state) {
     t.id = j;
     t.last_seen = 100.0 * j / targets;
     t.predict = [start, v](double time) { return uavcov::Vec2(start + v * time); };
+    t.max_speed = v.norm();
     problem.targets.push_back(t);
   }
   for (auto _ : state) benchmark::DoNotOptimize(uavcov::select_rollout(problem));

@@ -32,6 +32,8 @@ class Belief {
   TargetId id_at(std::size_t index) const { return entries_[index].entry.target; }
   double last_seen_at(std::size_t index) const { return entries_[index].entry.last_seen; }
   Vec2 predict_at(std::size_t index, double time) const;
+  // How fast that prediction moves at most, m/s.
+  double speed_bound_at(std::size_t index) const { return entries_[index].predictor->speed_bound(); }
   // Covariance of that prediction (zero when the paths are known), m^2.
   Mat2 covariance_at(std::size_t index, double time) const;
   const TargetBeliefEntry& entry_at(std::size_t index) const { return entries_[index].entry; }

@@ -93,6 +93,8 @@ Vec2 KalmanPredictor::predict(double time) const {
   return {std::clamp(p.x(), 0.0, region_.width), std::clamp(p.y(), 0.0, region_.height)};
 }
 
+double KalmanPredictor::speed_bound() const { return estimate().x.tail<2>().norm(); }
+
 Mat2 KalmanPredictor::position_covariance(double time) const {
   return estimate_at(time).P.topLeftCorner<2, 2>();
 }

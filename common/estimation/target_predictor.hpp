@@ -23,6 +23,8 @@ class TargetPredictor {
   virtual Vec2 predict(double time) const = 0;
   // Covariance of the predicted position, m^2; zero for predictors that do not carry one.
   virtual Mat2 position_covariance(double /*time*/) const { return Mat2::Zero(); }
+  // An upper bound of how fast predict() moves with time, m/s.
+  virtual double speed_bound() const = 0;
   virtual std::unique_ptr<TargetPredictor> clone() const = 0;
 };
 
@@ -33,6 +35,8 @@ class PathPredictor final : public TargetPredictor {
   explicit PathPredictor(std::shared_ptr<const TargetPath> path);
   void update(const Observation& measurement) override;
   Vec2 predict(double time) const override;
+  // Paths are followed at their arc length: the measured speed along them.
+  double speed_bound() const override { return speed_; }
   std::unique_ptr<TargetPredictor> clone() const override;
 
   double measured_arc() const { return arc_; }
@@ -52,6 +56,8 @@ class DeadReckoningPredictor final : public TargetPredictor {
   explicit DeadReckoningPredictor(const RegionSpec& region);
   void update(const Observation& measurement) override;
   Vec2 predict(double time) const override;
+  // Keeping it inside the region only slows it.
+  double speed_bound() const override { return last_.velocity.norm(); }
   std::unique_ptr<TargetPredictor> clone() const override;
 
  private:
@@ -75,6 +81,8 @@ class KalmanPredictor final : public TargetPredictor {
   void observe(const Observation& measurement, UavId observer, bool freshest) override;
   Vec2 predict(double time) const override;
   Mat2 position_covariance(double time) const override;
+  // The estimated velocity's: keeping the prediction inside the region only slows it.
+  double speed_bound() const override;
   std::unique_ptr<TargetPredictor> clone() const override;
 
   // The posterior after the newest measurement.

@@ -3,8 +3,12 @@
 #include "camera.hpp"
 
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <unordered_map>
 
 namespace uavcov {
 
@@ -133,8 +137,51 @@ Intercept intercept(const Vec2& position, const Vec2& heading,
   return out;
 }
 
-double rollout_cost(const RolloutProblem& problem, TargetId first,
-                    const std::vector<int>& partition) {
+namespace {
+
+// The flights of one choice's played-out futures. The candidates of a choice play the same team
+// from the same start, so most flights recur from one candidate to the next (every teammate's
+// until the self's flight changes what it finds): each flight, keyed by where, heading, when
+// and to which target it starts, is planned once, and so is the list of targets it flies over.
+// The same arithmetic on the same inputs: the same results to the last bit.
+class FlightMemo {
+ public:
+  struct Flight {
+    Leg leg;
+    bool swept = false;  // `passes` filled
+    // Targets within reach on the way, in the order they were checked: (target index, time).
+    std::vector<std::pair<std::size_t, double>> passes;
+  };
+
+  Flight& flight(const Vec2& position, const Vec2& heading, double time, std::size_t target,
+                 const RolloutProblem& problem) {
+    const Key key{{std::bit_cast<std::uint64_t>(position.x()),
+                   std::bit_cast<std::uint64_t>(position.y()),
+                   std::bit_cast<std::uint64_t>(heading.x()),
+                   std::bit_cast<std::uint64_t>(heading.y()), std::bit_cast<std::uint64_t>(time),
+                   static_cast<std::uint64_t>(target)}};
+    const auto [it, inserted] = flights_.try_emplace(key);
+    if (inserted) {
+      it->second.leg = plan_leg_to(position, heading, problem.targets[target].predict, time,
+                                   problem.limits, nullptr);
+    }
+    return it->second;
+  }
+
+ private:
+  using Key = std::array<std::uint64_t, 6>;
+  struct KeyHash {
+    std::size_t operator()(const Key& k) const {
+      std::size_t h = 0xcbf29ce484222325ull;
+      for (const std::uint64_t x : k) h = (h ^ x) * 0x100000001b3ull;
+      return h;
+    }
+  };
+  std::unordered_map<Key, Flight, KeyHash> flights_;
+};
+
+double played_cost(const RolloutProblem& problem, TargetId first, const std::vector<int>& partition,
+                   FlightMemo& memo) {
   const RolloutLimits& limits = problem.limits;
   const double end = problem.time + limits.horizon;
   const std::size_t m = problem.targets.size();
@@ -157,22 +204,28 @@ double rollout_cost(const RolloutProblem& problem, TargetId first,
     s.destination = index_of(u.id == problem.self ? first : u.committed);
     uavs.push_back(s);
   }
-  const auto claimed = [&](int k, std::size_t by) {
-    for (std::size_t i = 0; i < uavs.size(); ++i) {
-      if (i != by && !uavs[i].done && uavs[i].destination == k) return true;
-    }
-    return false;
-  };
+  // How many UAVs still flying are bound for each target: the base policy leaves those alone.
+  std::vector<int> claims(m, 0);
+  for (const SimUav& u : uavs) {
+    if (u.destination >= 0) ++claims[static_cast<std::size_t>(u.destination)];
+  }
   const auto see = [&](std::size_t k, double t) {
     if (t <= seen[k]) return;
     worst = std::max(worst, t - seen[k]);
     seen[k] = t;
   };
-  // Which rows own a part: those choose inside it, as select_rollout makes every UAV do.
-  std::vector<bool> has_part(uavs.size(), false);
-  for (const int owner : partition) {
-    if (owner >= 0) has_part[static_cast<std::size_t>(owner)] = true;
+  // Which targets each row chooses among: its part (those that own one choose inside it, as
+  // select_rollout makes every UAV do), or all.
+  std::vector<std::vector<std::size_t>> choices(uavs.size());
+  for (std::size_t k = 0; k < partition.size(); ++k) {
+    if (partition[k] >= 0) choices[static_cast<std::size_t>(partition[k])].push_back(k);
   }
+  for (std::vector<std::size_t>& c : choices) {
+    if (!c.empty()) continue;
+    for (std::size_t k = 0; k < m; ++k) c.push_back(k);
+  }
+  std::vector<double> times;  // scratch of the sweeps below
+  std::vector<Vec2> where;
   for (int events = 0; events < kMaxEvents; ++events) {
     // The UAV that is free first moves next (ties: the smaller id, as the rows are sorted).
     std::size_t next = uavs.size();
@@ -185,12 +238,11 @@ double rollout_cost(const RolloutProblem& problem, TargetId first,
       // Base policy: the unclaimed target of the own part (any, without a part) of the largest
       // age on arrival per second of flight.
       double best = -std::numeric_limits<double>::infinity();
-      for (std::size_t k = 0; k < m; ++k) {
-        if (claimed(static_cast<int>(k), next)) continue;
-        if (has_part[next] && partition[k] != static_cast<int>(next)) continue;
-        const Intercept x =
-            intercept(u.position, u.heading, problem.targets[k].predict, u.time, limits);
-        const double rank = (x.time - seen[k]) / (x.time - u.time + kFlightOffset);
+      for (const std::size_t k : choices[next]) {
+        if (claims[k] > 0) continue;
+        const double arrival =
+            u.time + memo.flight(u.position, u.heading, u.time, k, problem).leg.duration();
+        const double rank = (arrival - seen[k]) / (arrival - u.time + kFlightOffset);
         if (rank > best) {
           best = rank;
           u.destination = static_cast<int>(k);
@@ -200,18 +252,40 @@ double rollout_cost(const RolloutProblem& problem, TargetId first,
         u.done = true;
         continue;
       }
+      ++claims[static_cast<std::size_t>(u.destination)];
     }
     const auto k = static_cast<std::size_t>(u.destination);
-    const Leg leg =
-        plan_leg_to(u.position, u.heading, problem.targets[k].predict, u.time, limits, nullptr);
-    const double stop = std::min(end, u.time + leg.duration());
-    // Targets flown over on the way.
-    for (double t = u.time + kPassStep; t < stop; t += kPassStep) {
-      const Vec2 p = leg.at(t - u.time);
-      for (std::size_t j = 0; j < m; ++j) {
-        if (j != k && (problem.targets[j].predict(t) - p).norm() <= limits.reach) see(j, t);
+    FlightMemo::Flight& flight = memo.flight(u.position, u.heading, u.time, k, problem);
+    const Leg leg = flight.leg;
+    if (!flight.swept) {
+      // Targets flown over on the way, checked every kPassStep. The UAV flies at most at Vmax
+      // and a target's prediction at most at its max_speed, so a target `gap` metres beyond
+      // reach stays beyond it for gap / (their sum) seconds: those checks are skipped.
+      const double stop = std::min(end, u.time + leg.duration());
+      times.clear();
+      where.clear();
+      for (double t = u.time + kPassStep; t < stop; t += kPassStep) {
+        times.push_back(t);
+        where.push_back(leg.at(t - u.time));
       }
+      for (std::size_t j = 0; j < m; ++j) {
+        if (j == k) continue;
+        const double closing = (limits.vmax + problem.targets[j].max_speed) * (1.0 + 1e-6);
+        for (std::size_t a = 0; a < times.size();) {
+          const double gap = (problem.targets[j].predict(times[a]) - where[a]).norm() - limits.reach;
+          if (gap <= 0.0) {
+            flight.passes.emplace_back(j, times[a]);
+            ++a;
+            continue;
+          }
+          const double steps = std::floor(gap / (closing * kPassStep) * (1.0 - 1e-6));
+          a += steps >= 1.0 ? static_cast<std::size_t>(std::min(steps, 1e9)) : 1;
+        }
+      }
+      flight.swept = true;
     }
+    for (const auto& [j, t] : flight.passes) see(j, t);
+    --claims[k];
     if (u.time + leg.duration() > end) {
       u.done = true;
       continue;
@@ -232,64 +306,208 @@ double rollout_cost(const RolloutProblem& problem, TargetId first,
   return worst + kMeanWeight * mean;
 }
 
+}  // namespace
+
+double rollout_cost(const RolloutProblem& problem, TargetId first,
+                    const std::vector<int>& partition) {
+  FlightMemo memo;
+  return played_cost(problem, first, partition, memo);
+}
+
 namespace {
 
-// The shortest closed tour through `points` (exact up to 7, else nearest neighbour and 2-opt),
-// each leg costing max(0, d - 2 r footprint_use) + kTurnAllowance.
-double tour_cost(const std::vector<Vec2>& points, double reach, double footprint_use) {
-  const std::size_t n = points.size();
-  if (n <= 1) return 0.0;
-  // Every leg once: the permutations below read them up to 720 times each.
-  std::vector<double> legs(n * n);
-  for (std::size_t a = 0; a < n; ++a) {
-    for (std::size_t b = 0; b < n; ++b) {
-      legs[a * n + b] =
-          std::max(0.0, (points[a] - points[b]).norm() - 2.0 * reach * footprint_use) +
-          kTurnAllowance;
-    }
-  }
-  const auto edge = [&](std::size_t a, std::size_t b) { return legs[a * n + b]; };
-  const auto length = [&](const std::vector<std::size_t>& o) {
-    double l = 0.0;
-    for (std::size_t i = 0; i < o.size(); ++i) l += edge(o[i], o[(i + 1) % o.size()]);
-    return l;
-  };
-  std::vector<std::size_t> order(n);
-  for (std::size_t i = 0; i < n; ++i) order[i] = i;
-  if (n <= 7) {
-    double best = length(order);
-    while (std::next_permutation(order.begin() + 1, order.end())) {
-      best = std::min(best, length(order));
-    }
-    return best;
-  }
-  std::vector<std::size_t> tour{0};
-  std::vector<bool> used(n, false);
-  used[0] = true;
-  while (tour.size() < n) {
-    std::size_t best = n;
-    for (std::size_t j = 0; j < n; ++j) {
-      if (!used[j] && (best == n || edge(tour.back(), j) < edge(tour.back(), best))) best = j;
-    }
-    used[best] = true;
-    tour.push_back(best);
-  }
-  for (bool improved = true; improved;) {
-    improved = false;
-    for (std::size_t i = 1; i + 1 < n; ++i) {
-      for (std::size_t k = i + 1; k < n; ++k) {
-        std::vector<std::size_t> t = tour;
-        std::reverse(t.begin() + static_cast<std::ptrdiff_t>(i),
-                     t.begin() + static_cast<std::ptrdiff_t>(k) + 1);
-        if (length(t) + 1e-9 < length(tour)) {
-          tour = std::move(t);
-          improved = true;
-        }
+// The shortest closed tour through a set of targets (exact up to 7, else nearest neighbour and
+// 2-opt), each leg costing max(0, d - 2 r footprint_use) + kTurnAllowance. The partition search
+// asks for the same sets again and again (every trial move re-scores the UAV it takes a target
+// from, once per receiving UAV), so each set's tour is computed once. A tour's length is summed
+// leg by leg from its first target, as it always was, and only orders that cannot win are left
+// unsummed: the costs are the same to the last bit as summing every order.
+class TourCosts {
+ public:
+  // A set of targets: their indices, ascending.
+  using Members = std::vector<std::uint32_t>;
+
+  TourCosts(const std::vector<Vec2>& points, double reach, double footprint_use)
+      : m_(points.size()), legs_(m_ * m_) {
+    for (std::size_t a = 0; a < m_; ++a) {
+      for (std::size_t b = 0; b < m_; ++b) {
+        legs_[a * m_ + b] =
+            std::max(0.0, (points[a] - points[b]).norm() - 2.0 * reach * footprint_use) +
+            kTurnAllowance;
       }
     }
   }
-  return length(tour);
-}
+
+  // The two shortest legs from each target of a set to the others of it (infinite where there
+  // are not so many): what lower_bound_adding() needs to bound a set grown by one target.
+  struct Degrees {
+    std::vector<double> first, second;  // per member, in the order of the members
+  };
+  Degrees degrees(const Members& points) const {
+    Degrees d;
+    d.first.assign(points.size(), std::numeric_limits<double>::infinity());
+    d.second = d.first;
+    for (std::size_t a = 0; a < points.size(); ++a) {
+      for (std::size_t b = 0; b < points.size(); ++b) {
+        if (a != b) keep_two(d.first[a], d.second[a], edge(points[a], points[b]));
+      }
+    }
+    return d;
+  }
+
+  // A lower bound of cost(points with `added`), cheap: every target of a closed tour has two
+  // legs, at least its two shortest ones (a pair's tour is its one leg twice). Below the
+  // computed cost by a margin far beyond the rounding of a sum of a few hundred legs.
+  double lower_bound_adding(const Members& points, const Degrees& d, std::uint32_t added) const {
+    const std::size_t n = points.size() + 1;
+    if (n <= 1) return 0.0;
+    if (n == 2) return kBoundMargin * 2.0 * edge(points[0], added);
+    double twice = 0.0;
+    double first = std::numeric_limits<double>::infinity(), second = first;
+    for (std::size_t a = 0; a < points.size(); ++a) {
+      const double e = edge(points[a], added);
+      keep_two(first, second, e);
+      double f = d.first[a], g = d.second[a];
+      keep_two(f, g, e);
+      twice += f + g;
+    }
+    twice += first + second;
+    return kBoundMargin * 0.5 * twice;
+  }
+
+  double cost(const Members& points) {
+    const auto found = memo_.find(points);
+    if (found != memo_.end()) return found->second;
+    const double c = tour(points);
+    memo_.emplace(points, c);
+    return c;
+  }
+
+ private:
+  static constexpr double kBoundMargin = 1.0 - 1e-12;
+  // Far above the rounding error of a sum of a few hundred legs, relative to its size.
+  static constexpr double kRoundingBound = 1e-7;
+
+  struct MembersHash {
+    std::size_t operator()(const Members& w) const {
+      std::size_t h = 0xcbf29ce484222325ull;
+      for (const std::uint32_t x : w) h = (h ^ x) * 0x100000001b3ull;
+      return h;
+    }
+  };
+
+  double edge(std::size_t a, std::size_t b) const { return legs_[a * m_ + b]; }
+
+  static void keep_two(double& first, double& second, double e) {
+    if (e < first) {
+      second = first;
+      first = e;
+    } else if (e < second) {
+      second = e;
+    }
+  }
+
+  // The nearest-neighbour tour from the first point: ties to the earlier point.
+  std::vector<std::size_t> nearest_neighbour_tour(const Members& points) const {
+    const std::size_t n = points.size();
+    std::vector<std::size_t> t{0};
+    std::vector<bool> used(n, false);
+    used[0] = true;
+    while (t.size() < n) {
+      std::size_t best = n;
+      for (std::size_t j = 0; j < n; ++j) {
+        if (!used[j] &&
+            (best == n || edge(points[t.back()], points[j]) < edge(points[t.back()], points[best])))
+          best = j;
+      }
+      used[best] = true;
+      t.push_back(best);
+    }
+    return t;
+  }
+
+  double tour(const Members& points) {
+    const std::size_t n = points.size();
+    if (n <= 1) return 0.0;
+    if (n <= 7) return exact_tour(points);
+    // Nearest neighbour, then 2-opt: reverse t[i..k] while that shortens the tour by more than
+    // 1e-9. A trial tour's first i - 1 legs are the tour's, so its sum starts from theirs.
+    std::vector<std::size_t> t = nearest_neighbour_tour(points);
+    std::vector<double> prefix(n + 1, 0.0);  // prefix[r]: the sum of the tour's first r legs
+    const auto refresh = [&] {
+      for (std::size_t r = 1; r <= n; ++r) {
+        prefix[r] = prefix[r - 1] + edge(points[t[r - 1]], points[t[r % n]]);
+      }
+    };
+    refresh();
+    double current = prefix[n];
+    for (bool improved = true; improved;) {
+      improved = false;
+      for (std::size_t i = 1; i + 1 < n; ++i) {
+        for (std::size_t k = i + 1; k < n; ++k) {
+          const auto at = [&](std::size_t r) {
+            r %= n;
+            return points[t[r < i || r > k ? r : i + k - r]];
+          };
+          // The change of length in exact arithmetic (legs are symmetric, so the reversed stretch
+          // adds up to the same): a reversal that lengthens the tour by more than the rounding of
+          // its sum can ever amount to is not summed.
+          const std::size_t before = points[t[i - 1]], first = points[t[i]],
+                            last = points[t[k]], after = points[t[(k + 1) % n]];
+          const double change = edge(before, last) + edge(first, after) - edge(before, first) -
+                                edge(last, after);
+          if (change > kRoundingBound * (1.0 + current)) continue;
+          double l = prefix[i - 1];
+          for (std::size_t r = i - 1; r < n && l + 1e-9 < current; ++r) l += edge(at(r), at(r + 1));
+          if (l + 1e-9 < current) {
+            std::reverse(t.begin() + static_cast<std::ptrdiff_t>(i),
+                         t.begin() + static_cast<std::ptrdiff_t>(k) + 1);
+            refresh();
+            current = l;
+            improved = true;
+          }
+        }
+      }
+    }
+    return current;
+  }
+
+  // The shortest over every order that starts at the first point, by dynamic programming over
+  // the sets of points visited (Held and Karp): shortest[set][last] is the least sum, leg by
+  // leg from the first point, of a path through `set` ending at `last`. Rounding is monotone,
+  // so the least of the extended sums is the extension of the least: the same minimum, to the
+  // last bit, as summing every order.
+  double exact_tour(const Members& points) {
+    const std::size_t n = points.size(), free = n - 1, sets = std::size_t{1} << free;
+    constexpr double kNone = std::numeric_limits<double>::infinity();
+    shortest_.assign(sets * free, kNone);
+    for (std::size_t a = 0; a < free; ++a) {
+      shortest_[(std::size_t{1} << a) * free + a] = 0.0 + edge(points[0], points[a + 1]);
+    }
+    for (std::size_t set = 1; set < sets; ++set) {
+      for (std::size_t last = 0; last < free; ++last) {
+        const double sum = shortest_[set * free + last];
+        if (sum == kNone) continue;
+        for (std::size_t next = 0; next < free; ++next) {
+          const std::size_t bit = std::size_t{1} << next;
+          if (set & bit) continue;
+          double& to = shortest_[(set | bit) * free + next];
+          to = std::min(to, sum + edge(points[last + 1], points[next + 1]));
+        }
+      }
+    }
+    double best = kNone;
+    for (std::size_t last = 0; last < free; ++last) {
+      best = std::min(best, shortest_[(sets - 1) * free + last] + edge(points[last + 1], points[0]));
+    }
+    return best;
+  }
+
+  std::size_t m_;
+  std::vector<double> legs_;
+  std::unordered_map<Members, double, MembersHash> memo_;
+  std::vector<double> shortest_;  // scratch of exact_tour
+};
 
 // The per-UAV costs of a partition, largest first, compared lexicographically (the largest,
 // then the next largest, ...) with a tolerance so that rounding cannot make two UAVs disagree.
@@ -330,41 +548,82 @@ std::vector<int> balanced_partition(const RolloutProblem& problem) {
       }
     }
   }
-  // One UAV's cost under an assignment; a move changes only the two UAVs it involves, so only
-  // those are recomputed (the tours dominate the planner's time).
-  const auto part_cost = [&](const std::vector<int>& own, std::size_t i) {
-    std::vector<Vec2> points;
-    double way_in = std::numeric_limits<double>::infinity();
+  // One UAV's cost for a set of targets; a move changes only the two UAVs it involves, so only
+  // those are re-scored, and each set's tour is computed once (TourCosts).
+  TourCosts tours(q, reach, footprint_use);
+  std::vector<double> way_in(n * m);  // row i: how far UAV i is from each target's footprint
+  for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = 0; j < m; ++j) {
-      if (own[j] != static_cast<int>(i)) continue;
-      points.push_back(q[j]);
-      way_in = std::min(way_in, std::max(0.0, (q[j] - problem.uavs[i].position).norm() - reach));
+      way_in[i * m + j] = std::max(0.0, (q[j] - problem.uavs[i].position).norm() - reach);
     }
-    return points.empty() ? 0.0
-                          : tour_cost(points, reach, footprint_use) + way_in_weight * way_in;
+  }
+  std::vector<TourCosts::Members> members(n);
+  for (std::size_t j = 0; j < m; ++j) {
+    members[static_cast<std::size_t>(owner[j])].push_back(static_cast<std::uint32_t>(j));
+  }
+  const auto nearest = [&](const TourCosts::Members& set, std::size_t i) {
+    double d = std::numeric_limits<double>::infinity();
+    for (const std::uint32_t j : set) d = std::min(d, way_in[i * m + j]);
+    return d;
+  };
+  const auto part_cost = [&](const TourCosts::Members& set, std::size_t i) {
+    return set.empty() ? 0.0 : tours.cost(set) + way_in_weight * nearest(set, i);
   };
   const auto score_of = [](std::vector<double> costs) {
     std::sort(costs.begin(), costs.end(), std::greater<>());
     return PartitionScore{std::move(costs)};
   };
+  // Whether a move that turns the costs {a, b} of two UAVs into {a', y} can be better (by
+  // PartitionScore) than before, knowing y >= receiving. Not when y exceeds max(a, b) by more
+  // than the comparison's tolerance n times over: every UAV costlier than max(a, b) stays so
+  // and the receiver joins them, so the sorted costs do not fall anywhere down to the rank of
+  // max(a, b), and they grow by y - max(a, b) in sum up to there, more than a tolerance at
+  // some rank. The bound alone leaves most moves untried, their tours uncomputed.
+  const double slack = 2e-9 * static_cast<double>(n);
+  const auto may_improve = [&](double receiving, double a, double b) {
+    return receiving <= std::max(a, b) + slack;
+  };
   std::vector<double> costs(n);
-  for (std::size_t i = 0; i < n; ++i) costs[i] = part_cost(owner, i);
+  std::vector<TourCosts::Degrees> degrees(n);
+  std::vector<double> way_in_of(n);  // nearest(members[i], i)
+  const auto refresh = [&](std::size_t i) {
+    costs[i] = part_cost(members[i], i);
+    degrees[i] = tours.degrees(members[i]);
+    way_in_of[i] = nearest(members[i], i);
+  };
+  for (std::size_t i = 0; i < n; ++i) refresh(i);
   PartitionScore current = score_of(costs);
+  TourCosts::Members without, with;
+  std::vector<double> trial_costs;
   for (int pass = 0; pass < kPartitionPasses; ++pass) {
     bool improved = false;
     for (std::size_t j = 0; j < m; ++j) {
+      const auto target = static_cast<std::uint32_t>(j);
       for (std::size_t i = 0; i < n; ++i) {
         const auto from = static_cast<std::size_t>(owner[j]);
         if (from == i) continue;
-        std::vector<int> trial = owner;
-        trial[j] = static_cast<int>(i);
-        std::vector<double> trial_costs = costs;
-        trial_costs[from] = part_cost(trial, from);
-        trial_costs[i] = part_cost(trial, i);
+        // A move that leaves the receiving UAV costlier than both UAVs were is no better,
+        // whatever it does to the giving one: ruled out by a bound, without the tour.
+        const double bound =
+            tours.lower_bound_adding(members[i], degrees[i], target) +
+            way_in_weight * std::min(way_in_of[i], way_in[i * m + j]);
+        if (!may_improve(bound, costs[from], costs[i])) continue;
+        with = members[i];
+        with.insert(std::lower_bound(with.begin(), with.end(), target), target);
+        const double receiving = part_cost(with, i);
+        if (!may_improve(receiving, costs[from], costs[i])) continue;
+        without = members[from];
+        without.erase(std::lower_bound(without.begin(), without.end(), target));
+        trial_costs = costs;
+        trial_costs[from] = part_cost(without, from);
+        trial_costs[i] = receiving;
         PartitionScore s = score_of(trial_costs);
         if (s.better_than(current)) {
-          owner = std::move(trial);
-          costs = std::move(trial_costs);
+          owner[j] = static_cast<int>(i);
+          std::swap(members[from], without);
+          std::swap(members[i], with);
+          refresh(from);
+          refresh(i);
           current = std::move(s);
           improved = true;
         }
@@ -403,8 +662,9 @@ TargetId select_rollout(const RolloutProblem& problem) {
   const std::vector<const RolloutTarget*>& candidates = own.empty() ? free : own;
   TargetId pick = kNoTarget;
   double best = std::numeric_limits<double>::infinity();
+  FlightMemo flights;
   for (const RolloutTarget* t : candidates) {
-    const double cost = rollout_cost(problem, t->id, partition);
+    const double cost = played_cost(problem, t->id, partition, flights);
     if (cost < best || (cost == best && t->id < pick)) {
       best = cost;
       pick = t->id;
@@ -451,7 +711,8 @@ RolloutProblem make_rollout_problem(const Scenario& scenario, const Belief& beli
   }
   for (std::size_t j = 0; j < belief.size(); ++j) {
     p.targets.push_back({belief.id_at(j), belief.last_seen_at(j), views.targets[j].eligible,
-                         [&belief, j](double t) { return belief.predict_at(j, t); }});
+                         [&belief, j](double t) { return belief.predict_at(j, t); },
+                         belief.speed_bound_at(j)});
   }
   return p;
 }

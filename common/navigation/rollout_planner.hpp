@@ -17,6 +17,7 @@
 #include "types.hpp"
 
 #include <functional>
+#include <limits>
 #include <vector>
 
 namespace uavcov {
@@ -42,6 +43,9 @@ struct RolloutTarget {
   // False while in view: as TargetView::eligible.
   bool eligible = true;
   std::function<Vec2(double)> predict;  // predicted position at a time
+  // How fast `predict` can move, m/s (an upper bound): lets the played-out future skip the
+  // checks of a target far from a flight. Infinite: no bound known, every check made.
+  double max_speed = std::numeric_limits<double>::infinity();
 };
 
 struct RolloutProblem {

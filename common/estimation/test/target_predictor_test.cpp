@@ -94,5 +94,28 @@ TEST(DeadReckoningPredictor, StraightLineKeptInsideTheRegion) {
   expect_point(p.predict(101.0), 100.0, 80.0);
 }
 
+TEST(PredictorSpeedBound, IsTheSpeedThePredictionMovesAt) {
+  // GIVEN the square loop measured at (5, 0.1) moving (0.5, 0.05): 0.5 m/s along the path
+  // THEN the bound is 0.5, and over any second the prediction moves at most 0.5 m (round the
+  //      corner at (10, 0) it moves less, cutting it).
+  PathPredictor path(square_loop());
+  path.update({1, 2.0, Vec2(5.0, 0.1), Vec2(0.5, 0.05)});
+  EXPECT_NEAR(path.speed_bound(), 0.5, 1e-12);
+  for (double t = 2.0; t < 100.0; t += 1.0) {
+    EXPECT_LE((path.predict(t + 1.0) - path.predict(t)).norm(), path.speed_bound() + 1e-12);
+  }
+  // GIVEN dead reckoning from (95, 50) moving (3, 4): 5 m/s, then held at the edge x = 100
+  RegionSpec region;
+  DeadReckoningPredictor straight(region);
+  straight.update({1, 0.0, Vec2(95.0, 50.0), Vec2(3.0, 4.0)});
+  EXPECT_NEAR(straight.speed_bound(), 5.0, 1e-12);
+  EXPECT_LE((straight.predict(3.0) - straight.predict(1.0)).norm(), 2.0 * 5.0 + 1e-12);
+  // GIVEN a Kalman filter from one measurement moving (0.3, -0.4): 0.5 m/s
+  KalmanPredictor filter(region, KalmanConfig{});
+  filter.update({1, 0.0, Vec2(50.0, 50.0), Vec2(0.3, -0.4)});
+  EXPECT_NEAR(filter.speed_bound(), 0.5, 1e-12);
+  expect_point(filter.predict(10.0), 53.0, 46.0, 1e-9);
+}
+
 }  // namespace
 }  // namespace uavcov

@@ -8,7 +8,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
+#include <limits>
 #include <vector>
 
 namespace uavcov {
@@ -282,6 +284,36 @@ TEST(RolloutPartition, ATeamDoesNotLeaveARingOfTargetsToOneUavWhileTheOthersWait
   const auto ring_of = [&](int row) { return std::count(owner.begin(), owner.begin() + 6, row); };
   EXPECT_LT(ring_of(0), 6);
   EXPECT_GE(ring_of(1), 1);
+}
+
+TEST(RolloutCost, ASpeedBoundOnlySavesWorkNeverChangesTheCost) {
+  // GIVEN a team of four and twelve targets crossing a 150 m square, some of them flown over
+  // WHEN every target carries the bound of its speed (which lets the played-out future skip the
+  //      checks of targets far from a flight), and again without it
+  // THEN every candidate's cost, and the choice, are the same to the last bit.
+  RolloutProblem p;
+  p.self = 2;
+  p.time = 40.0;
+  p.limits = paper_limits();
+  p.limits.horizon = 75.0;
+  p.uavs = {{1, Vec2(10.0, 10.0), Vec2(1.0, 0.0), kNoTarget},
+            {2, Vec2(140.0, 20.0), Vec2(0.0, 1.0), kNoTarget},
+            {3, Vec2(75.0, 75.0), Vec2(-1.0, 0.0), 4},
+            {4, Vec2(20.0, 130.0), Vec2(0.0, -1.0), kNoTarget}};
+  for (int k = 0; k < 12; ++k) {
+    const Vec2 from(12.0 * k + 5.0, 150.0 - 11.0 * k);
+    const Vec2 v(0.25 * std::cos(0.7 * k), 0.25 * std::sin(0.7 * k));
+    RolloutTarget t = target(k + 1, 3.0 * k, moving(from, v));
+    t.max_speed = v.norm();
+    p.targets.push_back(t);
+  }
+  RolloutProblem unbounded = p;
+  for (RolloutTarget& t : unbounded.targets) t.max_speed = std::numeric_limits<double>::infinity();
+  const std::vector<int> partition = balanced_partition(p);
+  for (const RolloutTarget& t : p.targets) {
+    EXPECT_EQ(rollout_cost(p, t.id, partition), rollout_cost(unbounded, t.id, partition)) << t.id;
+  }
+  EXPECT_EQ(select_rollout(p), select_rollout(unbounded));
 }
 
 }  // namespace
