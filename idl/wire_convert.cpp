@@ -322,7 +322,10 @@ std::optional<MissionSample> from_wire(const wire::Mission& m, std::string* why)
   s.uav.d_safe = m.d_safe_m();
   s.uncertainty.hold = m.beta_hold_s();
   s.uncertainty.rate = m.beta_rate();
-  s.estimation = {m.speed_error_mps(), m.position_error_m(), m.paths_known()};
+  // estimation.initial stays the default: the priors below carry what the briefing was told.
+  s.estimation.speed_error = m.speed_error_mps();
+  s.estimation.position_error = m.position_error_m();
+  s.estimation.paths_known = m.paths_known();
   s.coverage_path = {m.lane_spacing_m(), m.lane_margin_m()};
   s.output.trajectory_period = m.trajectory_period_s();
   s.terrain.z_safe = m.z_safe_m();
@@ -448,6 +451,7 @@ wire::UavState state_to_wire(const uavcov::UavState& s, const std::string& missi
   w.mode(static_cast<std::uint8_t>(s.mode));
   w.observed().reserve(s.observed.size());
   for (const uavcov::Observation& o : s.observed) w.observed().push_back(to_wire(o));
+  w.partition(s.partition);
   w.sequence_number(s.sequence);
   return w;
 }
@@ -469,7 +473,17 @@ std::optional<uavcov::UavState> state_from_wire(const wire::UavState& w, const E
                   known_target(*e.mission, w.pursuit_target()),
               "pursuit of an unknown target id") ||
       !c.non_negative(w.pursuit_since_s(), "pursuit time not finite") ||
-      !c.that(enum_from_number<UavMode>(w.mode()).has_value(), "mode out of range"))
+      !c.that(enum_from_number<UavMode>(w.mode()).has_value(), "mode out of range") ||
+      !c.that(w.partition().size() <= kMaxTargets &&
+                  (w.partition().empty() || e.mission == nullptr ||
+                   w.partition().size() == e.mission->priors.size()),
+              "partition not of the briefed targets") ||
+      !c.that(std::all_of(w.partition().begin(), w.partition().end(),
+                          [&](std::int32_t owner) {
+                            return owner == 0 || e.mission == nullptr ||
+                                   known_uav(*e.mission, owner);
+                          }),
+              "partition names an unknown UAV"))
     return std::nullopt;
   uavcov::UavState s;
   s.uav = w.uav_id();
@@ -482,6 +496,7 @@ std::optional<uavcov::UavState> state_from_wire(const wire::UavState& w, const E
   s.pursuit = w.pursuit_target();
   s.pursuit_since = w.pursuit_since_s();
   s.mode = static_cast<UavMode>(w.mode());
+  s.partition = w.partition();
   s.sequence = w.sequence_number();
   if (!observations_from_wire(w.observed(), e, c, &s.observed)) return std::nullopt;
   return s;

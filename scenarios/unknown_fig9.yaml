@@ -14,7 +14,7 @@ seed: 1
 region: {width: 100, height: 100}
 terrain: {kind: flat}
 camera: {altitude: 20, fov_deg: 90}
-uav: {vmax: 1.0, umax: 0.2, d_safe: 5, avoidance: back_away}
+uav: {vmax: 1.0, umax: 0.2, d_safe: 5, avoidance: keep_apart}
 uncertainty: {shape: linear, hold: 10}
 estimation: {speed_error: 0.1, position_error: 0, paths_known: false}
 team:

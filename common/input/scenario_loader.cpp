@@ -608,6 +608,9 @@ class Reader {
          {"paths_known", [&](const Entry& f) {
             x.paths_known = boolean(f);
             where_.estimation_paths_known = f.loc;
+          }},
+         {"initial", [&](const Entry& f) {
+            x.initial = choice<InitialBelief>(f);
           }}});
     return x;
   }

@@ -65,6 +65,10 @@ struct UavState {
   double pursuit_since = 0.0;    // s, when the pursuit target was chosen
   UavMode mode = UavMode::idle;
   std::vector<Observation> observed;
+  // The rollout team's agreed split of the targets (navigation/team_partition.hpp), sent by its
+  // proposer only: the owner UAV id of every target of the briefing, in target id order (0:
+  // nobody's). Empty from every other UAV, and with the other algorithms.
+  std::vector<UavId> partition;
   // States this UAV has written, each tick's counted once (a state sent again keeps its
   // number): a receiver tells the states it missed from the ticks its sender skipped.
   std::uint64_t sequence = 0;

@@ -13,6 +13,8 @@ Mission as_briefed(const Mission& mission, const std::string& mission_id) {
   s.terrain.z_safe = terrain.z_safe;
   s.terrain.max_height = terrain.max_height;
   s.roads = defaults.roads;
+  // How the briefing was drawn stays with the world: the priors carry what the team was told.
+  s.estimation.initial = defaults.estimation.initial;
   for (TargetSpec& t : s.targets) {
     t.motion = TargetSpec{}.motion;
     if (!s.estimation.paths_known) {

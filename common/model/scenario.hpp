@@ -63,13 +63,29 @@ struct EnumTable<PathKind> {
   };
 };
 
-// What a UAV that must yield to a teammate within d_safe does (the paper allows both).
-enum class AvoidanceMode { hold, back_away };
+// How UAVs keep apart. The paper's rule (section 4.3): within d_safe the larger id yields, by
+// holding or backing away, and the smaller id carries on, so a pair can come closer than
+// d_safe. keep_apart: from a little beyond d_safe (keep_apart_trigger) neither UAV of a pair
+// moves closer to the other, and the larger id backs away: no pair comes closer than d_safe.
+enum class AvoidanceMode { hold, back_away, keep_apart };
 template <>
 struct EnumTable<AvoidanceMode> {
   static constexpr std::array table = {
       EnumName<AvoidanceMode>{AvoidanceMode::hold, "hold"},
       EnumName<AvoidanceMode>{AvoidanceMode::back_away, "back_away"},
+      EnumName<AvoidanceMode>{AvoidanceMode::keep_apart, "keep_apart"},
+  };
+};
+
+// The UAVs' knowledge of the targets at t = 0 (the mission briefing): each target's position
+// and velocity measured as the camera would measure them (errors up to position_error and
+// epsilon, the paper's section 3), or the exact true state.
+enum class InitialBelief { measured, exact };
+template <>
+struct EnumTable<InitialBelief> {
+  static constexpr std::array table = {
+      EnumName<InitialBelief>{InitialBelief::measured, "measured"},
+      EnumName<InitialBelief>{InitialBelief::exact, "exact"},
   };
 };
 
@@ -159,7 +175,7 @@ struct UavLimits {
   double vmax = 1.0;     // m/s, (3)
   double umax = 0.2;     // rad/s, (3): |u| bounds the turn rate of the unit heading
   double d_safe = 5.0;   // m, collision-avoidance distance of Algorithm 2
-  AvoidanceMode avoidance = AvoidanceMode::back_away;
+  AvoidanceMode avoidance = AvoidanceMode::keep_apart;
 
   bool operator==(const UavLimits&) const = default;
 };
@@ -183,6 +199,7 @@ struct EstimationSpec {
   double speed_error = 0.1;     // epsilon, m/s: bound of the measured speed error
   double position_error = 0.0;  // m: bound of the measured position error
   bool paths_known = true;      // the paper's assumption
+  InitialBelief initial = InitialBelief::measured;
 
   bool operator==(const EstimationSpec&) const = default;
 };
@@ -324,6 +341,7 @@ inline const char* to_string(BetaShape s) { return enum_name(s); }
 inline const char* to_string(PathKind k) { return enum_name(k); }
 inline const char* to_string(MotionKind k) { return enum_name(k); }
 inline const char* to_string(AvoidanceMode m) { return enum_name(m); }
+inline const char* to_string(InitialBelief b) { return enum_name(b); }
 inline const char* to_string(TerrainKind k) { return enum_name(k); }
 inline const char* to_string(RangeKind k) { return enum_name(k); }
 

@@ -10,6 +10,7 @@ add_library(uavcov_navigation STATIC
   pursuit_selection.cpp
   rollout_planner.cpp
   search_pattern.cpp
+  team_partition.cpp
   uav_agent.cpp
   uncertainty.cpp
 )

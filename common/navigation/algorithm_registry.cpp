@@ -1,6 +1,7 @@
 #include "algorithm_registry.hpp"
 
 #include "rollout_planner.hpp"
+#include "team_partition.hpp"
 
 #include <array>
 
@@ -18,8 +19,11 @@ constexpr std::array<AlgorithmEntry, enum_count<Algorithm>()> kAlgorithms = {{
     {Algorithm::coverage_path, nullptr, nullptr},
     {Algorithm::rollout,
      [](const SelectionContext& c) {
-       return select_rollout(make_rollout_problem(c.scenario, c.belief, c.own, c.team, c.problem,
-                                                  c.time, c.vmax, c.umax));
+       const RolloutProblem p = make_rollout_problem(c.scenario, c.belief, c.own, c.team,
+                                                     c.problem, c.time, c.vmax, c.umax);
+       // Until a proposer's split is heard, a split of its own.
+       return c.partition.empty() ? select_rollout(p)
+                                  : select_rollout(p, partition_rows(c.partition, p));
      },
      rollout_aim},
 }};

@@ -20,6 +20,9 @@ struct SelectionContext {
   double time;                        // s
   double vmax;                        // this UAV's limits, m/s and rad/s
   double umax;
+  // The split of the targets the team agreed on (rollout, team_partition.hpp): owner ids in
+  // target order; empty while none was heard.
+  const std::vector<UavId>& partition;
 };
 
 using SelectFunction = TargetId (*)(const SelectionContext&);

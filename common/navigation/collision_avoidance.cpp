@@ -29,3 +29,26 @@ YieldDecision collision_rule(UavId self, const Vec2& position, const std::vector
 }
 
 }  // namespace uavcov
+
+namespace uavcov {
+
+double keep_apart_trigger(double d_safe, double vmax, double dt) {
+  return d_safe + 2.25 * vmax * dt;
+}
+
+double keep_apart_yield_distance(double d_safe, double vmax, double umax, double dt) {
+  return keep_apart_trigger(d_safe, vmax, dt) + vmax * (0.5 * kPi - 1.0) / umax;
+}
+
+bool closes_in(UavId self, const Vec2& from, const Vec2& to, const std::vector<UavView>& team,
+               double within) {
+  const Vec2 step = to - from;
+  for (const UavView& other : team) {
+    if (other.id == self) continue;
+    const Vec2 offset = from - other.position;
+    if (offset.norm() < within && step.dot(offset) < 0.0) return true;
+  }
+  return false;
+}
+
+}  // namespace uavcov

@@ -515,10 +515,10 @@ class TourCosts {
 // the second busiest UAV changes neither.
 struct PartitionScore {
   std::vector<double> costs;  // sorted, largest first
-  bool better_than(const PartitionScore& o) const {
+  bool better_than(const PartitionScore& o, double tolerance) const {
     for (std::size_t i = 0; i < costs.size(); ++i) {
-      if (costs[i] + 1e-9 < o.costs[i]) return true;
-      if (costs[i] > o.costs[i] + 1e-9) return false;
+      if (costs[i] + tolerance < o.costs[i]) return true;
+      if (costs[i] > o.costs[i] + tolerance) return false;
     }
     return false;
   }
@@ -527,6 +527,11 @@ struct PartitionScore {
 }  // namespace
 
 std::vector<int> balanced_partition(const RolloutProblem& problem) {
+  return search_partition(problem, {}, kPartitionTolerance).owner;
+}
+
+ScoredPartition search_partition(const RolloutProblem& problem, const std::vector<int>& start,
+                                 double tolerance) {
   const std::size_t n = problem.uavs.size(), m = problem.targets.size();
   const double reach = problem.limits.reach;
   std::vector<Vec2> q(m);
@@ -535,16 +540,26 @@ std::vector<int> balanced_partition(const RolloutProblem& problem) {
   const double way_in_weight = pair ? kPairWayInWeight : kWayInWeight;
   const double footprint_use = pair ? kFootprintUse : kTeamFootprintUse;
   for (std::size_t j = 0; j < m; ++j) q[j] = problem.targets[j].predict(at);
-  // Start from the Voronoi cells (20) of Algorithm 3: nearest UAV, ties to the first row.
-  std::vector<int> owner(m, n == 0 ? -1 : 0);
-  if (n == 0) return owner;
-  for (std::size_t j = 0; j < m; ++j) {
-    double best = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < n; ++i) {
-      const double d = (q[j] - problem.uavs[i].position).squaredNorm();
-      if (d < best) {
-        best = d;
-        owner[j] = static_cast<int>(i);
+  ScoredPartition out;
+  out.owner.assign(m, n == 0 ? -1 : 0);
+  if (n == 0) return out;
+  std::vector<int>& owner = out.owner;
+  const bool from_start =
+      start.size() == m && std::all_of(start.begin(), start.end(), [&](int row) {
+        return row >= 0 && static_cast<std::size_t>(row) < n;
+      });
+  if (from_start) {
+    owner = start;
+  } else {
+    // The Voronoi cells (20) of Algorithm 3: nearest UAV, ties to the first row.
+    for (std::size_t j = 0; j < m; ++j) {
+      double best = std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i < n; ++i) {
+        const double d = (q[j] - problem.uavs[i].position).squaredNorm();
+        if (d < best) {
+          best = d;
+          owner[j] = static_cast<int>(i);
+        }
       }
     }
   }
@@ -579,7 +594,7 @@ std::vector<int> balanced_partition(const RolloutProblem& problem) {
   // and the receiver joins them, so the sorted costs do not fall anywhere down to the rank of
   // max(a, b), and they grow by y - max(a, b) in sum up to there, more than a tolerance at
   // some rank. The bound alone leaves most moves untried, their tours uncomputed.
-  const double slack = 2e-9 * static_cast<double>(n);
+  const double slack = 2.0 * tolerance * static_cast<double>(n);
   const auto may_improve = [&](double receiving, double a, double b) {
     return receiving <= std::max(a, b) + slack;
   };
@@ -618,7 +633,7 @@ std::vector<int> balanced_partition(const RolloutProblem& problem) {
         trial_costs[from] = part_cost(without, from);
         trial_costs[i] = receiving;
         PartitionScore s = score_of(trial_costs);
-        if (s.better_than(current)) {
+        if (s.better_than(current, tolerance)) {
           owner[j] = static_cast<int>(i);
           std::swap(members[from], without);
           std::swap(members[i], with);
@@ -631,16 +646,26 @@ std::vector<int> balanced_partition(const RolloutProblem& problem) {
     }
     if (!improved) break;
   }
-  return owner;
+  out.costs = std::move(current.costs);
+  return out;
+}
+
+bool better_partition(const ScoredPartition& a, const ScoredPartition& b, double margin) {
+  return PartitionScore{a.costs}.better_than(PartitionScore{b.costs}, margin);
 }
 
 TargetId select_rollout(const RolloutProblem& problem) {
+  return select_rollout(problem, balanced_partition(problem));
+}
+
+TargetId select_rollout(const RolloutProblem& problem, const std::vector<int>& given) {
+  const std::vector<int> partition =
+      given.size() == problem.targets.size() ? given : std::vector<int>(problem.targets.size(), -1);
   std::size_t self_index = problem.uavs.size();
   for (std::size_t i = 0; i < problem.uavs.size(); ++i) {
     if (problem.uavs[i].id == problem.self) self_index = i;
   }
   if (self_index == problem.uavs.size()) return kNoTarget;
-  const std::vector<int> partition = balanced_partition(problem);
   std::vector<const RolloutTarget*> own, free;
   bool own_in_view = false;
   for (std::size_t j = 0; j < problem.targets.size(); ++j) {

@@ -84,11 +84,32 @@ double rollout_cost(const RolloutProblem& problem, TargetId first,
 // while its teammate circles three close ones) is what sets Algorithm 3's worst gaps.
 std::vector<int> balanced_partition(const RolloutProblem& problem);
 
+// The tolerance of balanced_partition's comparisons: only rounding.
+inline constexpr double kPartitionTolerance = 1e-9;
+
+struct ScoredPartition {
+  std::vector<int> owner;     // row of problem.uavs per target
+  std::vector<double> costs;  // the per-UAV costs, largest first
+};
+
+// The search of balanced_partition from `start` (rows per target; empty or with a row out of
+// range: the Voronoi cells), taking a move only when it lowers the sorted costs by more than
+// `tolerance` at the first rank where they differ by more than it.
+ScoredPartition search_partition(const RolloutProblem& problem, const std::vector<int>& start,
+                                 double tolerance);
+
+// Whether a's sorted costs are lower than b's by more than `margin` at the first rank where they
+// differ by more than it.
+bool better_partition(const ScoredPartition& a, const ScoredPartition& b, double margin);
+
 // Among the eligible targets of the own part of balanced_partition that no teammate is committed
 // to, the one of the smallest rollout_cost (ties to the smaller id). When the own part has none
 // because its targets are in view, kNoTarget: the UAV stays over them. When the own part has
 // none for another reason, the same choice among all free targets; kNoTarget when none is free.
 TargetId select_rollout(const RolloutProblem& problem);
+// The same inside a given partition (rows of problem.uavs per target, -1: nobody's), as the team
+// agreed on it (team_partition.hpp); one of another length than the targets gives nobody any.
+TargetId select_rollout(const RolloutProblem& problem, const std::vector<int>& partition);
 
 // The planner's limits for a UAV of the scenario with limits vmax and umax.
 RolloutLimits rollout_limits(const Scenario& scenario, double vmax, double umax);

@@ -94,7 +94,8 @@ bool UavAgent::pursuit_conflicts(const std::vector<UavState>& team) const {
   return false;
 }
 
-TargetId UavAgent::select(double time, const std::vector<UavState>& team) const {
+SelectionProblem UavAgent::selection_problem(double time,
+                                             const std::vector<UavState>& team) const {
   const Scenario& s = mission_.scenario;
   SelectionProblem problem;
   problem.self = id_;
@@ -116,9 +117,35 @@ TargetId UavAgent::select(double time, const std::vector<UavState>& team) const 
     problem.targets.push_back(
         {belief_.id_at(j), belief_.predict_at(j, time), beta(s.uncertainty, since), !in_view});
   }
+  return problem;
+}
+
+TargetId UavAgent::select(double time, const std::vector<UavState>& team) const {
+  const Scenario& s = mission_.scenario;
   const AlgorithmEntry& algorithm = algorithm_entry(s.algorithm);
   if (algorithm.select == nullptr) return kNoTarget;
-  return algorithm.select({s, belief_, state_, team, problem, time, vmax_, umax_});
+  const SelectionProblem problem = selection_problem(time, team);
+  return algorithm.select({s, belief_, state_, team, problem, time, vmax_, umax_, partition_});
+}
+
+void UavAgent::agree_partition(double time, const std::vector<UavState>& team) {
+  const UavId proposer = partition_proposer(id_, team);
+  if (proposer != id_) {
+    state_.partition.clear();
+    for (const UavState& other : team) {
+      if (other.uav == proposer && other.partition.size() == belief_.size()) {
+        partition_ = other.partition;
+      }
+    }
+    return;
+  }
+  // This UAV proposes: what it sent for this tick is what the team adopts now.
+  if (state_.partition.size() == belief_.size()) partition_ = state_.partition;
+  const RolloutProblem problem =
+      make_rollout_problem(mission_.scenario, belief_, state_, team,
+                           selection_problem(time, team), time, vmax_, umax_);
+  state_.partition =
+      partition_owners(propose_partition(problem, partition_rows(partition_, problem)), problem);
 }
 
 void UavAgent::update_search(double time) {
@@ -168,6 +195,7 @@ UavState UavAgent::step(const CameraFrame& frame, const std::vector<UavState>& t
   if (state_.pursuit != kNoTarget && (pursuit_surveyed() || pursuit_conflicts(team))) {
     state_.pursuit = kNoTarget;
   }
+  if (s.algorithm == Algorithm::rollout) agree_partition(time, team);
   if (state_.pursuit == kNoTarget && !coverage_) {
     state_.pursuit = select(time, team);
     state_.pursuit_since = time;
@@ -198,10 +226,17 @@ UavState UavAgent::step(const CameraFrame& frame, const std::vector<UavState>& t
   if (steering) {
     control = sliding_mode_step(state_.heading, aim - state_.position, vmax_, umax_, s.dt);
   }
+  std::vector<UavView> views;
+  const bool keep_apart = shares && s.uav.avoidance == AvoidanceMode::keep_apart;
+  // Teammates fly at the briefed limits unless a flag made this UAV faster or slower to turn.
+  const double team_vmax = std::max(vmax_, s.uav.vmax), team_umax = std::min(umax_, s.uav.umax);
+  const double hold_within = keep_apart_trigger(s.uav.d_safe, team_vmax, s.dt);
+  const double yield_within =
+      keep_apart ? keep_apart_yield_distance(s.uav.d_safe, team_vmax, team_umax, s.dt)
+                 : s.uav.d_safe;
   if (shares) {
-    std::vector<UavView> views;
     for (const UavState* other : teammates) views.push_back({other->uav, other->position, 0});
-    const YieldDecision yield = collision_rule(id_, state_.position, views, s.uav.d_safe);
+    const YieldDecision yield = collision_rule(id_, state_.position, views, yield_within);
     if (yield.yield) {
       mode = UavMode::avoiding;
       if (s.uav.avoidance == AvoidanceMode::hold) {
@@ -212,8 +247,13 @@ UavState UavAgent::step(const CameraFrame& frame, const std::vector<UavState>& t
     }
   }
   control = constrain(control, state_.heading, vmax_, umax_);
-  const UnicycleState next =
-      integrate({state_.position, state_.heading}, control, s.dt);
+  UnicycleState next = integrate({state_.position, state_.heading}, control, s.dt);
+  if (keep_apart && closes_in(id_, state_.position, next.position, views, hold_within)) {
+    // Hold position (the turn goes on) rather than close in on a teammate this near.
+    control.speed = 0.0;
+    next = integrate({state_.position, state_.heading}, control, s.dt);
+    mode = UavMode::avoiding;
+  }
 
   state_.turn_rate = signed_turn_rate(state_.heading, control.turn);  // about the old heading
   state_.tick = frame.tick + 1;

@@ -6,6 +6,7 @@
 #include "messages.hpp"
 #include "mission.hpp"
 #include "search_pattern.hpp"
+#include "team_partition.hpp"
 
 #include <optional>
 #include <vector>
@@ -38,13 +39,20 @@ class UavAgent {
   BeliefSnapshot snapshot() const;
   const Belief& belief() const { return belief_; }
   const UavState& state() const { return state_; }
+  // Rollout: the split of the targets this UAV plans inside, as adopted from the proposer's
+  // latest state (team_partition.hpp); empty while none was heard.
+  const std::vector<UavId>& agreed_partition() const { return partition_; }
   // The search under way (mode searching), if any.
   const SearchFollower* search() const { return search_ ? &search_->follower : nullptr; }
 
  private:
   bool pursuit_surveyed() const;
   bool pursuit_conflicts(const std::vector<UavState>& team) const;
+  SelectionProblem selection_problem(double time, const std::vector<UavState>& team) const;
   TargetId select(double time, const std::vector<UavState>& team) const;
+  // Rollout: adopts the proposer's split of the targets, and makes the next one when this UAV
+  // is the proposer (team_partition.hpp).
+  void agree_partition(double time, const std::vector<UavState>& team);
   bool teammate_committed(const UavState& teammate) const;
   // With unknown paths: declares the pursuit target lost when the footprint is over its
   // prediction and the target is not there, and keeps the search pattern going.
@@ -65,6 +73,8 @@ class UavAgent {
   bool searches_ = false;           // paths unknown: lost targets are searched for
   double search_radius_ = 0.0;      // footprint radius the search is planned with, m
   std::optional<Search> search_;
+  // The split adopted from the proposer (owner ids in target order; empty: none heard yet).
+  std::vector<UavId> partition_;
 };
 
 }  // namespace uavcov

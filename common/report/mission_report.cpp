@@ -125,12 +125,15 @@ void MissionRecorder::record(Tick tick, const std::vector<TargetTruth>& truth,
     }
     track.previous = Previous{s.time, s.position, s.pursuit};
   }
+  bool close = false;
   for (std::size_t a = 0; a < states.size(); ++a) {
     for (std::size_t b = a + 1; b < states.size(); ++b) {
       const double d = (states[a].position - states[b].position).norm();
       if (!min_separation_ || d < *min_separation_) min_separation_ = d;
+      close = close || d < scenario_.uav.d_safe;
     }
   }
+  if (close) ++close_moments_;
 
   if (keep_trajectories_ && (tick - first_tick_) % trajectory_every_ == 0) {
     for (const UavState& s : states) {
@@ -179,6 +182,7 @@ MissionReport MissionRecorder::finish(Tick last_tick, const std::string& runner)
   }
   for (const UavTrack& u : uavs_) r.uavs.push_back(u.report);
   r.min_separation = min_separation_;
+  r.close_moments = close_moments_;
   r.visits = truth_tracker_.visits();
   r.gaps = truth_tracker_.gaps();
   r.paths_known = scenario_.estimation.paths_known;

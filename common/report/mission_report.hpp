@@ -100,6 +100,9 @@ struct MissionReport {
   std::vector<TargetReport> targets;
   std::vector<UavReport> uavs;
   std::optional<double> min_separation;  // m, absent with one UAV
+  // Ticks when some pair of UAVs was closer than d_safe; absent in a folder read back from before
+  // the count was kept (it was not counted, which is not zero).
+  std::optional<std::int64_t> close_moments;
   std::vector<Visit> visits;
   std::vector<Gap> gaps;
   // Lost targets and searches (UAVs search only when the paths are unknown).
@@ -174,6 +177,7 @@ class MissionRecorder {
   std::vector<int> occluded_ticks_;
   std::vector<UavTrack> uavs_;  // sorted by id
   std::optional<double> min_separation_;
+  std::int64_t close_moments_ = 0;
   std::vector<TrajectoryRow> trajectories_;
   std::map<UavId, bool> present_;  // in the last tick recorded
   bool first_recorded_ = true;

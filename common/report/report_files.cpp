@@ -100,6 +100,7 @@ std::string report_json(const MissionReport& report) {
   }
   j["uavs"] = uavs;
   j["min_separation_m"] = optional_number(r.min_separation);
+  j["close_moments"] = r.close_moments ? Json(*r.close_moments) : Json(nullptr);
   const LossSummary& l = r.loss_summary;
   j["search"] = Json{{"paths_known", r.paths_known},
                      {"losses", l.losses},
@@ -240,6 +241,8 @@ std::string report_markdown(const MissionReport& report) {
   out << "| moments hidden by the terrain (tick, target) | " << r.occluded_moments << " |\n";
   out << "| smallest separation | "
       << (r.min_separation ? fixed(*r.min_separation, 2) + " m" : std::string("n/a")) << " |\n";
+  out << "| ticks with a pair of UAVs closer than d_safe | "
+      << (r.close_moments ? std::to_string(*r.close_moments) : std::string("not counted")) << " |\n";
   if (!r.paths_known) {
     const LossSummary& l = r.loss_summary;
     out << "| targets lost / found again / never found | " << l.losses << " / " << l.found << " / "
@@ -364,7 +367,12 @@ std::string summary_text(const MissionReport& report) {
     out << line;
   }
   out << "  max revisit time tau = " << fixed(r.max_revisit, 1) << " s";
-  if (r.min_separation) out << ", smallest separation " << fixed(*r.min_separation, 2) << " m";
+  if (r.min_separation) {
+    out << ", smallest separation " << fixed(*r.min_separation, 2) << " m";
+    if (r.close_moments.value_or(0) > 0) {
+      out << " (closer than d_safe at " << *r.close_moments << " ticks)";
+    }
+  }
   out << '\n';
   if (!r.paths_known) {
     const LossSummary& l = r.loss_summary;

@@ -190,6 +190,11 @@ void read_json(const fs::path& file, MissionReport& r) {
     r.uavs.push_back(uav);
   }
   r.min_separation = top.number_or_null("min_separation_m");
+  // Written since the count of close moments was kept: a folder from before has none (and null
+  // is what a report read back from such a folder writes again).
+  if (top.json().contains("close_moments") && !top.at("close_moments").is_null()) {
+    r.close_moments = top.integer("close_moments");
+  }
   const Fields search = top.object("search");
   r.paths_known = search.flag("paths_known");
   r.loss_summary.losses = search.small_integer("losses");

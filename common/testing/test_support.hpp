@@ -26,7 +26,8 @@ inline UavSpec uav_at(UavId id, const Vec2& where, double heading = 0.0) {
 }
 
 // The paper's section-5 settings (100 m square, Z = 20 m, alpha = pi/2 so R = 20 m,
-// Vmax = 1 m/s, Umax = 0.2, T = 10 s, delta = 0.1 s), flat, no UAVs or targets yet.
+// Vmax = 1 m/s, Umax = 0.2, T = 10 s, delta = 0.1 s), flat, no UAVs or targets yet. The
+// briefing is exact, so that hand-derived values do not carry a seeded error.
 inline Scenario paper_scenario(Algorithm algorithm, double duration = 60.0) {
   Scenario s;
   s.name = "unit-test";
@@ -34,6 +35,7 @@ inline Scenario paper_scenario(Algorithm algorithm, double duration = 60.0) {
   s.dt = 0.1;
   s.seed = 1;
   s.algorithm = algorithm;
+  s.estimation.initial = InitialBelief::exact;
   return s;
 }
 

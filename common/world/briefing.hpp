@@ -5,8 +5,11 @@
 
 namespace uavcov {
 
-// Priors are the true states at t = 0 (the paper's "known at its briefed position"): the nominal
-// speed along the path, not the seeded fluctuation of the truth; off a fixed path, the first leg.
+// Priors: with estimation.initial = measured (the default), each target's true position and
+// velocity at t = 0 measured as the camera measures them, the errors uniform in discs of radius
+// position_error and epsilon, seeded by the mission seed and the target id (so every UAV, and the
+// in-process runner, is told the same). With exact, the true position and the nominal velocity
+// along the path (not the seeded fluctuation of the truth); off a fixed path, the first leg's.
 Mission make_mission(const Scenario& scenario);
 
 }  // namespace uavcov

@@ -106,14 +106,16 @@ case $case in
 
   unknown-paths)
     # Targets on a random walk the UAVs do not know: the Kalman filters, the lost-target search
-    # and the loss accounting give the same result over the bus as in process (seed 3 has a
+    # and the loss accounting give the same result over the bus as in process (seed 1 has a
     # loss found again).
     walk=$src/scenarios/random_walk.yaml
-    "$bin/uavcov" sim "$walk" --seed 3 --out "$dir/sim" -q --no-plots >/dev/null || fail "uavcov sim failed"
-    timeout 120 "$bin/uavcov" run "$walk" --seed 3 --barrier-timeout 20 --out "$dir/run" -q --no-plots >"$dir/run.log" 2>&1 ||
+    "$bin/uavcov" sim "$walk" --seed 1 --out "$dir/sim" -q --no-plots >/dev/null || fail "uavcov sim failed"
+    timeout 120 "$bin/uavcov" run "$walk" --seed 1 --barrier-timeout 20 --out "$dir/run" -q --no-plots >"$dir/run.log" 2>&1 ||
       fail "uavcov run exited with $?"
     same_files "$dir/sim" "$dir/run" visits.csv gaps.csv trajectories.csv losses.csv
     (($(wc -l <"$dir/run/losses.csv") > 1)) || fail "no loss in losses.csv: the case tests no search"
+    (($(json "$dir/run/report.json" "r['search']['found_again']") >= 1)) ||
+      fail "no loss found again: the case tests no finished search (pick a seed that has one)"
     expect_complete_report "$dir/run"
     ;;
 

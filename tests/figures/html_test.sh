@@ -35,11 +35,13 @@ grep -q '<img' "$bare/report.html" && fail "report.html links a plot that does n
 check_images "$bare/snapshots.png" "$bare/snapshots.svg"
 check_page "$bare/report.html" --selector '#tau-table' --selector '#uavs' --selector 'img'
 
-# Unknown paths: the page lists the losses of losses.csv (random_walk seed 3 has one, found again).
+# Unknown paths: the page lists the losses of losses.csv (random_walk seed 1 has one, found again).
 walk=$work/walk
-"$uavcov" sim "$src/scenarios/random_walk.yaml" --seed 3 --out "$walk" -q --no-plots >/dev/null || fail "random_walk failed"
+"$uavcov" sim "$src/scenarios/random_walk.yaml" --seed 1 --out "$walk" -q --no-plots >/dev/null || fail "random_walk failed"
 losses=$("$py" -c "import json,sys; print(json.load(open(sys.argv[1]))['search']['losses'])" "$walk/report.json")
-[[ $losses -ge 1 ]] || fail "random_walk seed 3 lost no target: pick a seed with a loss"
+found=$("$py" -c "import json,sys; print(json.load(open(sys.argv[1]))['search']['found_again'])" "$walk/report.json")
+[[ $losses -ge 1 && $found -ge 1 ]] ||
+  fail "random_walk seed 1 has $losses losses, $found found again: pick a seed with a loss found again"
 check_page "$walk/report.html" --selector '#search' --selector '#losses' --text "#losses-count=$losses"
 rows=$(grep -c '^<tr[^>]*><td>[0-9]' <(sed -n '/id="losses"/,/<\/table>/p' "$walk/report.html"))
 [[ $rows -eq $losses ]] || fail "report.html lists $rows losses, report.json counts $losses"

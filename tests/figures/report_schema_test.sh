@@ -10,9 +10,9 @@ source "$(dirname "$0")/common.sh"
 check() { "$py" "$here/check_report.py" "$src/docs/report.schema.json" "$src/docs/report.md" "$@"; }
 
 "$uavcov" sim "$src/scenarios/fig9.yaml" --seed 3 --out "$work/known" -q --no-plots >/dev/null
-"$uavcov" sim "$src/scenarios/random_walk.yaml" --seed 3 --out "$work/unknown" -q --no-plots >/dev/null
+"$uavcov" sim "$src/scenarios/random_walk.yaml" --seed 1 --out "$work/unknown" -q --no-plots >/dev/null
 "$py" -c "import json,sys; assert json.load(open(sys.argv[1]))['search']['losses'] > 0" \
-  "$work/unknown/report.json" || fail "random_walk seed 3 lost no target: pick a seed with a loss"
+  "$work/unknown/report.json" || fail "random_walk seed 1 lost no target: pick a seed with a loss"
 check "$work/known" "$work/unknown" || fail "a report of uavcov sim does not validate"
 
 # The fake monitor's report (tests/launcher) is the summary the launcher reads: it must be a

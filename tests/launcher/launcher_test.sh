@@ -120,7 +120,7 @@ expect_summary() {
   expect_out "  target  visits  first(s)  mean gap(s)  max gap(s)"
   expect_out "       1       7       1.5         20.5        42.5"
   expect_out "       2       0     never          0.0         0.0"
-  expect_out "  max revisit time tau = 42.5 s, smallest separation 3.25 m"
+  expect_out "  max revisit time tau = 42.5 s, smallest separation 3.25 m (closer than d_safe at 12 ticks)"
 }
 
 # (a) Happy path, default mission: everything exits 0, the summary comes from the report.

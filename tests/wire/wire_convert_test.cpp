@@ -42,6 +42,7 @@ uavcov::UavState state(UavId uav, Tick tick) {
   s.pursuit_since = 1.5;
   s.mode = UavMode::avoiding;
   s.observed = {observation(2, s.time - 0.1), observation(5, s.time - 0.1)};
+  s.partition = {1, 2, 0, 2, 1};  // figure 9's five targets split between UAVs 1 and 2
   s.sequence = static_cast<std::uint64_t>(tick) + 3;
   return s;
 }
@@ -188,6 +189,23 @@ TEST(WireConvert, TheBriefingLeavesOutOnlyWhatTheTeamMustNotOrNeedNotKnow) {
   EXPECT_EQ(briefed.scenario.estimation, full.scenario.estimation);
 }
 
+TEST(WireConvert, MissionCarriesEveryAvoidanceModeAndNoOther) {
+  // GIVEN the figure 9 briefing with each avoidance mode in turn
+  // THEN it arrives as sent; an octet past the last mode (keep_apart = 2) is dropped.
+  std::string why;
+  for (AvoidanceMode mode :
+       {AvoidanceMode::hold, AvoidanceMode::back_away, AvoidanceMode::keep_apart}) {
+    MissionSample m{"fig9-1", TimeMode::lockstep, 1.0, fig9()};
+    m.mission.scenario.uav.avoidance = mode;
+    const auto back = from_wire(to_wire(m), &why);
+    ASSERT_TRUE(back) << why;
+    EXPECT_EQ(back->mission.scenario.uav.avoidance, mode);
+  }
+  wire::Mission bad = to_wire(MissionSample{"fig9-1", TimeMode::lockstep, 1.0, fig9()});
+  bad.avoidance(3);
+  EXPECT_FALSE(from_wire(bad, &why));
+}
+
 TEST(WireConvert, MissionCarriesTheTerrainTheUavsPlanFor) {
   // The rollout planner plans for half the highest point of procedural ground: a UAV over the
   // bus must get the height the in-process one reads from the scenario (it once got the
@@ -242,7 +260,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadState{"observation_of_unknown_target",
                  [](wire::UavState& w) { w.observed()[0].target_id(1234); }},
         BadState{"observation_nan_velocity",
-                 [](wire::UavState& w) { w.observed()[1].velocity_mps().x(kNaN); }}),
+                 [](wire::UavState& w) { w.observed()[1].velocity_mps().x(kNaN); }},
+        BadState{"partition_of_other_targets",
+                 [](wire::UavState& w) { w.partition().push_back(1); }},
+        BadState{"partition_of_an_unknown_uav", [](wire::UavState& w) { w.partition()[2] = 9; }}),
     [](const ::testing::TestParamInfo<BadState>& p) { return std::string(p.param.name); });
 
 TEST(WireConvert, ClockWithAFrameOfAnotherTickIsDropped) {

@@ -182,7 +182,7 @@ std::string sweep_csv(const std::vector<SweepAxis>& axes, const std::vector<Swee
   out << "run";
   for (const SweepAxis& a : axes) out << ',' << a.key;
   out << ",seed,tau_s,claimed_tau_s,mean_gap_s,visits,min_target_visits,distance_m,hold_s,"
-         "pursuit_switches,min_separation_m,error";
+         "pursuit_switches,min_separation_m,close_moments,error";
   for (const TargetId id : target_ids) out << ",tau_target_" << id << "_s";
   out << '\n';
   for (std::size_t i = 0; i < runs.size(); ++i) {
@@ -195,7 +195,7 @@ std::string sweep_csv(const std::vector<SweepAxis>& axes, const std::vector<Swee
       std::string error = run.result.error;
       std::replace(error.begin(), error.end(), ',', ';');
       std::replace(error.begin(), error.end(), '\n', ' ');
-      out << ",,,,,,,,,," << error;
+      out << ",,,,,,,,,,," << error;
       for (std::size_t k = 0; k < target_ids.size(); ++k) out << ',';
       out << '\n';
       continue;
@@ -215,7 +215,8 @@ std::string sweep_csv(const std::vector<SweepAxis>& axes, const std::vector<Swee
     out << ',' << fixed(r.max_revisit, 3) << ',' << fixed(r.max_claimed_revisit, 3) << ','
         << fixed(mean_gap, 3) << ',' << visits << ',' << (r.targets.empty() ? 0 : min_visits) << ','
         << fixed(distance, 2) << ',' << fixed(hold, 2) << ',' << switches << ','
-        << (r.min_separation ? fixed(*r.min_separation, 3) : std::string()) << ',';
+        << (r.min_separation ? fixed(*r.min_separation, 3) : std::string()) << ','
+        << (r.close_moments ? std::to_string(*r.close_moments) : std::string()) << ',';
     for (const TargetId id : target_ids) {
       out << ',';
       for (const TargetReport& t : r.targets) {

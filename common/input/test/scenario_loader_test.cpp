@@ -228,6 +228,8 @@ TEST(ScenarioLoader, MissingSectionsTakeTheDefaults) {
   EXPECT_DOUBLE_EQ(s.estimation.speed_error, d.estimation.speed_error);
   EXPECT_DOUBLE_EQ(s.estimation.position_error, d.estimation.position_error);
   EXPECT_EQ(s.estimation.paths_known, d.estimation.paths_known);
+  EXPECT_EQ(s.estimation.initial, InitialBelief::measured);
+  EXPECT_EQ(s.uav.avoidance, AvoidanceMode::keep_apart);
   EXPECT_DOUBLE_EQ(s.coverage_path.lane_spacing, d.coverage_path.lane_spacing);
   EXPECT_DOUBLE_EQ(s.coverage_path.margin, d.coverage_path.margin);
   EXPECT_DOUBLE_EQ(s.output.trajectory_period, d.output.trajectory_period);
@@ -287,10 +289,16 @@ TEST(ScenarioLoader, EveryEnumNameLoadsAndPrintsBack) {
         load_scenario_text(kMinimal + "uncertainty: {shape: " + to_string(b) + "}\n", kSource);
     EXPECT_EQ(s.uncertainty.shape, b) << to_string(b);
   }
-  for (AvoidanceMode m : {AvoidanceMode::hold, AvoidanceMode::back_away}) {
+  for (AvoidanceMode m :
+       {AvoidanceMode::hold, AvoidanceMode::back_away, AvoidanceMode::keep_apart}) {
     const Scenario s =
         load_scenario_text(kMinimal + "uav: {avoidance: " + to_string(m) + "}\n", kSource);
     EXPECT_EQ(s.uav.avoidance, m) << to_string(m);
+  }
+  for (InitialBelief b : {InitialBelief::measured, InitialBelief::exact}) {
+    const Scenario s =
+        load_scenario_text(kMinimal + "estimation: {initial: " + to_string(b) + "}\n", kSource);
+    EXPECT_EQ(s.estimation.initial, b) << to_string(b);
   }
   EXPECT_STREQ(to_string(Algorithm::single_uav), "single");
   EXPECT_STREQ(to_string(Algorithm::gamma_matrix), "gamma_matrix");
@@ -306,6 +314,9 @@ TEST(ScenarioLoader, EveryEnumNameLoadsAndPrintsBack) {
   EXPECT_STREQ(to_string(PathKind::circle), "circle");
   EXPECT_STREQ(to_string(AvoidanceMode::hold), "hold");
   EXPECT_STREQ(to_string(AvoidanceMode::back_away), "back_away");
+  EXPECT_STREQ(to_string(AvoidanceMode::keep_apart), "keep_apart");
+  EXPECT_STREQ(to_string(InitialBelief::measured), "measured");
+  EXPECT_STREQ(to_string(InitialBelief::exact), "exact");
   EXPECT_STREQ(to_string(TerrainKind::flat), "flat");
   EXPECT_STREQ(to_string(TerrainKind::procedural), "procedural");
   EXPECT_STREQ(to_string(TerrainKind::grid_file), "grid");
@@ -497,7 +508,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"UavDSafeNegative", "d_safe: 4", "d_safe: -4", "uav.d_safe", 23,
                 "a number in [0, 1e+06] (m)", "-4"},
         BadCase{"UavAvoidanceUnknown", "avoidance: hold", "avoidance: stop", "uav.avoidance", 24,
-                "hold | back_away", "stop"},
+                "hold | back_away | keep_apart", "stop"},
         BadCase{"UavTypoKey", "vmax: 1.5", "vmx: 1.5", "uav.vmx", 21,
                 "vmax, umax, d_safe, avoidance", "vmx"},
         BadCase{"UavKeyNotAScalar", "  vmax: 1.5", "  [vmax]: 1.5", "uav", 21, "a plain key",
@@ -515,6 +526,8 @@ INSTANTIATE_TEST_SUITE_P(
                 "estimation.position_error", 31, "a non-negative number (m)", "-0.5"},
         BadCase{"EstimationPathsKnownNotABoolean", "paths_known: false", "paths_known: yes",
                 "estimation.paths_known", 32, "true or false", "yes"},
+        BadCase{"EstimationInitialUnknown", "paths_known: false", "initial: guessed",
+                "estimation.initial", 32, "measured | exact", "guessed"},
         BadCase{"EstimationIsAScalar",
                 "estimation:\n  speed_error: 0.2\n  position_error: 0.5\n"
                 "  paths_known: false\n",

@@ -7,6 +7,7 @@ add_executable(uavcov_navigation_tests
   pursuit_selection_test.cpp
   rollout_planner_test.cpp
   search_pattern_test.cpp
+  team_partition_test.cpp
   uav_agent_test.cpp
   uncertainty_test.cpp
 )

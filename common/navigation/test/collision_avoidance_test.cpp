@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 namespace uavcov {
 namespace {
@@ -73,6 +74,52 @@ TEST(CollisionRule, CoincidentPositionsSeparateAlongPlusX) {
   EXPECT_EQ(d.to, 1);
   EXPECT_EQ(d.away, Vec2(1.0, 0.0));
   EXPECT_TRUE(std::isfinite(d.away.x()) && std::isfinite(d.away.y()));
+}
+
+TEST(KeepApart, ActsTwoStepsAtVmaxAndAQuarterBeyondDsafe) {
+  // d_safe 5 m, Vmax 1 m/s, dt 0.1 s: a pair closes in by at most 0.2 m a tick; 5 + 0.225.
+  EXPECT_DOUBLE_EQ(keep_apart_trigger(5.0, 1.0, 0.1), 5.225);
+  EXPECT_DOUBLE_EQ(keep_apart_trigger(5.0, 2.0, 0.1), 5.45);
+}
+
+TEST(KeepApart, TheLargerIdYieldsEarlyEnoughToTurnAway) {
+  // Beyond the trigger, (pi/2 - 1) Vmax / Umax: 5.225 + 0.5708 / 0.2 = 8.0790 m.
+  EXPECT_NEAR(keep_apart_yield_distance(5.0, 1.0, 0.2, 0.1), 5.225 + (0.5 * kPi - 1.0) / 0.2, 1e-12);
+  EXPECT_NEAR(keep_apart_yield_distance(5.0, 1.0, 0.2, 0.1), 8.0790, 1e-4);
+}
+
+TEST(KeepApart, AStepClosesInWhenItHasAComponentTowardsANearTeammate) {
+  // GIVEN the UAV at the origin and UAV 1 at (5, 0), within 5.225
+  const std::vector<UavView> near{{1, Vec2(5.0, 0.0), kNoTarget}};
+  // THEN a step towards it, or obliquely towards it, closes in; away from it, or square to the
+  //      line (no component towards it), does not.
+  EXPECT_TRUE(closes_in(2, Vec2::Zero(), Vec2(0.1, 0.0), near, 5.225));
+  EXPECT_TRUE(closes_in(2, Vec2::Zero(), Vec2(0.01, 0.1), near, 5.225));
+  EXPECT_FALSE(closes_in(2, Vec2::Zero(), Vec2(-0.1, 0.0), near, 5.225));
+  EXPECT_FALSE(closes_in(2, Vec2::Zero(), Vec2(0.0, 0.1), near, 5.225));
+  EXPECT_FALSE(closes_in(2, Vec2::Zero(), Vec2::Zero(), near, 5.225));
+  // Whatever the ids: the smaller id is held back too.
+  EXPECT_TRUE(closes_in(0, Vec2::Zero(), Vec2(0.1, 0.0), near, 5.225));
+  // A teammate beyond `within`, or the UAV itself in the team, does not count.
+  EXPECT_FALSE(closes_in(2, Vec2::Zero(), Vec2(0.1, 0.0), {{1, Vec2(5.3, 0.0), kNoTarget}}, 5.225));
+  EXPECT_FALSE(closes_in(1, Vec2(5.0, 0.0), Vec2(4.9, 0.0), near, 5.225));
+}
+
+TEST(KeepApart, TwoUavsThatDoNotCloseInKeepTheirDistance) {
+  // GIVEN a pair 5.1 m apart and every pair of steps of at most 0.1 m (Vmax dt) in 16
+  //       directions each
+  // WHEN neither step closes in (as both UAVs check)
+  // THEN the new distance is at least the old one.
+  const Vec2 a(0.0, 0.0), b(5.1, 0.0);
+  for (int i = 0; i < 16; ++i) {
+    for (int j = 0; j < 16; ++j) {
+      const Vec2 da = 0.1 * Vec2(std::cos(kPi * i / 8.0), std::sin(kPi * i / 8.0));
+      const Vec2 db = 0.1 * Vec2(std::cos(kPi * j / 8.0), std::sin(kPi * j / 8.0));
+      if (closes_in(1, a, a + da, {{2, b, kNoTarget}}, 5.225)) continue;
+      if (closes_in(2, b, b + db, {{1, a, kNoTarget}}, 5.225)) continue;
+      EXPECT_GE(((a + da) - (b + db)).norm(), 5.1 - 1e-12) << i << " " << j;
+    }
+  }
 }
 
 }  // namespace

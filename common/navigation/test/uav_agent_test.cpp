@@ -329,6 +329,75 @@ TEST(UavAgent, TheSmallerIdDoesNotYieldAndNobodyYieldsAtDsafe) {
   EXPECT_NE(st2.position, Vec2::Zero());
 }
 
+TEST(UavAgent, KeepApartHoldsBothUavsOfAPairFromClosingIn) {
+  // GIVEN keep_apart (acts within 5 + 2.25 x 1 x 0.1 = 5.225 m), UAV 1 at the origin heading +x,
+  //       UAV 2 reported 5.2 m ahead at (5.2, 0), both targets ahead at (50, +-5)
+  Scenario s = close_pair(AvoidanceMode::keep_apart);
+  s.uavs = {uav_at(1, Vec2::Zero()), uav_at(2, Vec2(5.2, 0.0), kPi)};
+  s.targets = {stationary_target(1, Vec2(50.0, 5.0)), stationary_target(2, Vec2(50.0, -5.0))};
+  const Mission mission = make_mission(s);
+  // WHEN UAV 1 (the smaller id, which the paper's rule lets carry on) steps
+  // THEN its step forwards, to its target ahead, would close in on UAV 2: it holds position,
+  //      turning on, in mode avoiding.
+  UavAgent first(mission, 1);
+  const UavState st1 =
+      first.step(empty_frame(1, 0), {teammate_state(2, 0, Vec2(5.2, 0.0), kNoTarget, 0.0)});
+  EXPECT_NE(st1.pursuit, kNoTarget);
+  EXPECT_EQ(st1.mode, UavMode::avoiding);
+  EXPECT_EQ(st1.speed, 0.0);
+  EXPECT_EQ(st1.position, Vec2::Zero());
+  EXPECT_NE(st1.heading, Vec2(1.0, 0.0));
+  // AND UAV 2 (heading -x) backs away from UAV 1 along +x: v = -Vmax, to (5.3, 0).
+  UavAgent second(mission, 2);
+  const UavState st2 =
+      second.step(empty_frame(2, 0), {teammate_state(1, 0, Vec2::Zero(), kNoTarget, 0.0)});
+  EXPECT_EQ(st2.mode, UavMode::avoiding);
+  EXPECT_EQ(st2.speed, -1.0);
+  EXPECT_NEAR(st2.position.x(), 5.3, 1e-12);
+  // With the teammate beyond 5.225 m the smaller id is not held.
+  UavAgent free(mission, 1);
+  const UavState st3 =
+      free.step(empty_frame(1, 0), {teammate_state(2, 0, Vec2(5.3, 0.0), kNoTarget, 0.0)});
+  EXPECT_EQ(st3.mode, UavMode::pursuing);
+  EXPECT_EQ(st3.speed, 1.0);
+  // The larger id backs away from 8.079 m on (keep_apart_yield_distance), not beyond.
+  UavAgent yielding(mission, 2), not_yet(mission, 2);
+  EXPECT_EQ(yielding.step(empty_frame(2, 0), {teammate_state(1, 0, Vec2(-2.8, 0.0), kNoTarget, 0.0)})
+                .mode,
+            UavMode::avoiding);
+  EXPECT_NE(not_yet.step(empty_frame(2, 0), {teammate_state(1, 0, Vec2(-2.9, 0.0), kNoTarget, 0.0)})
+                .mode,
+            UavMode::avoiding);
+}
+
+// Two UAVs flying head-on along y = 50 to targets 2 m apart in the middle (each the nearer one's,
+// so Algorithm 3 gives one to each), stepped as the lockstep runner steps them; the smallest
+// distance between them over 60 s.
+double smallest_distance_head_on(AvoidanceMode mode) {
+  Scenario s = test::paper_scenario(Algorithm::voronoi, 60.0);
+  s.uav.avoidance = mode;
+  s.uavs = {uav_at(1, Vec2(10.0, 50.0)), uav_at(2, Vec2(90.0, 50.5), kPi)};
+  s.targets = {stationary_target(1, Vec2(49.0, 50.0)), stationary_target(2, Vec2(51.0, 50.0))};
+  const Mission mission = make_mission(s);
+  UavAgent a(mission, 1), b(mission, 2);
+  std::vector<UavState> team{a.initial_state(), b.initial_state()};
+  double smallest = (team[0].position - team[1].position).norm();
+  for (Tick k = 0; k < 600; ++k) {
+    team = {a.step(empty_frame(1, k), team), b.step(empty_frame(2, k), team)};
+    smallest = std::min(smallest, (team[0].position - team[1].position).norm());
+  }
+  return smallest;
+}
+
+TEST(UavAgent, KeepApartKeepsAHeadOnPairDsafeApartWhereThePapersRuleDoesNot) {
+  // GIVEN two UAVs 80 m apart flying at each other to targets 2 m apart (nobody sees a target,
+  //       the camera frames are empty, so both keep pursuing)
+  // THEN with keep_apart they never come closer than d_safe = 5 m; with the paper's back_away
+  //      the smaller id carries on into the yielding one and they do.
+  EXPECT_GE(smallest_distance_head_on(AvoidanceMode::keep_apart), 5.0);
+  EXPECT_LT(smallest_distance_head_on(AvoidanceMode::back_away), 5.0);
+}
+
 TEST(UavAgent, ATargetSeenAtTickZeroReplacesItsBriefing) {
   // Target 1 parked at (5, 0) under the UAV: the camera measures (5.3, 0.2) at t = 0. The belief
   // takes it (observer 1, not the briefing's 0), and the UAV does not pursue a target in view:

@@ -70,9 +70,9 @@ TEST(RolloutMission, LowersTheMedianTauOfFigure9BelowAlgorithm3) {
   EXPECT_LT(rollout, voronoi);
 }
 
-TEST(RolloutMission, CutsTheMedianTauOfTheFourUavTeamByAQuarter) {
-  // team4 over seeds 1-3 (docs/results.md has seeds 1-10): Algorithm 3 103.1 s; ours 68.2 s,
-  // and 88.9 s when the four-UAV split counted footprints as the two-UAV one does.
+TEST(RolloutMission, CutsTheMedianTauOfTheFourUavTeamByAFifth) {
+  // team4 over seeds 1-3 (docs/results.md has seeds 1-10), measured briefing: Algorithm 3
+  // 104.4 s; ours 79.0 s.
   const Scenario team4 = load_scenario_file(std::string(UAVCOV_SCENARIO_DIR) + "/team4.yaml");
   const SeedRuns voronoi_runs = run_seeds(team4, Algorithm::voronoi, 3);
   const SeedRuns rollout_runs = run_seeds(team4, Algorithm::rollout, 3);
@@ -80,7 +80,7 @@ TEST(RolloutMission, CutsTheMedianTauOfTheFourUavTeamByAQuarter) {
   EXPECT_GE(rollout_runs.fewest_visits, 3);
   const double voronoi = voronoi_runs.median_tau;
   const double rollout = rollout_runs.median_tau;
-  EXPECT_LT(rollout, 0.75 * voronoi) << "rollout " << rollout << " s, Algorithm 3 " << voronoi;
+  EXPECT_LT(rollout, 0.8 * voronoi) << "rollout " << rollout << " s, Algorithm 3 " << voronoi;
 }
 
 }  // namespace

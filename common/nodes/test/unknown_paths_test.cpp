@@ -9,6 +9,8 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace uavcov {
 namespace {
@@ -85,8 +87,9 @@ TEST(UnknownPaths, EveryLossOnTheShippedScenariosIsFoundAgain) {
     expect_every_loss_found(r, "unknown_fig9 seed " + std::to_string(seed));
     losses += r.loss_summary.losses;
   }
-  for (const char* name : {"random_walk.yaml", "roads.yaml"}) {
-    for (std::uint64_t seed : {1u, 3u}) {
+  for (const auto& [name, seeds] : {std::pair{"random_walk.yaml", std::vector<std::uint64_t>{1, 4, 5}},
+                                     std::pair{"roads.yaml", std::vector<std::uint64_t>{1, 5}}}) {
+    for (std::uint64_t seed : seeds) {
       const MissionReport r = run_shipped(name, seed);
       expect_every_loss_found(r, std::string(name) + " seed " + std::to_string(seed));
       losses += r.loss_summary.losses;

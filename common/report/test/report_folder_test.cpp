@@ -90,6 +90,7 @@ MissionReport hand_made_report() {
   r.uavs = {{1, 41.234567, 0.30000000000000004, 2.05, 4, 596, 59.900000000000006},
             {2, 0.0, 0.0, 60.0, 0, 12, std::nullopt}};
   r.min_separation = 3.14159;
+  r.close_moments = 7;
   r.visits = {{1, 0.30000000000000004, 1.2000000000000002, {1, 2}}, {1, 30.0, 31.5, {2}}};
   r.gaps = {{1, 1.2000000000000002, 30.0, GapKind::interior},
             {2, 0.30000000000000004, 60.0, GapKind::never_seen}};
@@ -154,6 +155,22 @@ TEST(ReportReader, AFolderReadBackIsTheReportAsWritten) {
   summary.losses.clear();
   summary.trajectories.clear();
   EXPECT_EQ(read_report_folder(tmp.path(), ReportContent::summary), summary);
+}
+
+TEST(ReportReader, AFolderFromBeforeTheCloseMomentsReadsAsNotCounted) {
+  // GIVEN a folder written before the count of close moments was kept (no such key)
+  const TempFolder tmp;
+  write_report_folder(tmp.path(), hand_made_report());
+  edit_file(tmp.path() / "report.json", "\"close_moments\": 7,", "");
+  // WHEN it is read back THEN the count is absent, not zero, and the other fields are as written.
+  const MissionReport back = read_report_folder(tmp.path());
+  EXPECT_FALSE(back.close_moments.has_value());
+  MissionReport expected = as_written(hand_made_report());
+  expected.close_moments.reset();
+  EXPECT_EQ(back, expected);
+  // AND the report written again from it says so instead of claiming no close moment.
+  EXPECT_NE(report_json(back).find("\"close_moments\": null"), std::string::npos);
+  EXPECT_NE(report_markdown(back).find("closer than d_safe | not counted"), std::string::npos);
 }
 
 TEST(ReportReader, PageAndSummaryAreTheSameFromTheFolder) {

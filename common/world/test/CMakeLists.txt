@@ -1,5 +1,6 @@
 # Unit tests of uavcov_world. Every source listed, no globbing.
 add_executable(uavcov_world_tests
+  briefing_test.cpp
   grid_terrain_test.cpp
   paper_analysis_test.cpp
   target_motion_test.cpp
