@@ -10,8 +10,9 @@ writes OUT_DIR/{clusters,crossing,team8,wide}.yaml, deterministic (the seed belo
   so that every target leaves every UAV's neighbourhood in turn;
 - team8: 8 UAVs, 40 targets on a 200 m square (each UAV's share about figure 9's);
 - wide: figure 9's team and camera on a region four times as large (200 m square), 5 targets.
-Every layout keeps figure 9's UAV, camera, uncertainty and estimation settings and Algorithm 3
-as the scenario's algorithm; the planner's comparison sets `algorithm=` on the command line.
+Every layout keeps figure 9's UAV limits, camera, uncertainty and estimation settings and
+Algorithm 3 as the scenario's algorithm, but the default avoidance (keep_apart: figure 9 keeps
+the paper's rule for reproducing the paper); the planner's comparison sets `algorithm=` on the command line.
 """
 import argparse
 import math
@@ -23,7 +24,7 @@ dt: 0.1
 seed: 1
 terrain: {kind: flat}
 camera: {altitude: 20, fov_deg: 90}
-uav: {vmax: 1.0, umax: 0.2, d_safe: 5, avoidance: back_away}
+uav: {vmax: 1.0, umax: 0.2, d_safe: 5, avoidance: keep_apart}
 uncertainty: {shape: linear, hold: 10}
 estimation: {speed_error: 0.1, position_error: 0, paths_known: true}
 """

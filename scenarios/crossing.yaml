@@ -9,7 +9,7 @@ dt: 0.1
 seed: 1
 terrain: {kind: flat}
 camera: {altitude: 20, fov_deg: 90}
-uav: {vmax: 1.0, umax: 0.2, d_safe: 5, avoidance: back_away}
+uav: {vmax: 1.0, umax: 0.2, d_safe: 5, avoidance: keep_apart}
 uncertainty: {shape: linear, hold: 10}
 estimation: {speed_error: 0.1, position_error: 0, paths_known: true}
 region: {width: 200.0, height: 200.0}
