@@ -3,6 +3,7 @@
 # length and radio range (docs/scenario.md "comm") on figure 9 and team4, SEEDS seeds a point,
 # as box plots, and the table of median tau at 10, 30 and 50 % loss over the lossless median.
 #   tools/sweep/loss_curves.sh BIN_DIR OUT_DIR [SEEDS [--set key=value ...]]
+# SEEDS is uavcov sweep's --seeds: N (seeds 1 … N, default 20) or FIRST:LAST (held-out seeds).
 # Extra --set arguments go to every sweep (comm.dead_reckoning=false and comm.max_age=1e9 give
 # the paper's rules on lossy links: the last state heard, used as it is, however old).
 set -euo pipefail
@@ -14,6 +15,12 @@ shift $(($# >= 3 ? 3 : 2))
 extra=("$@")
 src=$(dirname "$(readlink -f "$0")")/../..
 mkdir -p "$out"
+# The interpreter and the script uavcov itself draws with (docs/figures.md): Debian's python3
+# has matplotlib where a python3 earlier on the PATH may not, and the script lives in
+# share/uavcov/plot beside bin/ (bin/plot/ was an old build's copy).
+python=${UAVCOV_PYTHON:-/usr/bin/python3}
+plot=${UAVCOV_PLOT_SCRIPT:-$bin/../share/uavcov/plot/uavcov_plot.py}
+[[ -f $plot ]] || { echo "$0: no plot script at $plot (set UAVCOV_PLOT_SCRIPT)" >&2; exit 2; }
 
 sweep() {  # sweep NAME SCENARIO --set ...
   local name=$1 scenario=$2; shift 2
@@ -30,24 +37,46 @@ for scenario in fig9 team4; do
     --set comm.range.radius=10,20,30,40,60,80,120,160,220
 done
 
-plot=$bin/plot/uavcov_plot.py
+# Every panel's dashed line is the lossless median (p = 0 of the loss sweep).
+lossless() {
+  "$python" -c 'import csv, statistics, sys
+print(statistics.median(float(r["tau_s"]) for r in csv.DictReader(open(sys.argv[1]))
+                        if not r["error"] and float(r["comm.loss"]) == 0))' "$out/$1-loss/sweep.csv"
+}
+refs=(--reference "$(lossless fig9)" --reference "$(lossless team4)")
 for what in loss burst range; do
-  python3 "$plot" boxes --out "$out/$what" --label "figure 9 (2 UAVs)" --label "team4 (4 UAVs)" \
-    "$out/fig9-$what/sweep.csv" "$out/team4-$what/sweep.csv"
+  "$python" "$plot" boxes --out "$out/$what" --label "figure 9 (2 UAVs)" --label "team4 (4 UAVs)" \
+    "${refs[@]}" "$out/fig9-$what/sweep.csv" "$out/team4-$what/sweep.csv"
 done
 
-# The ratio table: median tau at p = 0.1, 0.3, 0.5 over the median at p = 0.
-python3 - "$out" <<'PY'
+# The ratio tables: median tau at p = 0.1, 0.3, 0.5 over the median at p = 0 (the lossless
+# median); then the same ratio at every burst length and every radio range. Also in OUT/ratios.md.
+"$python" - "$out" <<'PY' | tee "$out/ratios.md"
 import csv, statistics, sys
 out = sys.argv[1]
+
+def medians(scenario, what, key):
+    taus = {}
+    for row in csv.DictReader(open(f"{out}/{scenario}-{what}/sweep.csv")):
+        if not row["error"]:
+            taus.setdefault(round(float(row[key]), 2), []).append(float(row["tau_s"]))
+    return {x: statistics.median(t) for x, t in sorted(taus.items())}
+
+lossless = {}
 print("| scenario | median τ at 0 % (s) | 10 % | 30 % | 50 % |")
 print("| --- | ---: | ---: | ---: | ---: |")
 for scenario in ("fig9", "team4"):
-    taus = {}
-    for row in csv.DictReader(open(f"{out}/{scenario}-loss/sweep.csv")):
-        if not row["error"]:
-            taus.setdefault(round(float(row["comm.loss"]), 2), []).append(float(row["tau_s"]))
-    base = statistics.median(taus[0.0])
-    cells = " | ".join(f"{statistics.median(taus[p]) / base:.2f}" for p in (0.1, 0.3, 0.5))
-    print(f"| {scenario} | {base:.1f} | {cells} |")
+    m = medians(scenario, "loss", "comm.loss")
+    lossless[scenario] = m[0.0]
+    cells = " | ".join(f"{m[p] / m[0.0]:.2f}" for p in (0.1, 0.3, 0.5))
+    print(f"| {scenario} | {m[0.0]:.1f} | {cells} |")
+for what, key, head in (("burst", "comm.burst.mean_length", "mean burst length (ticks), 30 % loss"),
+                        ("range", "comm.range.radius", "disk radius (m)")):
+    print()
+    rows = {s: medians(s, what, key) for s in ("fig9", "team4")}
+    xs = list(rows["fig9"])
+    print(f"| {head}: median τ / lossless | " + " | ".join(f"{x:g}" for x in xs) + " |")
+    print("| --- |" + " ---: |" * len(xs))
+    for s, m in rows.items():
+        print(f"| {s} | " + " | ".join(f"{m[x] / lossless[s]:.2f}" for x in xs) + " |")
 PY
