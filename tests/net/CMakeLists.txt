@@ -1,5 +1,6 @@
 # Faults over a real network of namespaces (net_test.sh; needs root, nftables and iproute2).
-set(net_cases kill-rejoin partition monitor-restart world-restart lockstep-loss realtime-world-loss)
+set(net_cases kill-rejoin partition monitor-restart world-restart lockstep-loss realtime-world-loss
+  secure-loss)
 foreach(scenario fig9 team4)
   foreach(loss 0 10 30 50)
     list(APPEND net_cases loss-${scenario}-${loss})

@@ -320,6 +320,41 @@ EOF
     }
     ;;
 
+  secure-loss)
+    # DDS Security across hosts with a lossy radio: every process holds its identity from one
+    # `uavcov certs` folder, UAV-to-UAV links drop 30 % once the team has formed, real time. The team covers as an open
+    # one does, every link delivers, and an open monitor on the world's host (the control) hears
+    # nothing of the mission.
+    net_up world uav1 uav2 || { fail "namespaces"; exit 1; }
+    "$bin/uavcov" certs "$dir/certs" --uavs 2 >"$dir/certs.log" 2>&1 || fail "uavcov certs exited with $?"
+    start open_monitor world "$bin/uavcov-monitor" --transport udp --out "$dir/open"
+    for i in 1 2; do
+      start "uav$i" "uav$i" "$bin/uavcov-uav" --id "$i" --transport udp --security "$dir/certs"
+    done
+    start monitor world "$bin/uavcov-monitor" --transport udp --out "$dir/report" --security "$dir/certs"
+    start world world "$bin/uavcov-world" "$src/scenarios/fig9.yaml" --transport udp --start-timeout 60 \
+      --security "$dir/certs" --mode realtime --rate "$rate" --set duration=300
+    # The loss starts once the team flies (t = 20 s): discovery and the security handshake across
+    # a lossy link can take longer than this short mission (docs/reliability.md). The links table
+    # then says whether the secured UAVs found each other.
+    wait_sim monitor 20 60 || fail "the mission did not reach t = 20 s"
+    loss uav1 uav2 30 && loss uav2 uav1 30 || fail "loss rules"
+    finish 200
+    expect_sane_report "$dir/report" 300
+    kill -INT "$pid_open_monitor" 2>/dev/null
+    wait_exit "$pid_open_monitor" 20 >/dev/null
+    [[ -e $dir/open/report.json ]] && fail "the open monitor wrote a report of the secured mission"
+    r=$dir/report/report.json
+    if [[ -f $r ]]; then
+      [[ $(json "$r" "len(r['links'])") == 2 ]] || fail "links table: $(json "$r" "r['links']")"
+      [[ $(json "$r" "all(l['delivery_ratio'] > 0.5 for l in r['links'])") == True ]] ||
+        fail "a secured link delivered too little: $(json "$r" "[l['delivery_ratio'] for l in r['links']]")"
+      drops=$(($(dropped uav1) + $(dropped uav2)))
+      ((drops > 0)) || fail "the loss rules dropped nothing"
+      result "tau=$(json "$r" "round(r['max_revisit_s'], 1)") dropped_packets=$drops $(links_result "$r")"
+    fi
+    ;;
+
   lockstep-loss)
     # Lockstep with 30 % loss on UAV 2's world link and a 3 s cut of it: barrier timeouts keep
     # the run going and the report counts them.
