@@ -279,12 +279,14 @@ DdsBus::DdsBus(const BusOptions& options, Doorbell& doorbell, nodes::Log& log)
                                              : TopicProfiles::load(options.profile_file)),
       doorbell_(doorbell),
       log_(log),
-      secured_(!options.security_dir.empty()) {}
+      security_dir_(options.security_dir) {}
 
 bool DdsBus::certified(UavId uav, const dds::InstanceHandle_t& writer) {
-  if (!secured_) return true;
+  if (security_dir_.empty()) return true;
   auto it = uav_keys_.find(uav);
-  if (it == uav_keys_.end()) it = uav_keys_.emplace(uav, identity_key("uav" + std::to_string(uav))).first;
+  if (it == uav_keys_.end()) {
+    it = uav_keys_.emplace(uav, identity_key(security_dir_, "uav" + std::to_string(uav))).first;
+  }
   for (std::size_t i = 0; i < it->second.size(); ++i) {
     if (writer.value[i] != it->second[i]) return false;
   }

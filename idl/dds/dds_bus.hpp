@@ -16,6 +16,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <filesystem>
 #include <functional>
 #include <map>
 #include <memory>
@@ -111,7 +112,7 @@ class DdsBus final : public bus::Bus {
   std::mutex lock_;
   std::function<void()> after_arrival_;
   std::function<void(const WireSample&)> tap_;
-  bool secured_;                             // DDS Security: ids are bound to certificates
+  std::filesystem::path security_dir_;       // DDS Security (ids bound to certificates) if set
   std::map<UavId, IdentityKey> uav_keys_;    // GUID prefix heads of uav<N>'s certificate
   std::vector<std::shared_ptr<Core>> readers_;
   // Readers the node let go of: their DDS reader is deleted outside any handler, and their

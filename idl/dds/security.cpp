@@ -1,9 +1,11 @@
 #include "security.hpp"
 
 #include <openssl/evp.h>
+#include <openssl/pem.h>
 #include <openssl/x509.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <memory>
 #include <stdexcept>
 
@@ -46,6 +48,26 @@ std::vector<std::pair<std::string, std::string>> security_properties(
   };
 }
 
+namespace {
+
+// DDS Security 1.1, 9.3.2.5.2: the top bit set, then the first 47 bits of the SHA-256 of the
+// subject name's DER encoding.
+IdentityKey key_of_subject(const X509_NAME* name, const std::string& identity) {
+  unsigned char md[EVP_MAX_MD_SIZE];
+  unsigned int length = 0;
+  if (name == nullptr || X509_NAME_digest(name, EVP_sha256(), md, &length) != 1 || length < 6) {
+    throw std::runtime_error("cannot hash the certificate subject of '" + identity + "'");
+  }
+  IdentityKey key{};
+  key[0] = static_cast<std::uint8_t>(0x80 | (md[0] >> 1));
+  for (std::size_t i = 1; i < key.size(); ++i) {
+    key[i] = static_cast<std::uint8_t>((md[i - 1] << 7) | (md[i] >> 1));
+  }
+  return key;
+}
+
+}  // namespace
+
 IdentityKey identity_key(const std::string& identity) {
   const std::unique_ptr<X509_NAME, decltype(&X509_NAME_free)> name(X509_NAME_new(), X509_NAME_free);
   const auto add = [&](const char* field, const std::string& value) {
@@ -53,20 +75,23 @@ IdentityKey identity_key(const std::string& identity) {
                                               reinterpret_cast<const unsigned char*>(value.c_str()),
                                               -1, -1, 0) == 1;
   };
-  unsigned char md[EVP_MAX_MD_SIZE];
-  unsigned int length = 0;
   // The subject in the certificate's order: O first, then CN (tools/certs).
-  if (!add("O", kCertificateOrganisation) || !add("CN", identity) ||
-      X509_NAME_digest(name.get(), EVP_sha256(), md, &length) != 1 || length < 6) {
-    throw std::runtime_error("cannot hash the certificate subject of '" + identity + "'");
+  if (!add("O", kCertificateOrganisation) || !add("CN", identity)) {
+    throw std::runtime_error("cannot make the certificate subject of '" + identity + "'");
   }
-  // DDS Security 1.1, 9.3.2.5.2: the top bit set, then the digest's first 47 bits.
-  IdentityKey key{};
-  key[0] = static_cast<std::uint8_t>(0x80 | (md[0] >> 1));
-  for (std::size_t i = 1; i < key.size(); ++i) {
-    key[i] = static_cast<std::uint8_t>((md[i - 1] << 7) | (md[i] >> 1));
+  return key_of_subject(name.get(), identity);
+}
+
+IdentityKey identity_key(const std::filesystem::path& dir, const std::string& identity) {
+  const std::filesystem::path file = security_files(dir, identity).certificate;
+  const std::unique_ptr<FILE, decltype(&std::fclose)> in(std::fopen(file.c_str(), "rb"), std::fclose);
+  if (!in) return identity_key(identity);
+  const std::unique_ptr<X509, decltype(&X509_free)> certificate(
+      PEM_read_X509(in.get(), nullptr, nullptr, nullptr), X509_free);
+  if (!certificate) {
+    throw std::runtime_error("--security: " + file.string() + " is not a PEM certificate");
   }
-  return key;
+  return key_of_subject(X509_get_subject_name(certificate.get()), identity);
 }
 
 }  // namespace uavcov::wire

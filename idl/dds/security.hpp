@@ -42,5 +42,10 @@ std::vector<std::pair<std::string, std::string>> security_properties(
 // tests/security (case liar).
 using IdentityKey = std::array<std::uint8_t, 6>;
 IdentityKey identity_key(const std::string& identity);
+// The same for the certificate `dir` holds for `identity` (<identity>.pem), from its own
+// subject: a PKI of one's own names its subjects as it likes. Without a readable certificate
+// there, the subject `uavcov certs` gives (above): a host may hold only its own identity.
+// @throws std::runtime_error when the file is there but is not a PEM certificate.
+IdentityKey identity_key(const std::filesystem::path& dir, const std::string& identity);
 
 }  // namespace uavcov::wire

@@ -129,15 +129,19 @@ case $case in
     read -r scenario n <<<"$(scenario_of "$name")"
     mapfile -t uavs < <(uav_hosts "$n")
     net_up world "${uavs[@]}" || { fail "namespaces"; exit 1; }
-    if ((percent > 0)); then
-      for a in "${uavs[@]}"; do for b in "${uavs[@]}"; do
-        [[ $a == "$b" ]] || loss "$a" "$b" "$percent" || fail "loss rule on $a"
-      done; done
-    fi
     radio_set=(); [[ $radio == best_effort ]] && radio_set=(--set comm.radio=best_effort)
     [[ -n ${UAVCOV_NET_SEED:-} ]] && radio_set+=(--seed "$UAVCOV_NET_SEED")
     [[ -n ${UAVCOV_NET_DURATION:-} ]] && radio_set+=(--set "duration=$UAVCOV_NET_DURATION")
     fly "$scenario" "$n" --mode realtime --rate "$rate" "${radio_set[@]}"
+    if ((percent > 0)); then
+      # The drop rules go in once the team flies (the monitor's first progress line, 5 wall
+      # seconds in): what is measured is the radio's loss, not discovery across it, which at
+      # 50 % sometimes took longer than a 25 s mission (docs/reliability.md).
+      wait_sim monitor 0 60 || fail "the mission made no progress"
+      for a in "${uavs[@]}"; do for b in "${uavs[@]}"; do
+        [[ $a == "$b" ]] || loss "$a" "$b" "$percent" || fail "loss rule on $a"
+      done; done
+    fi
     finish 200
     expect_sane_report "$dir/report" 400
     r=$dir/report/report.json
@@ -334,10 +338,11 @@ EOF
     start monitor world "$bin/uavcov-monitor" --transport udp --out "$dir/report" --security "$dir/certs"
     start world world "$bin/uavcov-world" "$src/scenarios/fig9.yaml" --transport udp --start-timeout 60 \
       --security "$dir/certs" --mode realtime --rate "$rate" --set duration=300
-    # The loss starts once the team flies (t = 20 s): discovery and the security handshake across
-    # a lossy link can take longer than this short mission (docs/reliability.md). The links table
-    # then says whether the secured UAVs found each other.
-    wait_sim monitor 20 60 || fail "the mission did not reach t = 20 s"
+    # The loss starts once the team flies (the monitor's first progress line, 5 wall seconds in),
+    # as in the loss cases: discovery and the security handshake across a lossy link can take
+    # longer than this short mission. The links table then says whether the secured UAVs found
+    # each other.
+    wait_sim monitor 0 60 || fail "the mission made no progress"
     loss uav1 uav2 30 && loss uav2 uav1 30 || fail "loss rules"
     finish 200
     expect_sane_report "$dir/report" 300

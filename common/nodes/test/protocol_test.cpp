@@ -18,6 +18,7 @@
 #include <filesystem>
 #include <list>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -169,6 +170,9 @@ class Protocol : public ::testing::Test {
     f.state.position = where;
     return f;
   }
+  std::optional<MissionReport> restarted_monitor_report(const std::string& name, TimeMode mode,
+                                                       double duration, Tick dies_at,
+                                                       Tick restarts_at);
 
   ManualTimebase time_;
   // Half the liveliness lease of the DDS QoS: every writer must assert its liveliness with that
@@ -653,25 +657,41 @@ TEST_F(Protocol, AMonitorStoppedBeforeTheWorldsEndSaysSoInItsReport) {
   EXPECT_EQ(report->end.by, "monitor_stopped");
 }
 
-TEST_F(Protocol, AMonitorRestartedAfterACrashMergesWithItsCheckpoint) {
-  const std::filesystem::path folder = ::testing::TempDir() + "uavcov-checkpoint-test";
+// A fig9 mission of `duration` s whose monitor writes its statistics to a checkpoint as it goes;
+// its process dies at tick `dies_at` (no report written) and another monitor starts on the
+// same file at tick `restarts_at`. The second monitor's report once the mission has ended.
+std::optional<MissionReport> Protocol::restarted_monitor_report(const std::string& name, TimeMode mode,
+                                                                double duration, Tick dies_at,
+                                                                Tick restarts_at) {
+  const std::filesystem::path folder = ::testing::TempDir() + "uavcov-" + name;
   std::filesystem::remove_all(folder);
   std::filesystem::create_directories(folder);
   const std::filesystem::path file = folder / kCheckpointFile;
-  // GIVEN a lockstep mission whose monitor writes its statistics as it goes
   MonitorNode& first = monitor(file);
   uav(1);
   uav(2);
-  WorldNode& w = world(fig9(50.0), "checkpoint", TimeMode::lockstep, 5.0);
-  ASSERT_TRUE(run_until([&] { return w.tick() >= 300; }, 20.0)) << trace();
-  // WHEN the monitor's process dies (no report written) and another starts on the same file
+  WorldNode& w = world(fig9(duration), name, mode, 5.0);
+  // Bounds of the manual clock: ten times the mission time each stretch needs.
+  const double dt = 0.1;
+  if (!run_until([&] { return w.tick() >= dies_at; }, 10.0 * dt * static_cast<double>(dies_at))) return {};
   kill(first);
-  ASSERT_TRUE(run_until([&] { return w.tick() >= 350; }, 5.0)) << trace();
+  if (!run_until([&] { return w.tick() >= restarts_at; },
+                 10.0 * dt * static_cast<double>(restarts_at - dies_at))) {
+    return {};
+  }
   MonitorNode& second = monitor(file);
-  ASSERT_TRUE(run_to_the_end(60.0)) << trace();
+  if (!run_to_the_end(2.0 * duration + 20.0)) return {};
+  auto report = second.report(0.0);
+  std::filesystem::remove_all(folder);
+  return report;
+}
+
+TEST_F(Protocol, AMonitorRestartedAfterACrashMergesWithItsCheckpoint) {
+  // GIVEN a lockstep mission whose monitor writes its statistics as it goes
+  // WHEN the monitor's process dies at tick 300 and another starts on the same file at 350
+  const auto report = restarted_monitor_report("checkpoint", TimeMode::lockstep, 50.0, 300, 350);
   // THEN its report covers the mission from tick 0: what the first one committed, then its own
-  const auto report = second.report(0.0);
-  ASSERT_TRUE(report);
+  ASSERT_TRUE(report) << trace();
   EXPECT_EQ(report->observed_from, 0.0);
   EXPECT_DOUBLE_EQ(report->observed_to, 50.0);
   EXPECT_NE(trace().find("resumed from the checkpoint"), std::string::npos) << trace();
@@ -679,26 +699,14 @@ TEST_F(Protocol, AMonitorRestartedAfterACrashMergesWithItsCheckpoint) {
   // before the second matched, are missing)
   EXPECT_GE(report->ticks_recorded + static_cast<std::int64_t>(report->ticks_missed.size()), 501 - 64 - 50 - 32);
   EXPECT_GE(report->ticks_recorded, 300);
-  std::filesystem::remove_all(folder);
 }
+
 TEST_F(Protocol, AMonitorRestartedInRealTimeSaysSoAndExpectsOnlyTheStatesItCouldHear) {
-  const std::filesystem::path folder = ::testing::TempDir() + "uavcov-checkpoint-realtime-test";
-  std::filesystem::remove_all(folder);
-  std::filesystem::create_directories(folder);
-  const std::filesystem::path file = folder / kCheckpointFile;
   // GIVEN a real-time mission on a lossless bus whose monitor writes its statistics as it goes
-  MonitorNode& first = monitor(file);
-  uav(1);
-  uav(2);
-  WorldNode& w = world(fig9(60.0), "checkpoint-rt", TimeMode::realtime, 5.0);
-  ASSERT_TRUE(run_until([&] { return w.tick() >= 200; }, 60.0)) << trace();
-  // WHEN the monitor's process dies, the mission flies on 10 s, and another starts on the file
-  kill(first);
-  ASSERT_TRUE(run_until([&] { return w.tick() >= 300; }, 30.0)) << trace();
-  MonitorNode& second = monitor(file);
-  ASSERT_TRUE(run_to_the_end(120.0)) << trace();
-  const auto report = second.report(0.0);
-  ASSERT_TRUE(report);
+  // WHEN the monitor's process dies at tick 200, the mission flies on 10 s, and another starts
+  // on the file
+  const auto report = restarted_monitor_report("checkpoint-rt", TimeMode::realtime, 60.0, 200, 300);
+  ASSERT_TRUE(report) << trace();
   // THEN the report covers the mission from tick 0, says that it was restarted, and names what
   // it lost: one stretch, ending where the second monitor's clock history began
   EXPECT_EQ(report->observed_from, 0.0);
@@ -716,7 +724,7 @@ TEST_F(Protocol, AMonitorRestartedInRealTimeSaysSoAndExpectsOnlyTheStatesItCould
     if (topic == "team_belief") continue;
     EXPECT_EQ(account.received, account.expected) << topic;
   }
-  std::filesystem::remove_all(folder);
 }
+
 }  // namespace
 }  // namespace uavcov::nodes
