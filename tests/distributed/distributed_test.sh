@@ -229,7 +229,9 @@ case $case in
     # another on the same --out, which merges the dead one's checkpoint, and the mission flies on.
     # The report covers the mission from tick 0, says that the monitor was restarted and which
     # stretch it lacks, and the run exits 5 (statistics lost).
-    start run "$bin/uavcov" run "$fig9" --seed 3 --mode realtime --rate 10 --set duration=120 \
+    # 300 s at x10: the new monitor has some 25 wall seconds to find the mission. Under a loaded
+    # suite one took more than the 7 s a 120 s mission left it (2 s on a quiet machine).
+    start run "$bin/uavcov" run "$fig9" --seed 3 --mode realtime --rate 10 --set duration=300 \
       --out "$dir/report" --no-plots
     wait_line run "^\[monitor\] \[INFO\] \[[0-9.]+\] \[monitor\]: t = " 60 || fail "no progress line from the monitor"
     monitor=$(pgrep -P "$pid_run" -x uavcov-monitor)
@@ -244,9 +246,9 @@ case $case in
     report=$dir/report/report.json
     [[ -f $report ]] || { fail "no report"; exit 1; }
     [[ $(json "$report" "r['counters'].get('monitor_restarts')") == 1 ]] || fail "the report does not say the monitor was restarted"
-    [[ $(json "$report" "(r['observed_from_s'], r['observed_to_s'], r['end']['complete'])") == "(0.0, 120.0, True)" ]] ||
+    [[ $(json "$report" "(r['observed_from_s'], r['observed_to_s'], r['end']['complete'])") == "(0.0, 300.0, True)" ]] ||
       fail "report period or end: $(json "$report" "(r['observed_from_s'], r['observed_to_s'], r['end'])")"
-    [[ $(json "$report" "r['ticks_recorded'] + r['ticks_missed']") == 1201 ]] || fail "ticks recorded + missed != 1201"
+    [[ $(json "$report" "r['ticks_recorded'] + r['ticks_missed']") == 3001 ]] || fail "ticks recorded + missed != 3001"
     # One stretch lost, of at most a few wall seconds (x10 real time: 10 mission seconds each).
     [[ $(json "$report" "len(r['missed_tick_ranges']) == 1 and r['ticks_missed'] * r['dt_s'] <= 60") == True ]] ||
       fail "lost: $(json "$report" "r['missed_tick_ranges']")"
