@@ -80,13 +80,17 @@ json() { python3 -c "import json,sys; r=json.load(open(sys.argv[1])); print($2)"
 
 uav_hosts() { local i; for ((i = 1; i <= $1; i++)); do echo "uav$i"; done; }
 
-# fly SCENARIO N [WORLD_ARGS...]: world and monitor on host "world", UAV i on host "uav$i".
+# fly SCENARIO N [WORLD_ARGS...]: world and monitor on host "world", UAV i on host "uav$i";
+# every process also gets the bus options in the array bus_args (e.g. --security DIR).
+bus_args=()
 fly() {
   local scenario=$1 n=$2; shift 2
   local i
-  for ((i = 1; i <= n; i++)); do start "uav$i" "uav$i" "$bin/uavcov-uav" --id "$i" --transport udp; done
-  start monitor world "$bin/uavcov-monitor" --transport udp --out "$dir/report"
-  start world world "$bin/uavcov-world" "$scenario" --transport udp --start-timeout 60 "$@"
+  for ((i = 1; i <= n; i++)); do
+    start "uav$i" "uav$i" "$bin/uavcov-uav" --id "$i" --transport udp "${bus_args[@]}"
+  done
+  start monitor world "$bin/uavcov-monitor" --transport udp --out "$dir/report" "${bus_args[@]}"
+  start world world "$bin/uavcov-world" "$scenario" --transport udp --start-timeout 60 "${bus_args[@]}" "$@"
 }
 
 # finish SECONDS: waits for the world and the monitor to end the mission.
@@ -326,18 +330,14 @@ EOF
 
   secure-loss)
     # DDS Security across hosts with a lossy radio: every process holds its identity from one
-    # `uavcov certs` folder, UAV-to-UAV links drop 30 % once the team has formed, real time. The team covers as an open
-    # one does, every link delivers, and an open monitor on the world's host (the control) hears
-    # nothing of the mission.
+    # `uavcov certs` folder, UAV-to-UAV links drop 30 % once the team flies, real time. The team
+    # covers as an open one does, every link delivers, and an open monitor on the world's host
+    # (the control) hears nothing of the mission.
     net_up world uav1 uav2 || { fail "namespaces"; exit 1; }
     "$bin/uavcov" certs "$dir/certs" --uavs 2 >"$dir/certs.log" 2>&1 || fail "uavcov certs exited with $?"
     start open_monitor world "$bin/uavcov-monitor" --transport udp --out "$dir/open"
-    for i in 1 2; do
-      start "uav$i" "uav$i" "$bin/uavcov-uav" --id "$i" --transport udp --security "$dir/certs"
-    done
-    start monitor world "$bin/uavcov-monitor" --transport udp --out "$dir/report" --security "$dir/certs"
-    start world world "$bin/uavcov-world" "$src/scenarios/fig9.yaml" --transport udp --start-timeout 60 \
-      --security "$dir/certs" --mode realtime --rate "$rate" --set duration=300
+    bus_args=(--security "$dir/certs")
+    fly "$src/scenarios/fig9.yaml" 2 --mode realtime --rate "$rate" --set duration=300
     # The loss starts once the team flies (the monitor's first progress line, 5 wall seconds in),
     # as in the loss cases: discovery and the security handshake across a lossy link can take
     # longer than this short mission. The links table then says whether the secured UAVs found
