@@ -344,7 +344,7 @@ std::string topic_rule(const std::string& expression) {
           <enable_liveliness_protection>true</enable_liveliness_protection>
           <enable_read_access_control>true</enable_read_access_control>
           <enable_write_access_control>true</enable_write_access_control>
-          <metadata_protection_kind>ENCRYPT</metadata_protection_kind>
+          <metadata_protection_kind>NONE</metadata_protection_kind>
           <data_protection_kind>ENCRYPT</data_protection_kind>
         </topic_rule>
 )";
@@ -352,10 +352,14 @@ std::string topic_rule(const std::string& expression) {
 
 std::string governance_xml() {
   // Every uavcov topic, under both namings (topics.hpp): discovery and liveliness protected,
-  // read and write access checked against the permissions, submessages and payloads encrypted.
-  // Whole RTPS messages are signed (not encrypted a second time): the payloads are already
-  // secret, and the signature is what keeps a stranger from forging the unprotected parts
-  // (headers, INFO_TS/INFO_DST) of a message.
+  // read and write access checked against the permissions, payloads encrypted. Whole RTPS
+  // messages are signed: the signature is what keeps a stranger from forging or altering any
+  // part of a message (header, GUIDs, heartbeats, acknowledgements, gaps). Submessages are not
+  // protected a second time on top (metadata NONE): Fast DDS 2.9 derives a session key (an
+  // HMAC) for every protected layer it decodes, so each layer costs per message, not per byte;
+  // without the submessage layer a secured lockstep tick took 30 % less CPU (docs/benchmarks.md).
+  // What it leaves in clear is the submessages' own header fields (sequence numbers, entity
+  // ids, key hashes), which tell an observer no more than the message flow does.
   std::string rules;
   for (const auto naming : {wire::Naming::uavcov, wire::Naming::ros2}) {
     rules += topic_rule(wire::dds_topic_name("uavcov/*", naming));
