@@ -116,6 +116,18 @@ std::pair<std::string, std::uint16_t> parse_host_port(const std::string& text) {
   return {text.substr(0, colon), static_cast<std::uint16_t>(port)};
 }
 
+std::int32_t participant_id_of(const std::string& identity) {
+  if (identity == "world") return 0;
+  if (identity == "monitor") return 1;
+  if (identity.rfind("uav", 0) != 0 || identity.size() == 3) return -1;
+  int id = 0;
+  const char* first = identity.data() + 3;
+  const char* last = identity.data() + identity.size();
+  const auto [ptr, ec] = std::from_chars(first, last, id);
+  if (ec != std::errc() || ptr != last || id < 1 || id > kHintedUavs) return -1;
+  return id + 1;
+}
+
 Participant::Participant(const BusOptions& options) : naming_(options.naming) {
   auto* factory = dds::DomainParticipantFactory::get_instance();
   std::lock_guard<std::mutex> lock(factory_mutex());
@@ -137,6 +149,7 @@ Participant::Participant(const BusOptions& options) : naming_(options.naming) {
     set_transports(q, options.transport.value_or(Transport::local), options.shm_segment_bytes);
   }
   if (options.profile_file.empty()) set_short_lease(q);
+  if (options.participant_id >= 0) q.wire_protocol().participant_id = options.participant_id;
   if (!options.discovery_server.empty()) set_discovery_client(q, options.discovery_server);
   if (!options.security_dir.empty()) {
     for (auto& [name, value] : security_properties(options.security_dir, options.identity)) {

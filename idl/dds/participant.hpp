@@ -37,7 +37,18 @@ struct BusOptions {
   // Shared-memory segment of this participant (transport local). The world's must hold the
   // terrain grid; others send small samples, and every segment counts against /dev/shm.
   std::uint32_t shm_segment_bytes = 4u << 20;
+  // Where Fast DDS starts looking for this participant's unicast ports (-1: at 0). Each
+  // participant of a host needs its own; Fast DDS tries the next pair when a pair is taken, at
+  // most 100 times, so that with everyone starting at 0 the 101st participant of a host got none
+  // and could neither be reached nor discovered (a 112-UAV team never started).
+  std::int32_t participant_id = -1;
 };
+
+// The participant id a process of `identity` starts from (BusOptions::participant_id): world 0,
+// monitor 1, uav<N> N + 1, so that a team's processes start on ports of their own; -1 (Fast DDS
+// chooses) for any other identity and for UAV ids beyond kHintedUavs.
+inline constexpr int kHintedUavs = 500;
+std::int32_t participant_id_of(const std::string& identity);
 
 // Parses "HOST:PORT" (HOST an IPv4 address or a name). @throws std::invalid_argument
 std::pair<std::string, std::uint16_t> parse_host_port(const std::string& text);

@@ -51,6 +51,7 @@ BusOptions to_bus_options(const BusCommandLine& cli, const std::string& identity
   o.security_dir = cli.security_dir;
   o.naming = cli.ros2_names ? Naming::ros2 : Naming::uavcov;
   o.identity = identity;
+  o.participant_id = participant_id_of(identity);
   o.name = name;
   return o;
 }

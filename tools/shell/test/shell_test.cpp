@@ -1,5 +1,7 @@
 // The log's lines (ROS 2's console format: severity, wall-clock stamp, name), the checks of
-// --quiet, --verbose and --dds-log, and what --version prints.
+// --quiet, --verbose and --dds-log, what --version prints, and the participant id each
+// process's bus options start from.
+#include "bus_options.hpp"
 #include "node_shell.hpp"
 #include "version.hpp"
 
@@ -61,6 +63,22 @@ TEST(ShellOptions, UnknownDdsLogLevelIsRefused) {
     EXPECT_TRUE(is_dds_log_level(level)) << level;
   }
   EXPECT_FALSE(is_dds_log_level(""));
+}
+
+// Each process of a team starts on ports of its own: Fast DDS tries at most 100 taken pairs
+// before it gives a participant none, which left the 101st process of a host unreachable.
+TEST(BusOptions, TeamProcessesStartOnParticipantIdsOfTheirOwn) {
+  const wire::BusCommandLine cli;
+  EXPECT_EQ(wire::to_bus_options(cli, "world", "uavcov-world").participant_id, 0);
+  EXPECT_EQ(wire::to_bus_options(cli, "monitor", "uavcov-monitor").participant_id, 1);
+  EXPECT_EQ(wire::to_bus_options(cli, "uav1", "uavcov-uav").participant_id, 2);
+  EXPECT_EQ(wire::to_bus_options(cli, "uav128", "uavcov-uav").participant_id, 129);
+  EXPECT_EQ(wire::participant_id_of("uav" + std::to_string(wire::kHintedUavs)),
+            wire::kHintedUavs + 1);
+  for (const char* other : {"uav0", "uav", "uav12x", "uav-3", "intruder"}) {
+    EXPECT_EQ(wire::participant_id_of(other), -1) << other;
+  }
+  EXPECT_EQ(wire::participant_id_of("uav" + std::to_string(wire::kHintedUavs + 1)), -1);
 }
 
 TEST(Version, NamesProgramVersionAndFastDds) {
