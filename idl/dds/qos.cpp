@@ -154,7 +154,15 @@ dds::DataWriterQos state_writer_qos(TimeMode mode, RadioDelivery delivery) {
   // Durable, so that a world or monitor that starts later gets each UAV's latest pose.
   base(q);
   keep_last(q, mode == TimeMode::lockstep ? kLockstepStateDepth : kRealtimeStateDepth, 1);
-  if (mode == TimeMode::lockstep) repair_quickly(q);
+  if (mode == TimeMode::lockstep) {
+    repair_quickly(q);
+    // A full history (always, after the first ticks) put a heartbeat beside every state, and
+    // every heartbeat had the world acknowledge: one more message each way per UAV and tick. In
+    // lockstep it bought no repair: a lost state's heartbeat is lost with it, and the UAV's next
+    // state waits for the barrier that waits for this one, so the periodic heartbeat (above) is
+    // what repairs it either way.
+    q.reliable_writer_qos().disable_heartbeat_piggyback = true;
+  }
   liveliness(q);
   best_effort_states(q, mode, delivery);
   return q;
