@@ -50,8 +50,9 @@ struct ReaderOptions {
   const Mission* mission = nullptr;
   // Handle each sample on the transport's own thread as it arrives (DdsBus), instead of waking
   // the node's main thread: how a lockstep UAV answers a tick without a context switch. Such a
-  // handler may write only to writers that never block (state, belief), and may not make or
-  // destroy readers and writers or flush: both buses refuse it.
+  // handler may not make or destroy readers and writers or flush: both buses refuse it. Its
+  // writes to a writer that may block (the lockstep clock and truth) DdsBus hands to the main
+  // thread, which makes them, in order, before anything else it does under the bus's lock.
   bool on_arrival = false;
   // Keep every sample, not only the latest of each instance (the monitor counts them).
   bool every_sample = false;

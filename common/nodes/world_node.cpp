@@ -40,7 +40,11 @@ void WorldNode::start() {
   mission_writer_->write(briefing_);
   terrain_writer_->write(
       TerrainSample{config_.mission_id, config_.scenario.terrain.kind, config_.terrain});
-  const bus::ReaderOptions options = reader_options(briefing_);
+  bus::ReaderOptions options = reader_options(briefing_);
+  // Lockstep: each state is taken on the transport's thread as it arrives, and only the one that
+  // completes the barrier wakes the main thread (its clock may wait for a slow reader, so the
+  // DDS bus makes that write there), instead of every UAV's state waking it.
+  options.on_arrival = config_.mode == TimeMode::lockstep;
   state_reader_ = bus_.read_states(
       options, [this](const auto& s, bus::WriterId w) { on_state(s, w); },
       [this](bus::WriterId w) { on_lost(w); });

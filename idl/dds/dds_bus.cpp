@@ -241,14 +241,20 @@ class DdsReader final : public bus::Reader {
 template <typename Wire, typename Sample>
 class DdsWriter final : public bus::Writer<Sample> {
  public:
-  DdsWriter(Participant& p, dds::DataWriter* w, std::unique_ptr<WriterNews> news)
-      : participant_(p), writer_(w), news_(std::move(news)) {}
+  DdsWriter(DdsBus& bus, Participant& p, dds::DataWriter* w, std::unique_ptr<WriterNews> news)
+      : bus_(bus), participant_(p), writer_(w), news_(std::move(news)),
+        may_block_(w->get_qos().history().kind == dds::KEEP_ALL_HISTORY_QOS &&
+                   w->get_qos().reliability().kind == dds::RELIABLE_RELIABILITY_QOS) {}
   ~DdsWriter() override { participant_.publisher()->delete_datawriter(writer_); }
 
   using bus::Writer<Sample>::write;
   void write(const Sample& sample) override {
-    Wire w = to_wire(sample);
-    writer_->write(&w);
+    auto w = std::make_shared<Wire>(to_wire(sample));
+    if (t_on_receive_thread && may_block_) {
+      bus_.hand_over_write([writer = writer_, w] { writer->write(w.get()); });
+      return;
+    }
+    writer_->write(w.get());
   }
   std::int32_t matched_readers() const override {
     dds::PublicationMatchedStatus status;
@@ -264,9 +270,11 @@ class DdsWriter final : public bus::Writer<Sample> {
   }
 
  private:
+  DdsBus& bus_;
   Participant& participant_;
   dds::DataWriter* writer_;
   std::unique_ptr<WriterNews> news_;  // the writer's listener: deleted after the writer
+  bool may_block_;  // a full history waits for acknowledgements (keep all, reliable)
 };
 
 QosSizing sizing_of(const bus::ReaderOptions& o) { return {o.uavs, o.targets}; }
@@ -304,9 +312,23 @@ void DdsBus::refuse_on_receive_thread(const char* what) const {
   }
 }
 
+void DdsBus::hand_over_write(std::function<void()> write) {
+  handed_over_.push_back(std::move(write));
+  doorbell_.ring();
+}
+
+void DdsBus::run_handed_over_writes() {
+  // A write may block (that is why it was handed over): the receive threads, which never wait
+  // for the lock, go on meanwhile.
+  std::vector<std::function<void()>> writes;
+  writes.swap(handed_over_);
+  for (const auto& write : writes) write();
+}
+
 void DdsBus::spin(double seconds, std::uint64_t rings) {
   doorbell_.wait_for_rings(rings, seconds);
   std::lock_guard<std::mutex> guard(lock_);
+  run_handed_over_writes();
   const std::vector<std::shared_ptr<Core>> readers = readers_;  // handlers may add or retire some
   for (const auto& r : readers) {
     if (!r->detached.load()) r->drain();
@@ -356,7 +378,7 @@ std::unique_ptr<bus::Writer<Sample>> DdsBus::make_writer(const char* topic,
   profiles_.apply(topic, *participant_.publisher(), q);
   auto news = std::make_unique<WriterNews>(topic, log_);
   dds::DataWriter* w = participant_.writer(participant_.topic<PubSub>(topic), q, news.get());
-  return std::make_unique<DdsWriter<Wire, Sample>>(participant_, w, std::move(news));
+  return std::make_unique<DdsWriter<Wire, Sample>>(*this, participant_, w, std::move(news));
 }
 
 std::unique_ptr<bus::Writer<MissionSample>> DdsBus::mission_writer() {

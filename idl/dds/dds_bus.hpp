@@ -5,6 +5,8 @@
 // made `on_arrival` hands its samples over on the middleware's receive thread instead, when it
 // can take the bus's lock at once (it never waits for it, so the receive thread can never be
 // stuck behind the node). Either way one lock serialises every handler and the shell's calls.
+// Such a handler's writes to a writer that may block go out from the main thread
+// (hand_over_write).
 #include "bus.hpp"
 #include "doorbell.hpp"
 #include "node.hpp"
@@ -41,12 +43,18 @@ class DdsBus final : public bus::Bus {
   // Waits until the doorbell rang `rings` times or `seconds` passed, then hands every pending
   // sample to its handler, under the lock.
   void spin(double seconds, std::uint64_t rings = 1);
-  // Runs `f` under the lock that serialises the handlers.
+  // Runs `f` under the lock that serialises the handlers (after the writes handed over by
+  // on-arrival handlers, so that every writer's samples go out in the order written).
   template <typename F>
   void exclusive(F&& f) {
     std::lock_guard<std::mutex> guard(lock_);
+    run_handed_over_writes();
     f();
   }
+  // An on-arrival handler's write to a writer that may block (a keep-all history waits for its
+  // slowest reader's acknowledgements, which this very receive thread would bring): handed to
+  // the main thread, which makes it as soon as it holds the lock next. Under the lock.
+  void hand_over_write(std::function<void()> write);
   // Called under the lock after samples were handled on arrival: the shell rings its doorbell
   // there when the node wants its poll() now.
   void after_arrival(std::function<void()> hook) { after_arrival_ = std::move(hook); }
@@ -104,6 +112,7 @@ class DdsBus final : public bus::Bus {
                                                    const eprosima::fastdds::dds::DataWriterQos& qos);
   void refuse_on_receive_thread(const char* what) const;
   void delete_retired();
+  void run_handed_over_writes();
 
   Participant participant_;
   TopicProfiles profiles_;
@@ -111,6 +120,7 @@ class DdsBus final : public bus::Bus {
   nodes::Log& log_;
   std::mutex lock_;
   std::function<void()> after_arrival_;
+  std::vector<std::function<void()>> handed_over_;  // writes of on-arrival handlers, in order
   std::function<void(const WireSample&)> tap_;
   std::filesystem::path security_dir_;       // DDS Security (ids bound to certificates) if set
   std::map<UavId, IdentityKey> uav_keys_;    // GUID prefix heads of uav<N>'s certificate
