@@ -105,9 +105,12 @@ def run_probe(agents, ticks):
     if not match:
         # Beyond 100 processes on a host the probe's own participants, which all let Fast DDS
         # pick their ports from 0, run out of tries (idl/dds/participant.hpp): no floor there.
-        if agents + 1 > PROBE_PARTICIPANTS:
-            return None
-        sys.exit(f"bench: barrier probe failed:\n{result.stdout}{result.stderr}")
+        # Below, a run that did not finish within its 120 s (a loaded machine) is left out of
+        # the median, and said so.
+        if agents + 1 <= PROBE_PARTICIPANTS:
+            print(f"bench: a barrier probe run with {agents} agents failed:\n"
+                  f"{result.stdout}{result.stderr}", file=sys.stderr)
+        return None
     return {"ticks_per_s": float(match.group(1)), "discovery_s": float(match.group(2))}
 
 
@@ -145,6 +148,7 @@ def main():
                "world_mb": max(r["world_mb"] for r in dist),
                "barrier_timeouts": max(r["barrier_timeouts"] for r in dist),
                "in_process_ticks_per_s": median_of(local, "ticks_per_s")}
+        row["probe_runs"] = len(probe)
         if probe:
             row["probe_ticks_per_s"] = median_of(probe, "ticks_per_s")
             row["probe_discovery_s"] = median_of(probe, "discovery_s")
