@@ -32,11 +32,17 @@ constexpr double kFlightOffset = 5.0;  // s
 // nobody can reach sooner.
 constexpr double kMeanWeight = 0.1;
 // Partition cost: a leg of the tour between two targets is what is left of their distance once
-// most of both footprints is used, plus a turn allowance; the way into the own targets counts
-// less than a leg, so that a UAV keeps targets near it without that dominating the balance.
+// most of both footprints is used, plus a turn allowance, and the way into the own targets.
 constexpr double kFootprintUse = 0.8;
 constexpr double kTurnAllowance = 5.0;  // s at 1 m/s
-constexpr double kWayInWeight = 0.5;
+// Teams of three or more count the way in in full. A UAV does not fly to its part ahead of time:
+// while the part's targets are in a teammate's view it waits where it is, and when one leaves
+// that view it flies the whole way, the target ageing all along. Counted at half (as before),
+// the split of scenarios/clusters.yaml (two groups of six at opposite corners, a third UAV
+// between them) gave the UAV in the middle targets of a group 60 m away, while the UAV over the
+// group let them go: tau 56 s in every seed against Algorithm 3's 41.6 s. In full: team4 seeds
+// 1-10, median 75.3 -> 74.9 s, and the clusters' middle UAV gets nothing it cannot reach.
+constexpr double kWayInWeight = 1.0;
 // Larger teams count less of each footprint: a tour of five or more targets turns at most of them
 // and so flies further than a shuttle between two or three. With 0.8 the search gave two of
 // team4's UAVs two corner targets each, which they kept in view while the other two flew tours
@@ -47,7 +53,9 @@ constexpr double kTeamFootprintUse = 0.3;
 // Two UAVs split the targets where they will be 10 s from now, as they drift while the UAVs get
 // there, and weigh the way in 0.7 (figures 9 and 11, medians over seeds 1-10: 59.1 -> 56.2 s and
 // 57.7 -> 56.2 s; 15-20 s ahead, or 0.9, was worse again). The same on team4 (4 UAVs) raised its
-// median from 86 to 100 s: larger teams keep the split of the targets now and the weight 0.5.
+// median from 86 to 100 s: larger teams keep the split of the targets now. (The weight 1 of the
+// larger teams, with two UAVs: fig9 58.7 -> 57.0 s, but its worst seed 62.8 -> 67.3 s, fig11
+// 58.2 -> 57.7 s, worst 63.1 -> 66.6 s; not taken.)
 constexpr double kPairWayInWeight = 0.7;
 constexpr double kPairLookAhead = 10.0;  // s
 // Local search passes of the partition (each pass tries every single move).
@@ -376,6 +384,14 @@ class TourCosts {
   }
 
   double cost(const Members& points) {
+    if (m_ <= 64) {
+      // A set of at most 64 targets is keyed by its bits: no key to allocate and hash.
+      std::uint64_t bits = 0;
+      for (const std::uint32_t j : points) bits |= std::uint64_t{1} << j;
+      const auto [it, inserted] = small_memo_.try_emplace(bits, 0.0);
+      if (inserted) it->second = tour(points);
+      return it->second;
+    }
     const auto found = memo_.find(points);
     if (found != memo_.end()) return found->second;
     const double c = tour(points);
@@ -506,6 +522,7 @@ class TourCosts {
   std::size_t m_;
   std::vector<double> legs_;
   std::unordered_map<Members, double, MembersHash> memo_;
+  std::unordered_map<std::uint64_t, double> small_memo_;
   std::vector<double> shortest_;  // scratch of exact_tour
 };
 
@@ -530,16 +547,46 @@ std::vector<int> balanced_partition(const RolloutProblem& problem) {
   return search_partition(problem, {}, kPartitionTolerance).owner;
 }
 
-ScoredPartition search_partition(const RolloutProblem& problem, const std::vector<int>& start,
-                                 double tolerance) {
+namespace {
+
+// What every search of one problem's partition shares: the targets' positions the split is made
+// at, the UAVs' ways into them, and the tours of the sets tried (the searches from different
+// starts try many of the same sets).
+struct PartitionInputs {
+  std::vector<Vec2> q;
+  double way_in_weight = 0.0;
+  TourCosts tours;
+  std::vector<double> way_in;  // row i: how far UAV i is from each target's footprint
+
+  explicit PartitionInputs(const RolloutProblem& problem)
+      : q(positions(problem)),
+        way_in_weight(problem.uavs.size() == 2 ? kPairWayInWeight : kWayInWeight),
+        tours(q, problem.limits.reach,
+              problem.uavs.size() == 2 ? kFootprintUse : kTeamFootprintUse),
+        way_in(problem.uavs.size() * q.size()) {
+    const std::size_t m = q.size();
+    for (std::size_t i = 0; i < problem.uavs.size(); ++i) {
+      for (std::size_t j = 0; j < m; ++j) {
+        way_in[i * m + j] =
+            std::max(0.0, (q[j] - problem.uavs[i].position).norm() - problem.limits.reach);
+      }
+    }
+  }
+
+  static std::vector<Vec2> positions(const RolloutProblem& problem) {
+    const double at = problem.time + (problem.uavs.size() == 2 ? kPairLookAhead : 0.0);
+    std::vector<Vec2> q;
+    q.reserve(problem.targets.size());
+    for (const RolloutTarget& t : problem.targets) q.push_back(t.predict(at));
+    return q;
+  }
+};
+
+ScoredPartition search_with(const RolloutProblem& problem, const std::vector<int>& start,
+                            double tolerance, PartitionInputs& inputs) {
   const std::size_t n = problem.uavs.size(), m = problem.targets.size();
-  const double reach = problem.limits.reach;
-  std::vector<Vec2> q(m);
-  const bool pair = n == 2;
-  const double at = problem.time + (pair ? kPairLookAhead : 0.0);
-  const double way_in_weight = pair ? kPairWayInWeight : kWayInWeight;
-  const double footprint_use = pair ? kFootprintUse : kTeamFootprintUse;
-  for (std::size_t j = 0; j < m; ++j) q[j] = problem.targets[j].predict(at);
+  const std::vector<Vec2>& q = inputs.q;
+  const double way_in_weight = inputs.way_in_weight;
   ScoredPartition out;
   out.owner.assign(m, n == 0 ? -1 : 0);
   if (n == 0) return out;
@@ -565,13 +612,8 @@ ScoredPartition search_partition(const RolloutProblem& problem, const std::vecto
   }
   // One UAV's cost for a set of targets; a move changes only the two UAVs it involves, so only
   // those are re-scored, and each set's tour is computed once (TourCosts).
-  TourCosts tours(q, reach, footprint_use);
-  std::vector<double> way_in(n * m);  // row i: how far UAV i is from each target's footprint
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t j = 0; j < m; ++j) {
-      way_in[i * m + j] = std::max(0.0, (q[j] - problem.uavs[i].position).norm() - reach);
-    }
-  }
+  TourCosts& tours = inputs.tours;
+  const std::vector<double>& way_in = inputs.way_in;
   std::vector<TourCosts::Members> members(n);
   for (std::size_t j = 0; j < m; ++j) {
     members[static_cast<std::size_t>(owner[j])].push_back(static_cast<std::uint32_t>(j));
@@ -647,6 +689,26 @@ ScoredPartition search_partition(const RolloutProblem& problem, const std::vecto
     if (!improved) break;
   }
   out.costs = std::move(current.costs);
+  return out;
+}
+
+}  // namespace
+
+ScoredPartition search_partition(const RolloutProblem& problem, const std::vector<int>& start,
+                                 double tolerance) {
+  PartitionInputs inputs(problem);
+  return search_with(problem, start, tolerance, inputs);
+}
+
+std::vector<ScoredPartition> search_partitions(const RolloutProblem& problem,
+                                               const std::vector<std::vector<int>>& starts,
+                                               double tolerance) {
+  PartitionInputs inputs(problem);
+  std::vector<ScoredPartition> out;
+  out.reserve(starts.size());
+  for (const std::vector<int>& start : starts) {
+    out.push_back(search_with(problem, start, tolerance, inputs));
+  }
   return out;
 }
 

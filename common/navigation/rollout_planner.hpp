@@ -98,6 +98,13 @@ struct ScoredPartition {
 ScoredPartition search_partition(const RolloutProblem& problem, const std::vector<int>& start,
                                  double tolerance);
 
+// search_partition from each of `starts` in turn, sharing the work they have in common (the
+// targets' positions, the ways in, each set's tour): the same results, cheaper than one call
+// per start.
+std::vector<ScoredPartition> search_partitions(const RolloutProblem& problem,
+                                               const std::vector<std::vector<int>>& starts,
+                                               double tolerance);
+
 // Whether a's sorted costs are lower than b's by more than `margin` at the first rank where they
 // differ by more than it.
 bool better_partition(const ScoredPartition& a, const ScoredPartition& b, double margin);

@@ -1,6 +1,7 @@
 #include "team_partition.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace uavcov {
 
@@ -31,14 +32,23 @@ std::vector<UavId> partition_owners(const std::vector<int>& rows, const RolloutP
   return owners;
 }
 
+bool proposal_due(Tick tick, double dt) {
+  const double ticks = std::round(kProposalPeriod / dt);
+  const Tick period = ticks >= 1.0 ? static_cast<Tick>(ticks) : 1;
+  return tick % period == 0;
+}
+
 std::vector<int> propose_partition(const RolloutProblem& problem, const std::vector<int>& current) {
-  const ScoredPartition fresh = search_partition(problem, {}, kPartitionTolerance);
   const bool valid = current.size() == problem.targets.size() &&
                      std::all_of(current.begin(), current.end(), [&](int row) {
                        return row >= 0 && static_cast<std::size_t>(row) < problem.uavs.size();
                      });
-  if (!valid) return fresh.owner;
-  const ScoredPartition kept = search_partition(problem, current, kPartitionTolerance);
+  if (!valid) return search_partition(problem, {}, kPartitionTolerance).owner;
+  // One search afresh, one on from the current split, sharing their tours.
+  const std::vector<ScoredPartition> found =
+      search_partitions(problem, {{}, current}, kPartitionTolerance);
+  const ScoredPartition& fresh = found[0];
+  const ScoredPartition& kept = found[1];
   return better_partition(fresh, kept, kPartitionTolerance) ? fresh.owner : kept.owner;
 }
 

@@ -128,10 +128,11 @@ TargetId UavAgent::select(double time, const std::vector<UavState>& team) const 
   return algorithm.select({s, belief_, state_, team, problem, time, vmax_, umax_, partition_});
 }
 
-void UavAgent::agree_partition(double time, const std::vector<UavState>& team) {
+void UavAgent::agree_partition(double time, Tick tick, const std::vector<UavState>& team) {
   const UavId proposer = partition_proposer(id_, team);
   if (proposer != id_) {
     state_.partition.clear();
+    split_team_.clear();
     for (const UavState& other : team) {
       if (other.uav == proposer && other.partition.size() == belief_.size()) {
         partition_ = other.partition;
@@ -144,6 +145,13 @@ void UavAgent::agree_partition(double time, const std::vector<UavState>& team) {
   const RolloutProblem problem =
       make_rollout_problem(mission_.scenario, belief_, state_, team,
                            selection_problem(time, team), time, vmax_, umax_);
+  std::vector<UavId> ids;
+  for (const RolloutUav& u : problem.uavs) ids.push_back(u.id);
+  // Between proposals the split sent last stands, unless the team is another than the one it
+  // was made for (a UAV joined or was lost, or this UAV has just become the proposer): then it
+  // splits at once.
+  if (ids == split_team_ && !proposal_due(tick, mission_.scenario.dt)) return;
+  split_team_ = std::move(ids);
   state_.partition =
       partition_owners(propose_partition(problem, partition_rows(partition_, problem)), problem);
 }
@@ -195,7 +203,7 @@ UavState UavAgent::step(const CameraFrame& frame, const std::vector<UavState>& t
   if (state_.pursuit != kNoTarget && (pursuit_surveyed() || pursuit_conflicts(team))) {
     state_.pursuit = kNoTarget;
   }
-  if (s.algorithm == Algorithm::rollout) agree_partition(time, team);
+  if (s.algorithm == Algorithm::rollout) agree_partition(time, frame.tick, team);
   if (state_.pursuit == kNoTarget && !coverage_) {
     state_.pursuit = select(time, team);
     state_.pursuit_since = time;

@@ -52,7 +52,7 @@ class UavAgent {
   TargetId select(double time, const std::vector<UavState>& team) const;
   // Rollout: adopts the proposer's split of the targets, and makes the next one when this UAV
   // is the proposer (team_partition.hpp).
-  void agree_partition(double time, const std::vector<UavState>& team);
+  void agree_partition(double time, Tick tick, const std::vector<UavState>& team);
   bool teammate_committed(const UavState& teammate) const;
   // With unknown paths: declares the pursuit target lost when the footprint is over its
   // prediction and the target is not there, and keeps the search pattern going.
@@ -75,6 +75,8 @@ class UavAgent {
   std::optional<Search> search_;
   // The split adopted from the proposer (owner ids in target order; empty: none heard yet).
   std::vector<UavId> partition_;
+  // As the proposer: the team (ids, ascending) its last split was made for; empty otherwise.
+  std::vector<UavId> split_team_;
 };
 
 }  // namespace uavcov

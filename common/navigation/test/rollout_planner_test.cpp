@@ -286,6 +286,64 @@ TEST(RolloutPartition, ATeamDoesNotLeaveARingOfTargetsToOneUavWhileTheOthersWait
   EXPECT_GE(ring_of(1), 1);
 }
 
+TEST(RolloutPartition, ATeamCountsTheWholeWayIntoAFarGroup) {
+  // Two groups of three targets at opposite corners of a 200 m square, a UAV over each, and
+  // UAV 2 in the middle, 110 m from the nearest target of either. A group's tour costs about
+  // 57 s; UAV 2 has nothing. It does not fly to a part ahead of time (while the part is in a
+  // teammate's view it waits), so a target given to it ages over the whole way in. Counted at
+  // half (55 s for target 1), the search handed it target 1 and UAV 1 let that target go
+  // (scenarios/clusters.yaml: tau 56 s against Algorithm 3's 41.6 s); counted in full (110 s)
+  // each group stays with the UAV over it.
+  RolloutProblem p;
+  p.self = 1;
+  p.time = 0.0;
+  p.limits = paper_limits();
+  p.uavs = {{1, Vec2(20.0, 20.0), Vec2(1.0, 0.0), kNoTarget},
+            {2, Vec2(100.0, 100.0), Vec2(1.0, 0.0), kNoTarget},
+            {3, Vec2(180.0, 180.0), Vec2(-1.0, 0.0), kNoTarget}};
+  p.targets = {target(1, 0.0, standing(Vec2(8.0, 12.0))),
+               target(2, 0.0, standing(Vec2(32.0, 12.0))),
+               target(3, 0.0, standing(Vec2(20.0, 34.0))),
+               target(4, 0.0, standing(Vec2(168.0, 168.0))),
+               target(5, 0.0, standing(Vec2(192.0, 168.0))),
+               target(6, 0.0, standing(Vec2(180.0, 146.0)))};
+  EXPECT_EQ(balanced_partition(p), (std::vector<int>{0, 0, 0, 2, 2, 2}));
+}
+
+TEST(RolloutPartition, SearchesFromSeveralStartsShareWorkNotResults) {
+  // GIVEN four UAVs and twenty targets on loops of a 150 m square (team4's size)
+  RolloutProblem p;
+  p.self = 1;
+  p.time = 40.0;
+  p.limits = paper_limits();
+  for (UavId i = 1; i <= 4; ++i) {
+    p.uavs.push_back({i, Vec2(30.0 + 30.0 * i, 20.0 + 25.0 * (i % 3)), Vec2(1.0, 0.0), kNoTarget});
+  }
+  for (TargetId j = 1; j <= 20; ++j) {
+    const Vec2 centre(7.0 * j, 150.0 - 6.5 * j + 30.0 * std::sin(1.3 * j));
+    const double radius = 10.0 + j % 5, rate = 0.01 + 0.002 * (j % 4);
+    p.targets.push_back(target(j, 0.0, [centre, radius, rate](double t) {
+      return Vec2(centre + radius * Vec2(std::cos(rate * t), std::sin(rate * t)));
+    }));
+  }
+  const std::vector<int> all_to_one(20, 0), rotated = [] {
+    std::vector<int> r(20);
+    for (int j = 0; j < 20; ++j) r[static_cast<std::size_t>(j)] = j % 4;
+    return r;
+  }();
+  // WHEN the searches run together THEN each gives what it gives alone, to the last bit
+  const std::vector<ScoredPartition> together =
+      search_partitions(p, {{}, all_to_one, rotated}, kPartitionTolerance);
+  ASSERT_EQ(together.size(), 3u);
+  const std::vector<std::vector<int>> starts = {{}, all_to_one, rotated};
+  for (std::size_t k = 0; k < starts.size(); ++k) {
+    const ScoredPartition alone = search_partition(p, starts[k], kPartitionTolerance);
+    EXPECT_EQ(together[k].owner, alone.owner) << "start " << k;
+    EXPECT_EQ(together[k].costs, alone.costs) << "start " << k;
+  }
+  EXPECT_EQ(together[0].owner, balanced_partition(p));
+}
+
 TEST(RolloutCost, ASpeedBoundOnlySavesWorkNeverChangesTheCost) {
   // GIVEN a team of four and twelve targets crossing a 150 m square, some of them flown over
   // WHEN every target carries the bound of its speed (which lets the played-out future skip the

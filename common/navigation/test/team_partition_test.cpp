@@ -85,6 +85,14 @@ TEST(ProposePartition, SearchesOnFromTheCurrentSplitOrAfresh) {
   EXPECT_EQ(propose_partition(p, {0, -1, 0}), best);
 }
 
+TEST(ProposalDue, EveryHalfSecondCountedFromTickZero) {
+  for (Tick k = 0; k <= 20; ++k) EXPECT_EQ(proposal_due(k, 0.1), k % 5 == 0) << "tick " << k;
+  // Ticks of 0.3 s: every other one (0.5 s rounds to 2 ticks); of 1 s or more: every one.
+  EXPECT_TRUE(proposal_due(4, 0.3));
+  EXPECT_FALSE(proposal_due(5, 0.3));
+  for (Tick k = 0; k <= 3; ++k) EXPECT_TRUE(proposal_due(k, 1.0));
+}
+
 class AgreedPartition : public ::testing::Test {
  protected:
   AgreedPartition() {
@@ -177,6 +185,34 @@ TEST_F(AgreedPartition, WhenTheProposerIsLostTheNextSmallestIdProposesAtOnce) {
   // And the next tick plans inside it.
   two.step(frame(2, 4), {});
   EXPECT_EQ(two.agreed_partition(), std::vector<UavId>(5, 2));
+}
+
+TEST_F(AgreedPartition, TheProposerKeepsItsSplitBetweenProposals) {
+  UavAgent one(mission_, 1), two(mission_, 2);
+  const UavState s2 = two.initial_state();
+  UavState s1 = one.step(frame(1, 0), {s2});
+  const std::vector<UavId> split = s1.partition;
+  ASSERT_TRUE(std::any_of(split.begin(), split.end(), [](UavId owner) { return owner == 2; }));
+  // GIVEN UAV 2 is heard far away from tick 1 on: a fresh split would give UAV 1 everything
+  UavState far = s2;
+  far.position = Vec2(600.0, 600.0);
+  // THEN ticks 1-4 still send the split of tick 0, and tick 5 (0.5 s of 0.1 s ticks) the new one
+  for (Tick k = 1; k <= 4; ++k) {
+    s1 = one.step(frame(1, k), {far});
+    ASSERT_EQ(s1.partition, split) << "tick " << k;
+  }
+  s1 = one.step(frame(1, 5), {far});
+  EXPECT_EQ(s1.partition, std::vector<UavId>(5, 1));
+}
+
+TEST_F(AgreedPartition, ATeamChangeBetweenProposalsIsSplitForAtOnce) {
+  UavAgent one(mission_, 1), two(mission_, 2);
+  UavState s1 = one.step(frame(1, 0), {two.initial_state()});
+  ASSERT_TRUE(std::any_of(s1.partition.begin(), s1.partition.end(),
+                          [](UavId owner) { return owner == 2; }));
+  // UAV 2 is no longer heard at tick 1, between two proposals: its targets go at once.
+  s1 = one.step(frame(1, 1), {});
+  EXPECT_EQ(s1.partition, std::vector<UavId>(5, 1));
 }
 
 TEST_F(AgreedPartition, OtherAlgorithmsSendNoSplit) {
