@@ -114,11 +114,15 @@ Leg plan_leg(const Vec2& position, const Vec2& heading, const Vec2& q,
 Leg plan_leg_to(const Vec2& position, const Vec2& heading,
                 const std::function<Vec2(double)>& predict, double now,
                 const RolloutLimits& limits, Vec2* point) {
-  double arrival = now;
   Vec2 q = predict(now);
   Leg leg = plan_leg(position, heading, q, limits);
+  double previous = std::numeric_limits<double>::quiet_NaN();
   for (int i = 0; i < kInterceptIterations; ++i) {
-    arrival = now + leg.duration();
+    const double arrival = now + leg.duration();
+    // The same arrival as the iteration before: the same point and leg in every iteration left,
+    // to the last bit, so they are not computed.
+    if (arrival == previous) break;
+    previous = arrival;
     q = predict(arrival);
     leg = plan_leg(position, heading, q, limits);
   }
