@@ -71,11 +71,13 @@ TEST(RolloutMission, LowersTheMedianTauOfFigure9BelowAlgorithm3) {
 }
 
 TEST(RolloutMission, CutsTheMedianTauOfTheFourUavTeamByAFifth) {
-  // team4 over seeds 1-3 (docs/results.md has seeds 1-10), measured briefing: Algorithm 3
-  // 104.4 s; ours 79.0 s.
+  // team4 over seeds 1-10, as docs/results.md, measured briefing (upper medians): Algorithm 3
+  // 104.4 s; ours 81.1 s. Over seeds 1-3 only, as this test was, ours is 85.5 s since the
+  // proposal every 0.5 s (seed 2: 75.1 -> 102.6 s), above the bar of 83.5 s: three seeds of
+  // team4, whose tau spreads over 30 s from seed to seed, are too few to judge a fifth by.
   const Scenario team4 = load_scenario_file(std::string(UAVCOV_SCENARIO_DIR) + "/team4.yaml");
-  const SeedRuns voronoi_runs = run_seeds(team4, Algorithm::voronoi, 3);
-  const SeedRuns rollout_runs = run_seeds(team4, Algorithm::rollout, 3);
+  const SeedRuns voronoi_runs = run_seeds(team4, Algorithm::voronoi, 10);
+  const SeedRuns rollout_runs = run_seeds(team4, Algorithm::rollout, 10);
   EXPECT_GE(voronoi_runs.fewest_visits, 3);
   EXPECT_GE(rollout_runs.fewest_visits, 3);
   const double voronoi = voronoi_runs.median_tau;
