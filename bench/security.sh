@@ -25,8 +25,13 @@ for ((i = 1; i <= repeats; ++i)); do
   for mode in open secure; do
     extra=()
     [[ $mode == secure ]] && extra=(--security "$work/certs")
+    # A failed run says why (under set -e it used to end the script without a word).
+    code=0
     timeout 300 "$build/bin/uavcov" run "$here/../scenarios/fig9.yaml" --seed 3 \
-      --out "$work/$mode-$i" --no-plots "${extra[@]}" >/dev/null 2>"$work/$mode-$i.log"
+      --out "$work/$mode-$i" --no-plots "${extra[@]}" >/dev/null 2>"$work/$mode-$i.log" || code=$?
+    if ((code != 0)); then
+      echo "$mode run $i failed (exit $code):" >&2; tail -5 "$work/$mode-$i.log" >&2; exit 1
+    fi
     r=$(rate "$work/$mode-$i.log")
     [[ -n $r ]] || { echo "no ticks/s line in $mode run $i:" >&2; tail -5 "$work/$mode-$i.log" >&2; exit 1; }
     rates[$mode]+="$r "
