@@ -48,7 +48,8 @@ bool Stepper::run(const std::vector<Node*>& nodes, double deadline,
 
 }  // namespace nodes
 
-MissionReport run_in_process(const Scenario& scenario, std::shared_ptr<const Terrain> terrain) {
+MissionReport run_in_process(const Scenario& scenario, std::shared_ptr<const Terrain> terrain,
+                             InProcessOptions options) {
   nodes::ManualTimebase time;
   bus::MemoryBus bus(time);
   nodes::NullLog log;
@@ -56,6 +57,14 @@ MissionReport run_in_process(const Scenario& scenario, std::shared_ptr<const Ter
   const auto monitor_bus = bus.join("monitor");
   nodes::MonitorConfig monitor_config;
   monitor_config.runner = "in-process";
+  // The world counts each tick's coverage for its cameras; the monitor records that count rather
+  // than making it again from the same truth and positions (WorldNode::coverage checks they are).
+  const nodes::WorldNode* world_node = nullptr;
+  if (options.shared_coverage) {
+    monitor_config.coverage_of = [&world_node](Tick k, const std::vector<UavState>& states) {
+      return world_node != nullptr ? world_node->coverage(k, states) : nullptr;
+    };
+  }
   nodes::MonitorNode monitor(monitor_config, *monitor_bus, time, log);
 
   std::vector<UavId> ids;
@@ -78,6 +87,7 @@ MissionReport run_in_process(const Scenario& scenario, std::shared_ptr<const Ter
   config.terrain = std::move(terrain);
   config.mission_id = "in-process";
   nodes::WorldNode world(std::move(config), *world_bus, time, log);
+  world_node = &world;
 
   std::vector<nodes::Node*> all = {&monitor};
   for (const auto& u : uavs) all.push_back(u.get());

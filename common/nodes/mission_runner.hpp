@@ -15,8 +15,16 @@
 
 namespace uavcov {
 
+struct InProcessOptions {
+  // The monitor records the coverage the world counted for its cameras at each tick (the same
+  // function of the same truth and positions: WorldNode::coverage checks they are) instead of
+  // counting it again; false: it counts every tick itself, as a monitor of its own process does.
+  bool shared_coverage = true;
+};
+
 // @throws std::runtime_error when the mission cannot fly (condition (21)) or does not end.
-MissionReport run_in_process(const Scenario& scenario, std::shared_ptr<const Terrain> terrain);
+MissionReport run_in_process(const Scenario& scenario, std::shared_ptr<const Terrain> terrain,
+                             InProcessOptions options = {});
 
 namespace nodes {
 

@@ -24,6 +24,9 @@ std::string uav_topic(UavId id) { return "uav_state/uav" + std::to_string(id); }
 // The entry of `tick` in a tick-ordered window, made if absent.
 template <typename T>
 T& entry(std::deque<std::pair<Tick, T>>& window, Tick tick) {
+  // Nearly always the newest: at the back (an insert at the front of an empty deque takes a new
+  // block every time).
+  if (window.empty() || window.back().first < tick) return window.emplace_back(tick, T{}).second;
   auto it = std::lower_bound(window.begin(), window.end(), tick,
                              [](const auto& e, Tick t) { return e.first < t; });
   if (it == window.end() || it->first != tick) it = window.insert(it, {tick, T{}});
@@ -200,7 +203,7 @@ void MonitorNode::record(Tick k) {
     log_.info("joined late: statistics cover t >= " + std::to_string(s.time_of(k)) + " s");
   }
   const std::vector<TargetTruth>& truth = (*find(truth_, k))->targets;
-  take(k, truth, clock.states);
+  take(k, truth, clock.states, config_.coverage_of ? config_.coverage_of(k, clock.states) : nullptr);
   if (config_.on_tick) {
     config_.on_tick({*mission_, *terrain_, clock, **find(truth_, k), recorder_->tau_so_far(k), topics_});
   }
@@ -211,10 +214,14 @@ void MonitorNode::record(Tick k) {
 }
 
 void MonitorNode::take(Tick k, const std::vector<TargetTruth>& truth,
-                       const std::vector<UavState>& states) {
+                       const std::vector<UavState>& states, const TickCoverage* coverage) {
   const Scenario& s = mission_->mission.scenario;
   if (!recorder_) recorder_.emplace(s, terrain_->terrain, k);
-  recorder_->record(k, truth, states);
+  if (coverage != nullptr) {
+    recorder_->record(k, truth, states, *coverage);
+  } else {
+    recorder_->record(k, truth, states);
+  }
   for (const UavState& st : states) {
     worst_state_age_ = std::max(worst_state_age_, s.time_of(k) - st.time);
   }

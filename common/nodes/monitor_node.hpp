@@ -38,6 +38,10 @@ struct MonitorConfig {
   std::filesystem::path checkpoint;
   double checkpoint_period = 0.5;  // s between commits of the checkpoint (wall time)
   std::function<void(const MonitorTick&)> on_tick = {};  // after each recorded tick, if set
+  // In process: the coverage the world counted at a tick for the states given (WorldNode::
+  // coverage), which the monitor then records instead of counting it again; null, or unset
+  // (a monitor of its own process): the monitor counts it.
+  std::function<const TickCoverage*(Tick, const std::vector<UavState>&)> coverage_of = {};
 };
 
 class MonitorNode final : public Node {
@@ -83,7 +87,9 @@ class MonitorNode final : public Node {
   bool complete(Tick k) const;
   void record(Tick k);
   // One tick into the statistics (recorded now, or replayed from the checkpoint).
-  void take(Tick k, const std::vector<TargetTruth>& truth, const std::vector<UavState>& states);
+  // `coverage`: the tick's, counted already (MonitorConfig::coverage_of), or null.
+  void take(Tick k, const std::vector<TargetTruth>& truth, const std::vector<UavState>& states,
+            const TickCoverage* coverage = nullptr);
   void resume_from_checkpoint();
   CheckpointSummary summary() const;
   void commit_checkpoint(bool now);

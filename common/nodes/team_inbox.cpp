@@ -1,5 +1,7 @@
 #include "team_inbox.hpp"
 
+#include "trust.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -9,6 +11,25 @@ namespace {
 // Sequence numbers remembered per teammate to tell a state relayed twice from a new one.
 constexpr std::uint64_t kSequencesKept = 256;
 }  // namespace
+
+bool TeamInbox::SequenceWindow::insert(std::uint64_t sequence) {
+  const auto begin = sorted_.begin() + static_cast<std::ptrdiff_t>(begin_);
+  // Nearly always the newest: it goes at the end.
+  const auto at = sorted_.empty() || sorted_.back() < sequence
+                      ? sorted_.end()
+                      : std::lower_bound(begin, sorted_.end(), sequence);
+  if (at != sorted_.end() && *at == sequence) return false;
+  if (at == begin && sorted_.size() - begin_ == kSequencesKept) {
+    return true;  // older than every one kept: a set would take it and drop it at once
+  }
+  sorted_.insert(at, sequence);
+  if (sorted_.size() - begin_ > kSequencesKept) ++begin_;
+  if (begin_ >= kSequencesKept) {  // the forgotten ones go in one move, not one at a time
+    sorted_.erase(sorted_.begin(), sorted_.begin() + static_cast<std::ptrdiff_t>(begin_));
+    begin_ = 0;
+  }
+  return true;
+}
 
 TeamInbox::TeamInbox(const Scenario& scenario, UavId self)
     : dt_(scenario.dt), region_(scenario.region), comm_(scenario.comm), self_(self) {
@@ -29,8 +50,7 @@ bool TeamInbox::offer(const UavState& state, Tick now, const Vec2& own) {
   if (state.uav == self_) return true;
   Peer& p = peer(state.uav);
   // The same state again (a clock that relays it twice, a state sent again): one message.
-  if (state.sequence != 0 && !p.offered.insert(state.sequence).second) return true;
-  while (p.offered.size() > kSequencesKept) p.offered.erase(p.offered.begin());
+  if (state.sequence != 0 && !p.offered.insert(state.sequence)) return true;
   Tick due = now;
   if (p.channel) {
     const auto delivered =
@@ -38,7 +58,16 @@ bool TeamInbox::offer(const UavState& state, Tick now, const Vec2& own) {
     if (!delivered) return false;
     due = now + (*delivered - std::max<Tick>(state.tick, 0));
   }
-  p.held.emplace(due, state);
+  // After every one held that is due no later (a multimap's order); into a spare slot, whose
+  // buffers the copy reuses.
+  if (p.held_count == p.held.size()) p.held.emplace_back();
+  const auto held_end = p.held.begin() + static_cast<std::ptrdiff_t>(p.held_count);
+  const auto at = std::upper_bound(p.held.begin(), held_end, due,
+                                   [](Tick t, const Held& h) { return t < h.due; });
+  std::rotate(at, held_end, held_end + 1);
+  at->due = due;
+  at->state = state;
+  ++p.held_count;
   return true;
 }
 
@@ -63,9 +92,12 @@ void TeamInbox::deliver(Peer& p, const UavState& state) {
     ++r.received;
   }
   p.unmerged.insert(p.unmerged.end(), state.observed.begin(), state.observed.end());
-  if (!p.newest || state.tick > p.newest->tick) {
-    p.newest = state;
-    p.newest->observed.clear();
+  if (!p.newest) {
+    p.newest.emplace();
+    assign_pose(*p.newest, state);
+    p.news = true;
+  } else if (state.tick > p.newest->tick) {
+    assign_pose(*p.newest, state);
     p.news = true;
   }
 }
@@ -86,13 +118,15 @@ UavState TeamInbox::flown_forward(const UavState& state, Tick to) const {
   return s;
 }
 
-std::vector<UavState> TeamInbox::team_at(Tick k) {
-  std::vector<UavState> team;
+const std::vector<UavState>& TeamInbox::team_at(Tick k) {
+  std::size_t members = 0;
   for (auto& [id, p] : peers_) {
-    for (auto due = p.held.begin(); due != p.held.end() && due->first <= k;) {
-      deliver(p, due->second);
-      due = p.held.erase(due);
-    }
+    std::size_t due = 0;
+    for (; due < p.held_count && p.held[due].due <= k; ++due) deliver(p, p.held[due].state);
+    // The delivered ones become spare slots, behind those still held.
+    const auto held_end = p.held.begin() + static_cast<std::ptrdiff_t>(p.held_count);
+    std::rotate(p.held.begin(), p.held.begin() + static_cast<std::ptrdiff_t>(due), held_end);
+    p.held_count -= due;
     if (!p.newest) continue;
     if (p.news) p.last_news = k;
     p.news = false;
@@ -101,18 +135,25 @@ std::vector<UavState> TeamInbox::team_at(Tick k) {
     const Tick age = std::max<Tick>(0, k - p.newest->tick);
     ++r.age_ticks[std::min<std::size_t>(static_cast<std::size_t>(age), kAgeBins - 1)];
     if (static_cast<double>(age) * dt_ > comm_.max_age) continue;  // too old to act on
-    UavState s = comm_.dead_reckoning && age > 0 ? flown_forward(*p.newest, k) : *p.newest;
-    s.observed = std::move(p.unmerged);
+    if (members == team_.size()) team_.emplace_back();
+    UavState& s = team_[members++];
+    if (comm_.dead_reckoning && age > 0) {
+      s = flown_forward(*p.newest, k);
+    } else {
+      assign_pose(s, *p.newest);
+    }
+    // The sightings change hands; the buffer handed on last tick takes the next ones.
+    s.observed.swap(p.unmerged);
     p.unmerged.clear();
-    team.push_back(std::move(s));
   }
-  return team;
+  team_.resize(members);
+  return team_;
 }
 
 void TeamInbox::forget(UavId id) {
   const auto it = peers_.find(id);
   if (it == peers_.end()) return;
-  it->second.held.clear();
+  it->second.held_count = 0;
   it->second.unmerged.clear();
   it->second.newest.reset();
 }

@@ -10,7 +10,6 @@
 
 #include <map>
 #include <optional>
-#include <set>
 #include <vector>
 
 namespace uavcov::nodes {
@@ -35,7 +34,8 @@ class TeamInbox {
   // counted, and the team is returned as the decisions should see it: each teammate's newest
   // state no older than max_age (flown forward to tick k with dead reckoning), carrying the
   // sightings of every state of it delivered since the last call. Call once per tick stepped.
-  std::vector<UavState> team_at(Tick k);
+  // The team is the inbox's own buffer (reused from tick to tick), valid until the next call.
+  const std::vector<UavState>& team_at(Tick k);
 
   // A teammate that left (real time: liveliness lost; lockstep: missing from the clock): its
   // held states go; its counts stay.
@@ -48,12 +48,35 @@ class TeamInbox {
   std::vector<LinkReceipt> receipts() const;
 
  private:
+  // The newest kept sequence numbers seen (at most `kept`), to tell a state relayed twice from a
+  // new one: a sorted vector whose oldest entries are dropped in batches, as they grow by one a
+  // tick (a std::set's node per state cost an allocation and a free every tick).
+  class SequenceWindow {
+   public:
+    // Whether `sequence` is new among the newest kept; it is then remembered (the oldest kept
+    // forgotten beyond the kept count), exactly as a set trimmed to its newest kept would.
+    bool insert(std::uint64_t sequence);
+
+   private:
+    std::vector<std::uint64_t> sorted_;
+    std::size_t begin_ = 0;  // sorted_[begin_, end) are the ones kept
+  };
+
+  // A delivered state held for its latency.
+  struct Held {
+    Tick due = 0;
+    UavState state;
+  };
+
   struct Peer {
     std::optional<LinkChannel> channel;
-    std::multimap<Tick, UavState> held;     // by the tick they are due
-    std::optional<UavState> newest;         // newest delivered (by pose tick)
+    // By the tick they are due, in the order offered among equal ones. [0, held_count) are held;
+    // the rest are spare slots, whose buffers the next offers reuse.
+    std::vector<Held> held;
+    std::size_t held_count = 0;
+    std::optional<UavState> newest;         // newest delivered (by pose tick), without sightings
     std::vector<Observation> unmerged;      // sightings delivered, not handed on yet
-    std::set<std::uint64_t> offered;        // recent sequence numbers seen (duplicates)
+    SequenceWindow offered;                 // recent sequence numbers seen (duplicates)
     LinkReceipt receipt;
     Tick last_news = -1;                    // own tick at which the newest state came
     bool news = false;
@@ -69,6 +92,7 @@ class TeamInbox {
   UavId self_;
   std::optional<LinkModel> model_;
   std::map<UavId, Peer> peers_;
+  std::vector<UavState> team_;  // team_at's, kept for its buffers
 };
 
 }  // namespace uavcov::nodes

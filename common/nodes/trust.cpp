@@ -18,6 +18,25 @@ bool same_time(double a, double b) {
 
 }  // namespace
 
+void assign_pose(UavState& to, const UavState& from) {
+  // Every field but `observed`: one added to UavState must be added here too.
+  static_assert(sizeof(void*) != 8 || sizeof(UavState) == 160,
+                "UavState changed: copy its new fields in assign_pose");
+  to.uav = from.uav;
+  to.tick = from.tick;
+  to.time = from.time;
+  to.position = from.position;
+  to.heading = from.heading;
+  to.speed = from.speed;
+  to.turn_rate = from.turn_rate;
+  to.pursuit = from.pursuit;
+  to.pursuit_since = from.pursuit_since;
+  to.mode = from.mode;
+  to.observed.clear();
+  to.partition = from.partition;
+  to.sequence = from.sequence;
+}
+
 void add_counts(Counts& into, const Counts& more) {
   for (const auto& [why, n] : more) into[why] += n;
 }
@@ -104,8 +123,15 @@ void FrameLog::add(const CameraFrame& frame) {
     // A frame of a tick already kept (a clock resent) changes nothing; an older one is stale.
     return;
   }
-  kept.emplace_back(frame.tick, frame.seen);
-  while (!kept.empty() && kept.front().first <= frame.tick - kFramesKept) kept.pop_front();
+  // The frames that fall out of the window go first, so that the newest takes over the buffer
+  // of the last of them (a frame a tick, its copy would otherwise allocate every tick).
+  std::vector<Observation> seen;
+  while (!kept.empty() && kept.front().first <= frame.tick - kFramesKept) {
+    seen = std::move(kept.front().second);
+    kept.pop_front();
+  }
+  seen.assign(frame.seen.begin(), frame.seen.end());
+  kept.emplace_back(frame.tick, std::move(seen));
 }
 
 void FrameLog::add(const ClockSample& clock) {
@@ -121,8 +147,12 @@ FrameLog::Verdict FrameLog::check(UavId uav, Tick state_tick,
     return Verdict::later;
   }
   if (frame_tick < it->second.front().first) return Verdict::earlier;
-  for (const auto& [tick, observed] : it->second) {
-    if (tick == frame_tick) return observed == seen ? Verdict::verified : Verdict::mismatch;
+  // From the newest (nearly always the one: a state answers the latest frame); ticks ascend.
+  for (auto kept = it->second.rbegin(); kept != it->second.rend() && kept->first >= frame_tick;
+       ++kept) {
+    if (kept->first == frame_tick) {
+      return kept->second == seen ? Verdict::verified : Verdict::mismatch;
+    }
   }
   return Verdict::mismatch;
 }

@@ -51,6 +51,11 @@ namespace fault {
 inline constexpr const char* kIdInUse = "another writer publishes this UAV's id";
 }  // namespace fault
 
+// `from` without its sightings into `to`, whose buffers are reused: the poses a receiver keeps
+// (the reference of the next state's reach, a teammate's newest) without a copy of the
+// sightings, which travel on their own.
+void assign_pose(UavState& to, const UavState& from);
+
 // Ticks a receiver accepts ahead of its own clock: a teammate's clock may run ahead of ours by
 // the samples in flight. (The world takes a UAV's state at most one tick ahead.)
 inline constexpr Tick kTickWindow = bus::kLockstepWindow;

@@ -227,9 +227,11 @@ void UavNode::raise_id_fault(const std::string& detail) {
 void UavNode::check_own_relay(const ClockSample& clock) {
   for (const UavState& s : clock.states) {
     if (s.uav != config_.id) continue;
-    const auto ours = std::find_if(published_.begin(), published_.end(),
-                                   [&](const UavState& p) { return p.tick == s.tick; });
-    if (ours == published_.end() || ours->position != s.position || ours->heading != s.heading) {
+    // From the newest: the clock relays the state we answered it with. Ticks ascend.
+    const auto ours = std::find_if(published_.rbegin(), published_.rend(),
+                                   [&](const UavState& p) { return p.tick <= s.tick; });
+    if (ours == published_.rend() || ours->tick != s.tick || ours->position != s.position ||
+        ours->heading != s.heading) {
       raise_id_fault("the clock of tick " + std::to_string(clock.tick) +
                      " relays a state we did not write");
     }
@@ -332,7 +334,7 @@ void UavNode::step(const ClockSample& clock, const CameraFrame& frame) {
   } else {
     heard = heard_team();
   }
-  std::vector<UavState> modelled = inbox_->team_at(frame.tick);
+  const std::vector<UavState>& modelled = inbox_->team_at(frame.tick);
   const std::vector<UavState>& team =
       inbox_->modelled() ? modelled : lockstep() ? clock.states : heard;
   UavState next = agent_->step(frame, team);

@@ -75,6 +75,16 @@ Counts WorldNode::dropped() const {
   return all;
 }
 
+const TickCoverage* WorldNode::coverage(Tick k, const std::vector<UavState>& states) const {
+  if (k != coverage_tick_ || states.size() != positions_.size()) return nullptr;
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    if (states[i].uav != positions_[i].uav || states[i].position != positions_[i].position) {
+      return nullptr;
+    }
+  }
+  return &coverage_;
+}
+
 std::shared_ptr<const StateSample> WorldNode::checked(
     const std::shared_ptr<const StateSample>& sample, bus::WriterId writer, UavSlot& slot) {
   const UavState& s = sample->state;
@@ -104,8 +114,8 @@ std::shared_ptr<const StateSample> WorldNode::checked(
       ++dropped_[reason::kNotFramed];
       return nullptr;
   }
-  slot.accepted = result->state;
-  slot.accepted->observed.clear();
+  if (!slot.accepted) slot.accepted.emplace();
+  assign_pose(*slot.accepted, result->state);
   slot.accepted_from = from;
   return result;
 }
@@ -272,12 +282,11 @@ void WorldNode::publish_tick(Tick k, bool finished) {
   clock.barrier_timeouts = static_cast<std::uint64_t>(barrier_timeouts_);
   clock.states = states_for(k);
   if (!finished) {
-    std::vector<UavPosition> positions;
-    positions.reserve(clock.states.size());
-    for (const UavState& s : clock.states) positions.push_back({s.uav, s.position});
-    const TickCoverage coverage =
-        compute_coverage(config_.scenario.camera, *config_.terrain, truth, positions);
-    clock.frames = sim_.camera_frames(k, truth, positions, coverage);
+    positions_.clear();
+    for (const UavState& s : clock.states) positions_.push_back({s.uav, s.position});
+    compute_coverage(config_.scenario.camera, *config_.terrain, truth, positions_, coverage_);
+    coverage_tick_ = k;
+    sim_.camera_frames(k, truth, positions_, coverage_, clock.frames);
     for (const CameraFrame& f : clock.frames) {
       uavs_[f.uav].framed = k;
       sent_frames_.add(f);

@@ -61,6 +61,10 @@ class WorldNode final : public Node {
   // Every state sample dropped so far, by reason (trust.hpp), malformed ones included: what the
   // clock tells the monitor.
   Counts dropped() const;
+  // The coverage the world counted for its cameras at tick `k`, when `states` are the ones it
+  // counted it for (their ids and positions); null otherwise. The in-process monitor records it
+  // instead of counting the same truth and positions again (compute_coverage, DESIGN.md).
+  const TickCoverage* coverage(Tick k, const std::vector<UavState>& states) const;
 
  private:
   struct UavSlot {
@@ -115,6 +119,10 @@ class WorldNode final : public Node {
   Plausibility trust_;
   WriterBinding binding_;
   FrameLog sent_frames_;  // what the camera told each UAV: its states' sightings are checked
+  // publish_tick's, kept for their buffers (the frames and the truth go out in the samples).
+  std::vector<UavPosition> positions_;
+  TickCoverage coverage_;
+  Tick coverage_tick_ = -1;  // the tick of coverage_ and positions_
   Counts dropped_;
 };
 

@@ -5,6 +5,7 @@ add_executable(uavcov_nodes_tests
   mission_runner_test.cpp
   protocol_test.cpp
   rollout_mission_test.cpp
+  team_inbox_test.cpp
   terrain_mission_test.cpp
   unknown_paths_test.cpp
 )

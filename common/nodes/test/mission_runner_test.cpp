@@ -2,6 +2,8 @@
 #include "mission_runner.hpp"
 
 #include "pursuit_selection.hpp"
+#include "scenario_loader.hpp"
+#include "terrain_factory.hpp"
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -219,6 +221,30 @@ TEST(MissionRunner, EachUavClaimsWhatItsOwnCameraSaw) {
   }
   EXPECT_GT(claimed_visits, 0);
   EXPECT_NEAR(r.max_claimed_revisit, r.max_revisit, s.dt + 1e-9);
+}
+
+// run_in_process hands the world's coverage count to the monitor (MonitorConfig::coverage_of):
+// the report must be the one of a monitor that counts every tick itself, as its own process
+// does. Figure 11 flies over terrain, where the count looks along the line of sight.
+TEST(MissionRunner, TheWorldsCoverageCountIsTheOneTheMonitorWouldMake) {
+  const Scenario s =
+      load_scenario_file(std::string(UAVCOV_SCENARIO_DIR) + "/fig11.yaml", {"duration=150"});
+  const auto terrain = make_terrain(s);
+  const MissionReport shared = run_in_process(s, terrain);
+  InProcessOptions own_count;
+  own_count.shared_coverage = false;
+  const MissionReport counted = run_in_process(s, terrain, own_count);
+  ASSERT_FALSE(shared.visits.empty());
+  expect_same_visits(shared, counted);
+  expect_same_trajectories(shared, counted);
+  EXPECT_EQ(shared.max_revisit, counted.max_revisit);
+  EXPECT_EQ(shared.occluded_moments, counted.occluded_moments);
+  EXPECT_EQ(shared.ticks_recorded, counted.ticks_recorded);
+  ASSERT_EQ(shared.gaps.size(), counted.gaps.size());
+  for (std::size_t i = 0; i < shared.gaps.size(); ++i) {
+    EXPECT_EQ(shared.gaps[i].start, counted.gaps[i].start) << "gap " << i;
+    EXPECT_EQ(shared.gaps[i].end, counted.gaps[i].end) << "gap " << i;
+  }
 }
 
 }  // namespace
