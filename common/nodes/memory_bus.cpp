@@ -32,7 +32,8 @@ struct Participant {
 
 struct ReaderRecord {
   virtual ~ReaderRecord() = default;
-  virtual void deliver(const std::shared_ptr<const void>& sample, WriterId writer) = 0;
+  // `sample` is the delivery's own reference, handed on (no count taken and dropped again).
+  virtual void deliver(std::shared_ptr<const void> sample, WriterId writer) = 0;
   Participant* participant = nullptr;
   Topic topic{};
   bool on_arrival = false;
@@ -43,8 +44,8 @@ struct ReaderRecord {
 template <typename Sample>
 struct TypedReader final : ReaderRecord {
   Handler<Sample> handler;
-  void deliver(const std::shared_ptr<const void>& sample, WriterId writer) override {
-    handler(std::static_pointer_cast<const Sample>(sample), writer);
+  void deliver(std::shared_ptr<const void> sample, WriterId writer) override {
+    handler(std::static_pointer_cast<const Sample>(std::move(sample)), writer);
   }
 };
 
@@ -351,7 +352,7 @@ std::size_t MemoryBus::deliver(std::size_t most) {
       ++delivered;
       d.in_arrival_handler = r.on_arrival;
       if (next.sample) {
-        r.deliver(next.sample, next.writer);
+        r.deliver(std::move(next.sample), next.writer);
       } else {
         r.on_lost(next.writer);
       }

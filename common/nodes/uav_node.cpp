@@ -108,6 +108,7 @@ void UavNode::on_mission(const std::shared_ptr<const MissionSample>& sample,
   binding_ = {};
   frames_.clear();
   published_.clear();
+  published_newest_ = 0;
   newest_clock_tick_ = -1;
   pending_.clear();
   newest_.reset();
@@ -201,15 +202,15 @@ void UavNode::publish(UavState state) {
   }
   state.sequence = sequence_;
   // The pose is kept (not the sightings): what the clock relays under our id is checked against it.
-  if (published_.empty() || published_.back().tick != state.tick) {
-    UavState pose;
-    pose.uav = state.uav;
-    pose.tick = state.tick;
-    pose.time = state.time;
-    pose.position = state.position;
-    pose.heading = state.heading;
-    published_.push_back(pose);
-    while (published_.size() > static_cast<std::size_t>(kFramesKept)) published_.pop_front();
+  if (published_.empty() || published_[published_newest_].tick != state.tick) {
+    const OwnPose pose{state.tick, state.position, state.heading};
+    if (published_.size() < static_cast<std::size_t>(kFramesKept)) {
+      published_.push_back(pose);
+      published_newest_ = published_.size() - 1;
+    } else {
+      published_newest_ = (published_newest_ + 1) % published_.size();
+      published_[published_newest_] = pose;
+    }
   }
   state_writer_->write(StateSample{mission_->mission_id, config_.session, std::move(state)});
   last_write_ = last_state_ = time_.now();
@@ -228,9 +229,16 @@ void UavNode::check_own_relay(const ClockSample& clock) {
   for (const UavState& s : clock.states) {
     if (s.uav != config_.id) continue;
     // From the newest: the clock relays the state we answered it with. Ticks ascend.
-    const auto ours = std::find_if(published_.rbegin(), published_.rend(),
-                                   [&](const UavState& p) { return p.tick <= s.tick; });
-    if (ours == published_.rend() || ours->tick != s.tick || ours->position != s.position ||
+    const OwnPose* ours = nullptr;
+    for (std::size_t back = 0; back < published_.size(); ++back) {
+      const OwnPose& p =
+          published_[(published_newest_ + published_.size() - back) % published_.size()];
+      if (p.tick <= s.tick) {
+        ours = &p;
+        break;
+      }
+    }
+    if (ours == nullptr || ours->tick != s.tick || ours->position != s.position ||
         ours->heading != s.heading) {
       raise_id_fault("the clock of tick " + std::to_string(clock.tick) +
                      " relays a state we did not write");

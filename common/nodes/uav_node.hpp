@@ -120,7 +120,15 @@ class UavNode final : public Node {
   std::optional<Plausibility> trust_;
   WriterBinding binding_;     // teammates' ids to their processes (real time)
   FrameLog frames_;           // real time: every UAV's frames from our clocks
-  std::deque<UavState> published_;  // our latest states, to check what the clock relays
+  // Our latest poses, to check what the clock relays: a ring of the last kFramesKept (a deque of
+  // whole states took a new block every few ticks), the newest at published_newest_.
+  struct OwnPose {
+    Tick tick = 0;
+    Vec2 position;
+    Vec2 heading;
+  };
+  std::vector<OwnPose> published_;
+  std::size_t published_newest_ = 0;
   Tick newest_clock_tick_ = -1;
   Counts dropped_;
   Counts faults_;

@@ -253,7 +253,7 @@ std::vector<UavState> WorldNode::states_for(Tick tick) {
     }
     if (it == slot.states.begin()) continue;
     const UavState& latest = (*std::prev(it))->state;
-    UavState relayed = latest;
+    UavState& relayed = out.emplace_back(latest);
     if (slot.last_relayed && *slot.last_relayed < latest.tick) {
       relayed.observed.clear();
       for (auto s = slot.states.begin(); s != it; ++s) {
@@ -265,7 +265,6 @@ std::vector<UavState> WorldNode::states_for(Tick tick) {
       relayed.observed.clear();  // relayed already: its sightings are not news
     }
     slot.last_relayed = latest.tick;
-    out.push_back(std::move(relayed));
   }
   return out;
 }
