@@ -66,7 +66,13 @@ bool TeamInbox::offer(const UavState& state, Tick now, const Vec2& own) {
                                    [](Tick t, const Held& h) { return t < h.due; });
   std::rotate(at, held_end, held_end + 1);
   at->due = due;
-  at->state = state;
+  // Without a link model the decisions take the states as they came: only the pose and the
+  // sequence number are measured, so the sightings are not copied.
+  if (model_) {
+    at->state = state;
+  } else {
+    assign_pose(at->state, state);
+  }
   ++p.held_count;
   return true;
 }
@@ -91,7 +97,7 @@ void TeamInbox::deliver(Peer& p, const UavState& state) {
     }
     ++r.received;
   }
-  p.unmerged.insert(p.unmerged.end(), state.observed.begin(), state.observed.end());
+  if (model_) p.unmerged.insert(p.unmerged.end(), state.observed.begin(), state.observed.end());
   if (!p.newest) {
     p.newest.emplace();
     assign_pose(*p.newest, state);
@@ -135,6 +141,7 @@ const std::vector<UavState>& TeamInbox::team_at(Tick k) {
     const Tick age = std::max<Tick>(0, k - p.newest->tick);
     ++r.age_ticks[std::min<std::size_t>(static_cast<std::size_t>(age), kAgeBins - 1)];
     if (static_cast<double>(age) * dt_ > comm_.max_age) continue;  // too old to act on
+    if (!model_) continue;  // measured only (modelled())
     if (members == team_.size()) team_.emplace_back();
     UavState& s = team_[members++];
     if (comm_.dead_reckoning && age > 0) {

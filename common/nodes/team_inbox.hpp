@@ -35,6 +35,8 @@ class TeamInbox {
   // state no older than max_age (flown forward to tick k with dead reckoning), carrying the
   // sightings of every state of it delivered since the last call. Call once per tick stepped.
   // The team is the inbox's own buffer (reused from tick to tick), valid until the next call.
+  // Without a link model (!modelled()) it is empty: the links are only measured, and the
+  // decisions take the states as they came.
   const std::vector<UavState>& team_at(Tick k);
 
   // A teammate that left (real time: liveliness lost; lockstep: missing from the clock): its

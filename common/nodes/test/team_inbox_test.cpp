@@ -51,8 +51,11 @@ TEST(TeamInbox, AStateOfferedTwiceIsOneMessage) {
   inbox.team_at(1);
   EXPECT_EQ(received_from(inbox, 2), 1);
   EXPECT_TRUE(inbox.offer(state_of(2, 2, 2), 2, own));
-  inbox.team_at(2);
+  // Without a link model the links are only measured: the decisions take the states as they came.
+  ASSERT_FALSE(inbox.modelled());
+  EXPECT_TRUE(inbox.team_at(2).empty());
   EXPECT_EQ(received_from(inbox, 2), 2);
+  EXPECT_TRUE(inbox.holds(2));
 }
 
 TEST(TeamInbox, DuplicatesAreToldAmongTheNewest256SequenceNumbers) {
