@@ -181,6 +181,8 @@ wire::Mission to_wire(const MissionSample& sample) {
   m.speed_error_mps(s.estimation.speed_error);
   m.position_error_m(s.estimation.position_error);
   m.paths_known(s.estimation.paths_known);
+  m.search_mode(static_cast<std::uint8_t>(s.estimation.search));
+  m.help_age_s(s.estimation.help_age);
   m.lane_spacing_m(s.coverage_path.lane_spacing);
   m.lane_margin_m(s.coverage_path.margin);
   m.trajectory_period_s(s.output.trajectory_period);
@@ -275,6 +277,8 @@ std::optional<MissionSample> from_wire(const wire::Mission& m, std::string* why)
   c.positive(m.beta_rate(), "beta rate is not positive");
   c.non_negative(m.speed_error_mps(), "speed error is negative");
   c.non_negative(m.position_error_m(), "position error is negative");
+  enum_from_octet(c, m.search_mode(), &s.estimation.search, "search mode out of range");
+  c.non_negative(m.help_age_s(), "help age is negative");
   c.non_negative(m.lane_spacing_m(), "lane spacing is negative");
   c.non_negative(m.lane_margin_m(), "lane margin is negative");
   c.non_negative(m.trajectory_period_s(), "trajectory period is negative");
@@ -326,6 +330,7 @@ std::optional<MissionSample> from_wire(const wire::Mission& m, std::string* why)
   s.estimation.speed_error = m.speed_error_mps();
   s.estimation.position_error = m.position_error_m();
   s.estimation.paths_known = m.paths_known();
+  s.estimation.help_age = m.help_age_s();
   s.coverage_path = {m.lane_spacing_m(), m.lane_margin_m()};
   s.output.trajectory_period = m.trajectory_period_s();
   s.terrain.z_safe = m.z_safe_m();

@@ -611,7 +611,9 @@ class Reader {
           }},
          {"initial", [&](const Entry& f) {
             x.initial = choice<InitialBelief>(f);
-          }}});
+          }},
+         {"search", [&](const Entry& f) { x.search = choice<SearchMode>(f); }},
+         {"help_age", [&](const Entry& f) { x.help_age = number(f, kNonNegative, "s, 0 = no bound"); }}});
     return x;
   }
 

@@ -36,7 +36,8 @@ enum class UavMode : std::uint8_t {
   avoiding = 2,    // yielding to a teammate with a smaller id within d_safe
   coverage = 3,    // flying the boustrophedon baseline
   no_world = 4,    // the world (camera and clock) is silent: holding position
-  searching = 5,   // looking for a target that was not where it was predicted
+  searching = 5,   // looking for a target that was not where it was predicted (pursuit 0: helping
+                   // a teammate look for its own, navigation/team_search.hpp)
 };
 template <>
 struct EnumTable<UavMode> {

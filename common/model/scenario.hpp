@@ -89,6 +89,17 @@ struct EnumTable<InitialBelief> {
   };
 };
 
+// Who searches for a lost target (paths unknown): the UAV that lost it alone, or the team, a
+// teammate whose own targets can wait joining the search (navigation/team_search.hpp).
+enum class SearchMode { alone, team };
+template <>
+struct EnumTable<SearchMode> {
+  static constexpr std::array table = {
+      EnumName<SearchMode>{SearchMode::alone, "alone"},
+      EnumName<SearchMode>{SearchMode::team, "team"},
+  };
+};
+
 enum class TerrainKind { flat, procedural, grid_file };
 template <>
 struct EnumTable<TerrainKind> {
@@ -200,6 +211,8 @@ struct EstimationSpec {
   double position_error = 0.0;  // m: bound of the measured position error
   bool paths_known = true;      // the paper's assumption
   InitialBelief initial = InitialBelief::measured;
+  SearchMode search = SearchMode::team;
+  double help_age = 0.0;  // s: a UAV helps a search only while its own targets are younger; 0: no bound
 
   bool operator==(const EstimationSpec&) const = default;
 };
@@ -345,6 +358,7 @@ inline const char* to_string(PathKind k) { return enum_name(k); }
 inline const char* to_string(MotionKind k) { return enum_name(k); }
 inline const char* to_string(AvoidanceMode m) { return enum_name(m); }
 inline const char* to_string(InitialBelief b) { return enum_name(b); }
+inline const char* to_string(SearchMode m) { return enum_name(m); }
 inline const char* to_string(TerrainKind k) { return enum_name(k); }
 inline const char* to_string(RangeKind k) { return enum_name(k); }
 

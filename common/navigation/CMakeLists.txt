@@ -1,6 +1,7 @@
 # The paper's algorithms and ours: kinematics (1)-(4), the sliding-mode law (11)-(12),
 # uncertainty (13)-(16), pursuit selection (Algorithms 1-3), collision avoidance, the coverage
-# baseline, the lost-target search, the rollout planner, and one UAV's whole decision loop.
+# baseline, the lost-target search and the team joining it, the rollout planner, and one UAV's
+# whole decision loop.
 add_library(uavcov_navigation STATIC
   algorithm_registry.cpp
   collision_avoidance.cpp
@@ -11,6 +12,7 @@ add_library(uavcov_navigation STATIC
   rollout_planner.cpp
   search_pattern.cpp
   team_partition.cpp
+  team_search.cpp
   uav_agent.cpp
   uncertainty.cpp
 )

@@ -117,14 +117,23 @@ SearchPattern expanding_search(const Vec2& center, const Mat2& covariance,
   return out;
 }
 
-SearchFollower::SearchFollower(SearchPattern pattern, double arrive_radius)
-    : pattern_(std::move(pattern)), arrive_radius_(arrive_radius) {}
+SearchFollower::SearchFollower(SearchPattern pattern, double arrive_radius, double turn_radius,
+                               double pass_radius)
+    : pattern_(std::move(pattern)),
+      arrive_radius_(arrive_radius),
+      turn_radius_(turn_radius),
+      pass_radius_(pass_radius) {}
 
-Vec2 SearchFollower::target(const Vec2& position) {
-  while (index_ < pattern_.waypoints.size() &&
-         (pattern_.waypoints[index_] - position).norm() <= arrive_radius_) {
-    ++index_;
-  }
+Vec2 SearchFollower::target(const Vec2& position, const Vec2& heading) {
+  const auto reached = [&](const Vec2& waypoint) {
+    const Vec2 a = waypoint - position;
+    const double d = a.norm();
+    if (d <= arrive_radius_) return true;
+    // Inside a turning circle of radius rho tangent to the heading: d < 2 rho |sin theta|.
+    return turn_radius_ > 0.0 && d <= pass_radius_ &&
+           d * d < 2.0 * turn_radius_ * std::abs(cross(heading, a));
+  };
+  while (index_ < pattern_.waypoints.size() && reached(pattern_.waypoints[index_])) ++index_;
   if (finished()) return pattern_.waypoints.empty() ? position : pattern_.waypoints.back();
   return pattern_.waypoints[index_];
 }

@@ -42,9 +42,15 @@ SearchPattern expanding_search(const Vec2& center, const Mat2& covariance,
 // Flies a search pattern once, waypoint after waypoint.
 class SearchFollower {
  public:
-  SearchFollower(SearchPattern pattern, double arrive_radius);
-  // The waypoint to steer to from `position`, advancing past any reached.
-  Vec2 target(const Vec2& position);
+  // A waypoint is reached within `arrive_radius`, or, when `turn_radius` > 0, within
+  // `pass_radius` while it lies inside one of the two turning circles tangent to the heading:
+  // the guidance law cannot fly onto such a point without a loop, and with the point abeam it
+  // reverses every tick and stays there (a UAV once stood 260 s beside a clamped corner).
+  SearchFollower(SearchPattern pattern, double arrive_radius, double turn_radius = 0.0,
+                 double pass_radius = 0.0);
+  // The waypoint to steer to from `position` flying along `heading` (unit), advancing past any
+  // reached.
+  Vec2 target(const Vec2& position, const Vec2& heading = Vec2::Zero());
   bool finished() const { return index_ >= pattern_.waypoints.size(); }
   const SearchPattern& pattern() const { return pattern_; }
   std::size_t next_index() const { return index_; }
@@ -52,6 +58,8 @@ class SearchFollower {
  private:
   SearchPattern pattern_;
   double arrive_radius_;
+  double turn_radius_;
+  double pass_radius_;
   std::size_t index_ = 0;
 };
 

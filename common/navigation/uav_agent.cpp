@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace uavcov {
@@ -55,6 +56,8 @@ UavAgent::UavAgent(const Mission& mission, UavId id, const AgentOptions& options
   // carries may shape a decision (or a distributed UAV would plan another search than the
   // in-process one). Over high ground the true footprint is smaller and the lanes leave gaps.
   search_radius_ = footprint_radius(s.camera);
+  team_search_ = searches_ && s.algorithm != Algorithm::single_uav &&
+                 s.estimation.search == SearchMode::team;
 }
 
 UavState UavAgent::initial_state() const {
@@ -148,28 +151,68 @@ void UavAgent::agree_partition(double time, const std::vector<UavState>& team) {
       partition_owners(propose_partition(problem, partition_rows(partition_, problem)), problem);
 }
 
+SearchFollower UavAgent::plan_search(TargetId target, double time, bool helper) const {
+  const auto index = static_cast<std::size_t>(belief_.index_of(target));
+  // The searcher starts where the target is predicted now (it went straight on); a helper where
+  // it was last seen, the centre of the set it can have reached by turning (the prediction's mean
+  // keeps following the velocity of the last sighting).
+  const Vec2 centre = belief_.predict_at(index, helper ? belief_.last_seen_at(index) : time);
+  // Arrival radius as the coverage baseline's: one step of flight; a waypoint inside the turning
+  // circle is passed within half the footprint (search_pattern.hpp).
+  const double arrive = std::max(vmax_ * mission_.scenario.dt, 0.5);
+  return SearchFollower(expanding_search(centre, belief_.covariance_at(index, time), search_radius_,
+                                         mission_.scenario.region, state_.heading),
+                        arrive, umax_ > 0.0 ? vmax_ / umax_ : 0.0, 0.5 * search_radius_);
+}
+
 void UavAgent::update_search(double time) {
   // The search ends with the pursuit: the target was seen (by anyone) or a teammate took it.
   if (search_ && search_->target != state_.pursuit) search_.reset();
   if (state_.pursuit == kNoTarget) return;
   const auto index = static_cast<std::size_t>(belief_.index_of(state_.pursuit));
   const Vec2 predicted = belief_.predict_at(index, time);
-  const auto plan = [&] {
-    return expanding_search(predicted, belief_.covariance_at(index, time), search_radius_,
-                            mission_.scenario.region, state_.heading);
-  };
-  // Arrival radius as the coverage baseline's: one step of flight.
-  const double arrive = std::max(vmax_ * mission_.scenario.dt, 0.5);
   if (!search_) {
     // Lost: the prediction is well inside the footprint (half its radius) and the target is not
     // in view, or it would have been surveyed and released above.
     if ((predicted - state_.position).norm() <= 0.5 * search_radius_) {
-      search_.emplace(Search{state_.pursuit, SearchFollower(plan(), arrive)});
+      search_.emplace(Search{state_.pursuit, plan_search(state_.pursuit, time, false)});
     }
   } else if (search_->follower.finished()) {
     // The pattern covered the region and missed a moving target: start again from where it is
     // predicted now, with the covariance grown since.
-    search_->follower = SearchFollower(plan(), arrive);
+    search_->follower = plan_search(state_.pursuit, time, false);
+  }
+}
+
+void UavAgent::update_help(double time, const SearchTeamMember& sent,
+                           const std::vector<UavState>& team) {
+  std::vector<SearchTeamMember> members{sent};
+  for (const UavState& other : team) {
+    if (other.uav == id_) continue;
+    members.push_back({other.uav, other.position, other.mode == UavMode::searching, other.pursuit});
+  }
+  std::vector<SearchTargetView> targets;
+  targets.reserve(belief_.size());
+  for (std::size_t j = 0; j < belief_.size(); ++j) {
+    targets.push_back({belief_.id_at(j), belief_.predict_at(j, time), time - belief_.last_seen_at(j)});
+  }
+  const double bound = mission_.scenario.estimation.help_age;
+  const double help_age = bound > 0.0 ? bound : std::numeric_limits<double>::infinity();
+  const std::vector<SearchHelp> help = assign_search_help(members, targets, help_age);
+  const auto mine = std::find_if(help.begin(), help.end(),
+                                 [&](const SearchHelp& h) { return h.helper == id_; });
+  if (mine == help.end()) {
+    help_.reset();
+    return;
+  }
+  if (help_ && help_->target != mine->target) help_.reset();
+  if (!help_) {
+    // The helper leaves its own pursuit to the rest of the team for the time it helps.
+    state_.pursuit = kNoTarget;
+    search_.reset();
+    help_.emplace(Search{mine->target, plan_search(mine->target, time, true)});
+  } else if (help_->follower.finished()) {
+    help_->follower = plan_search(mine->target, time, true);
   }
 }
 
@@ -177,6 +220,9 @@ UavState UavAgent::step(const CameraFrame& frame, const std::vector<UavState>& t
   const Scenario& s = mission_.scenario;
   const double time = frame.time;
   const bool shares = s.algorithm != Algorithm::single_uav;
+  // This UAV as its state of this tick told the team (before this step changes it).
+  const SearchTeamMember sent{id_, state_.position, state_.mode == UavMode::searching,
+                              state_.pursuit};
 
   std::vector<const UavState*> teammates;
   for (const UavState& other : team) {
@@ -196,18 +242,19 @@ UavState UavAgent::step(const CameraFrame& frame, const std::vector<UavState>& t
     state_.pursuit = kNoTarget;
   }
   if (s.algorithm == Algorithm::rollout) agree_partition(time, team);
-  if (state_.pursuit == kNoTarget && !coverage_) {
+  if (team_search_) update_help(time, sent, team);
+  if (state_.pursuit == kNoTarget && !coverage_ && !help_) {
     state_.pursuit = select(time, team);
     state_.pursuit_since = time;
   }
 
-  if (searches_) update_search(time);
+  if (searches_ && !help_) update_search(time);
 
   Vec2 aim = state_.position;
   bool steering = false;
   UavMode mode = UavMode::idle;
-  if (search_) {
-    aim = search_->follower.target(state_.position);
+  if (help_ || search_) {
+    aim = (help_ ? help_->follower : search_->follower).target(state_.position, state_.heading);
     steering = true;
     mode = UavMode::searching;
   } else if (coverage_) {

@@ -6,6 +6,7 @@
 #include "messages.hpp"
 #include "mission.hpp"
 #include "search_pattern.hpp"
+#include "team_search.hpp"
 #include "team_partition.hpp"
 
 #include <optional>
@@ -44,6 +45,9 @@ class UavAgent {
   const std::vector<UavId>& agreed_partition() const { return partition_; }
   // The search under way (mode searching), if any.
   const SearchFollower* search() const { return search_ ? &search_->follower : nullptr; }
+  // The teammate's lost target this UAV helps search for (mode searching, no pursuit), or
+  // kNoTarget.
+  TargetId helping() const { return help_ ? help_->target : kNoTarget; }
 
  private:
   bool pursuit_surveyed() const;
@@ -57,6 +61,11 @@ class UavAgent {
   // With unknown paths: declares the pursuit target lost when the footprint is over its
   // prediction and the target is not there, and keeps the search pattern going.
   void update_search(double time);
+  // With the team search: whether this UAV helps a teammate's search now (team_search.hpp),
+  // decided from the team's states of this tick as they were sent (`sent`: this UAV's own), and
+  // keeps the helper's pattern going.
+  void update_help(double time, const SearchTeamMember& sent, const std::vector<UavState>& team);
+  SearchFollower plan_search(TargetId target, double time, bool helper) const;
 
   struct Search {
     TargetId target = 0;
@@ -73,6 +82,8 @@ class UavAgent {
   bool searches_ = false;           // paths unknown: lost targets are searched for
   double search_radius_ = 0.0;      // footprint radius the search is planned with, m
   std::optional<Search> search_;
+  bool team_search_ = false;        // teammates join a search (estimation.search: team)
+  std::optional<Search> help_;      // the teammate's search this UAV helps (mode searching)
   // The split adopted from the proposer (owner ids in target order; empty: none heard yet).
   std::vector<UavId> partition_;
 };

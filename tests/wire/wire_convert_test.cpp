@@ -206,6 +206,26 @@ TEST(WireConvert, MissionCarriesEveryAvoidanceModeAndNoOther) {
   EXPECT_FALSE(from_wire(bad, &why));
 }
 
+TEST(WireConvert, MissionCarriesTheSearchModeAndTheHelpAge) {
+  // A distributed UAV must join searches as the in-process one does.
+  std::string why;
+  for (SearchMode mode : {SearchMode::alone, SearchMode::team}) {
+    MissionSample m{"fig9-1", TimeMode::lockstep, 1.0, fig9()};
+    m.mission.scenario.estimation.search = mode;
+    m.mission.scenario.estimation.help_age = 42.5;
+    const auto back = from_wire(to_wire(m), &why);
+    ASSERT_TRUE(back) << why;
+    EXPECT_EQ(back->mission.scenario.estimation.search, mode);
+    EXPECT_EQ(back->mission.scenario.estimation.help_age, 42.5);
+  }
+  wire::Mission bad = to_wire(MissionSample{"fig9-1", TimeMode::lockstep, 1.0, fig9()});
+  bad.search_mode(2);
+  EXPECT_FALSE(from_wire(bad, &why));
+  bad = to_wire(MissionSample{"fig9-1", TimeMode::lockstep, 1.0, fig9()});
+  bad.help_age_s(-1.0);
+  EXPECT_FALSE(from_wire(bad, &why));
+}
+
 TEST(WireConvert, MissionCarriesTheTerrainTheUavsPlanFor) {
   // The rollout planner plans for half the highest point of procedural ground: a UAV over the
   // bus must get the height the in-process one reads from the scenario (it once got the

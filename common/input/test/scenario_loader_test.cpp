@@ -229,6 +229,8 @@ TEST(ScenarioLoader, MissingSectionsTakeTheDefaults) {
   EXPECT_DOUBLE_EQ(s.estimation.position_error, d.estimation.position_error);
   EXPECT_EQ(s.estimation.paths_known, d.estimation.paths_known);
   EXPECT_EQ(s.estimation.initial, InitialBelief::measured);
+  EXPECT_EQ(s.estimation.search, SearchMode::team);
+  EXPECT_DOUBLE_EQ(s.estimation.help_age, 0.0);
   EXPECT_EQ(s.uav.avoidance, AvoidanceMode::keep_apart);
   EXPECT_DOUBLE_EQ(s.coverage_path.lane_spacing, d.coverage_path.lane_spacing);
   EXPECT_DOUBLE_EQ(s.coverage_path.margin, d.coverage_path.margin);
@@ -294,6 +296,12 @@ TEST(ScenarioLoader, EveryEnumNameLoadsAndPrintsBack) {
     const Scenario s =
         load_scenario_text(kMinimal + "uav: {avoidance: " + to_string(m) + "}\n", kSource);
     EXPECT_EQ(s.uav.avoidance, m) << to_string(m);
+  }
+  for (SearchMode m : {SearchMode::alone, SearchMode::team}) {
+    const Scenario s = load_scenario_text(
+        kMinimal + "estimation: {search: " + to_string(m) + ", help_age: 45}\n", kSource);
+    EXPECT_EQ(s.estimation.search, m) << to_string(m);
+    EXPECT_DOUBLE_EQ(s.estimation.help_age, 45.0);
   }
   for (InitialBelief b : {InitialBelief::measured, InitialBelief::exact}) {
     const Scenario s =
@@ -528,6 +536,10 @@ INSTANTIATE_TEST_SUITE_P(
                 "estimation.paths_known", 32, "true or false", "yes"},
         BadCase{"EstimationInitialUnknown", "paths_known: false", "initial: guessed",
                 "estimation.initial", 32, "measured | exact", "guessed"},
+        BadCase{"EstimationSearchUnknown", "paths_known: false", "search: everyone",
+                "estimation.search", 32, "alone | team", "everyone"},
+        BadCase{"EstimationHelpAgeNegative", "paths_known: false", "help_age: -5",
+                "estimation.help_age", 32, "a non-negative number (s, 0 = no bound)", "-5"},
         BadCase{"EstimationIsAScalar",
                 "estimation:\n  speed_error: 0.2\n  position_error: 0.5\n"
                 "  paths_known: false\n",

@@ -8,6 +8,7 @@ add_executable(uavcov_navigation_tests
   rollout_planner_test.cpp
   search_pattern_test.cpp
   team_partition_test.cpp
+  team_search_test.cpp
   uav_agent_test.cpp
   uncertainty_test.cpp
 )

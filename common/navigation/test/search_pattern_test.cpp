@@ -1,6 +1,9 @@
 // The expanding-square search for a lost target.
 #include "search_pattern.hpp"
 
+#include "guidance.hpp"
+#include "kinematics.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -141,6 +144,40 @@ TEST(SearchFollower, AdvancesThroughTheWaypointsAndFinishes) {
   EXPECT_FALSE(f.finished());
   f.target(Vec2(10.0, 9.9));
   EXPECT_TRUE(f.finished());
+}
+
+TEST(SearchFollower, PassesAWaypointInsideTheTurningCircleInsteadOfStandingBesideIt) {
+  // GIVEN a UAV at the origin heading +x (Vmax 1 m/s, Umax 0.2 rad/s: turning radius 5 m) and
+  //       a waypoint 3 m abeam, then one far ahead
+  SearchPattern p;
+  p.waypoints = {Vec2(0.0, 3.0), Vec2(60.0, 3.0)};
+  const auto fly = [&](SearchFollower f) {
+    UnicycleState uav{Vec2::Zero(), Vec2(1.0, 0.0)};
+    for (int k = 0; k < 600; ++k) {  // 60 s
+      const Vec2 aim = f.target(uav.position, uav.heading);
+      const ControlInput c = sliding_mode_step(uav.heading, aim - uav.position, 1.0, 0.2, 0.1);
+      uav = integrate(uav, constrain(c, uav.heading, 1.0, 0.2), 0.1);
+    }
+    return uav.position;
+  };
+  // THEN without the pass the guidance law reverses every tick and the UAV stays beside the
+  //      first waypoint; with it the UAV goes on to the second.
+  EXPECT_LT(fly(SearchFollower(p, 0.5)).norm(), 5.0);
+  EXPECT_GT(fly(SearchFollower(p, 0.5, 5.0, 5.0)).x(), 30.0);
+}
+
+TEST(SearchFollower, PassesOnlyWithinThePassRadiusAndInsideTheTurningCircle) {
+  SearchPattern p;
+  p.waypoints = {Vec2(3.0, 0.0), Vec2(0.0, 3.0)};
+  // Straight ahead at 3 m: flown to, not passed.
+  SearchFollower ahead(p, 0.5, 5.0, 5.0);
+  expect_point(ahead.target(Vec2::Zero(), Vec2(1.0, 0.0)), 3.0, 0.0);
+  // Abeam at 3 m (inside the circle: 9 < 2 * 5 * 3): passed; the next is straight ahead.
+  SearchFollower abeam(p, 0.5, 5.0, 5.0);
+  expect_point(abeam.target(Vec2::Zero(), Vec2(0.0, 1.0)), 0.0, 3.0);
+  // Abeam at 3 m but a pass radius of 2 m: kept.
+  SearchFollower tight(p, 0.5, 5.0, 2.0);
+  expect_point(tight.target(Vec2::Zero(), Vec2(0.0, 1.0)), 3.0, 0.0);
 }
 
 }  // namespace

@@ -1,0 +1,49 @@
+#pragma once
+// The team joins a search (issue 20): when a UAV searches for its lost pursuit target, a teammate
+// whose own targets can wait flies a second search for it. The searcher keeps the lost target as
+// its pursuit (no one else takes it); the helper drops its own pursuit while it helps.
+//
+// The rule is a pure function of what every UAV holds alike: the team's states of one tick (its
+// own included) and the belief's ages and predictions, so each UAV names the same helper
+// without a message of its own. (Beliefs differ between UAVs only by the sightings of the last
+// tick, so near the age bound two UAVs can disagree for about a tick.)
+#include "types.hpp"
+
+#include <vector>
+
+namespace uavcov {
+
+struct SearchTeamMember {
+  UavId id = 0;
+  Vec2 position = Vec2::Zero();
+  // Mode `searching`: with a pursuit target, the UAV searches for its own lost target; without
+  // one (pursuit 0), it helps another's search.
+  bool searching = false;
+  TargetId pursuit = 0;
+};
+
+struct SearchTargetView {
+  TargetId id = 0;
+  Vec2 position = Vec2::Zero();  // predicted now
+  double age = 0.0;              // s since anyone saw it
+};
+
+struct SearchHelp {
+  UavId helper = 0;
+  UavId searcher = 0;
+  TargetId target = 0;
+  bool operator==(const SearchHelp&) const = default;
+};
+
+// Who helps whom. Searches are served stalest lost target first (ties: smaller searcher id);
+// each gets at most one helper, each UAV helps at most one search. A UAV can help when it is
+// not searching for a target of its own and every one of its own targets is younger than
+// `help_age`: its own targets are its pursuit target and the targets of its Voronoi cell (the
+// nearest UAV of the whole team to the prediction, ties to the smaller id) that nobody searches
+// for. Among those, the nearest to the lost target's prediction helps (ties: smaller id).
+// Input order does not matter. Unknown target ids in `team` are ignored.
+std::vector<SearchHelp> assign_search_help(const std::vector<SearchTeamMember>& team,
+                                           const std::vector<SearchTargetView>& targets,
+                                           double help_age);
+
+}  // namespace uavcov
