@@ -13,6 +13,11 @@
 
 namespace uavcov {
 
+// How long a search goes on alone before a teammate joins, s: most searches end within seconds
+// near the prediction (median 2-4 s at Z = 20), and a helper called to those only leaves its own
+// targets (docs/results.md, "Unknown paths").
+inline constexpr double kSearchHelpAfter = 20.0;
+
 struct SearchTeamMember {
   UavId id = 0;
   Vec2 position = Vec2::Zero();
@@ -20,6 +25,7 @@ struct SearchTeamMember {
   // one (pursuit 0), it helps another's search.
   bool searching = false;
   TargetId pursuit = 0;
+  double searched_for = 0.0;  // s: how long a searcher has searched for its target so far
 };
 
 struct SearchTargetView {
@@ -35,7 +41,9 @@ struct SearchHelp {
   bool operator==(const SearchHelp&) const = default;
 };
 
-// Who helps whom. Searches are served stalest lost target first (ties: smaller searcher id);
+// Who helps whom. A search gets a helper once it has gone on for `help_after` seconds (most end
+// within seconds, near the prediction, and a helper would only have left its own targets).
+// Searches are served stalest lost target first (ties: smaller searcher id);
 // each gets at most one helper, each UAV helps at most one search. A UAV can help when it is
 // not searching for a target of its own and every one of its own targets is younger than
 // `help_age`: its own targets are its pursuit target and the targets of its Voronoi cell (the
@@ -44,6 +52,7 @@ struct SearchHelp {
 // Input order does not matter. Unknown target ids in `team` are ignored.
 std::vector<SearchHelp> assign_search_help(const std::vector<SearchTeamMember>& team,
                                            const std::vector<SearchTargetView>& targets,
-                                           double help_age);
+                                           double help_age,
+                                           double help_after = kSearchHelpAfter);
 
 }  // namespace uavcov

@@ -191,6 +191,17 @@ void UavAgent::update_help(double time, const SearchTeamMember& sent,
     if (other.uav == id_) continue;
     members.push_back({other.uav, other.position, other.mode == UavMode::searching, other.pursuit});
   }
+  // How long each searcher has searched, from the first state that showed its search.
+  std::map<UavId, std::pair<TargetId, double>> searches;
+  for (SearchTeamMember& m : members) {
+    if (!m.searching || m.pursuit == kNoTarget) continue;
+    const auto known = team_searches_.find(m.id);
+    const double since =
+        known != team_searches_.end() && known->second.first == m.pursuit ? known->second.second : time;
+    searches[m.id] = {m.pursuit, since};
+    m.searched_for = time - since;
+  }
+  team_searches_ = std::move(searches);
   std::vector<SearchTargetView> targets;
   targets.reserve(belief_.size());
   for (std::size_t j = 0; j < belief_.size(); ++j) {

@@ -9,7 +9,9 @@
 #include "team_search.hpp"
 #include "team_partition.hpp"
 
+#include <map>
 #include <optional>
+#include <utility>
 #include <vector>
 
 namespace uavcov {
@@ -84,6 +86,8 @@ class UavAgent {
   std::optional<Search> search_;
   bool team_search_ = false;        // teammates join a search (estimation.search: team)
   std::optional<Search> help_;      // the teammate's search this UAV helps (mode searching)
+  // Searches under way in the team as the states showed them: searcher -> (target, since when).
+  std::map<UavId, std::pair<TargetId, double>> team_searches_;
   // The split adopted from the proposer (owner ids in target order; empty: none heard yet).
   std::vector<UavId> partition_;
 };

@@ -12,7 +12,10 @@
 namespace uavcov {
 namespace {
 
-SearchTeamMember searcher(UavId id, Vec2 at, TargetId lost) { return {id, at, true, lost}; }
+// A searcher that has searched long enough to be helped.
+SearchTeamMember searcher(UavId id, Vec2 at, TargetId lost) {
+  return {id, at, true, lost, kSearchHelpAfter};
+}
 SearchTeamMember pursuer(UavId id, Vec2 at, TargetId pursuit) { return {id, at, false, pursuit}; }
 
 TEST(TeamSearch, AHelperWhoseTargetsCanWaitJoins) {
@@ -42,6 +45,15 @@ TEST(TeamSearch, AUavWhoseTargetWouldPassTheAgeBoundDoesNotHelp) {
                                60.0)
                 .size(),
             1u);
+}
+
+TEST(TeamSearch, ASearchGetsHelpOnlyOnceItHasGoneOnAWhile) {
+  std::vector<SearchTeamMember> team = {searcher(1, {10, 10}, 1), pursuer(2, {80, 80}, 2)};
+  const std::vector<SearchTargetView> targets = {{1, {15, 12}, 90.0}, {2, {70, 70}, 20.0}};
+  team[0].searched_for = kSearchHelpAfter - 0.1;
+  EXPECT_TRUE(assign_search_help(team, targets, 60.0).empty());
+  team[0].searched_for = kSearchHelpAfter;
+  EXPECT_EQ(assign_search_help(team, targets, 60.0).size(), 1u);
 }
 
 TEST(TeamSearch, TwoSearchersLeaveNobodyToHelp) {
@@ -128,9 +140,12 @@ TEST(TeamSearch, TheTeammateWhoseTargetCanWaitJoinsAndTheSearcherKeepsItsTarget)
   const TwoUavRun r = run_two(SearchMode::team, 0.0, 1e9, 120.0);
   std::size_t lost = 0;
   while (lost < r.uav1.size() && r.uav1[lost].mode != UavMode::searching) ++lost;
-  ASSERT_LT(lost + 10, r.uav1.size()) << "UAV 1 never searched";
-  // THEN from the next tick on UAV 2 searches for target 1 without taking it, and UAV 1 keeps it.
-  for (std::size_t k = lost + 2; k < r.uav1.size(); ++k) {
+  ASSERT_LT(lost + 300, r.uav1.size()) << "UAV 1 never searched";
+  // THEN after kSearchHelpAfter of search UAV 2 searches for target 1 without taking it, and
+  //      UAV 1 keeps it.
+  const auto help_from = lost + static_cast<std::size_t>(kSearchHelpAfter / 0.1) + 2;
+  for (std::size_t k = lost; k + 2 < help_from; ++k) ASSERT_EQ(r.helping2[k], kNoTarget) << k;
+  for (std::size_t k = help_from; k < r.uav1.size(); ++k) {
     ASSERT_EQ(r.uav1[k].mode, UavMode::searching) << k;
     ASSERT_EQ(r.uav1[k].pursuit, 1u) << k;
     ASSERT_EQ(r.uav2[k].mode, UavMode::searching) << k;
@@ -153,17 +168,18 @@ TEST(TeamSearch, AloneNobodyJoins) {
 }
 
 TEST(TeamSearch, AHelperLeavesWhenItsOwnTargetReachesTheAgeBound) {
-  // GIVEN a bound of 40 s, and target 2 in view only for the first 30 s
-  const TwoUavRun r = run_two(SearchMode::team, 40.0, 30.0, 120.0);
+  // GIVEN a bound of 40 s, and target 2 in view of UAV 2 only for the first 50 s (UAV 1 loses
+  //       target 1 at about 20 s, so UAV 2 helps from about 40 s)
+  const TwoUavRun r = run_two(SearchMode::team, 40.0, 50.0, 150.0);
   // THEN UAV 2 helps while target 2 is younger than 40 s, and not once it is 40 s old.
   bool helped = false;
   for (std::size_t k = 0; k < r.uav2.size(); ++k) {
     const double t = r.uav2[k].time;
     if (r.helping2[k] != kNoTarget) {
       helped = true;
-      EXPECT_LT(t, 30.0 + 40.0 + 0.2) << k;
+      EXPECT_LT(t, 50.0 + 40.0 + 0.2) << k;
     }
-    if (t > 30.0 + 40.0 + 0.2) {
+    if (t > 50.0 + 40.0 + 0.2) {
       EXPECT_EQ(r.helping2[k], kNoTarget) << k;
     }
   }
