@@ -79,6 +79,16 @@ Counts WorldNode::dropped() const {
   return all;
 }
 
+const TickCoverage* WorldNode::coverage(Tick k, const std::vector<UavState>& states) const {
+  if (k != coverage_tick_ || states.size() != positions_.size()) return nullptr;
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    if (states[i].uav != positions_[i].uav || states[i].position != positions_[i].position) {
+      return nullptr;
+    }
+  }
+  return &coverage_;
+}
+
 std::shared_ptr<const StateSample> WorldNode::checked(
     const std::shared_ptr<const StateSample>& sample, bus::WriterId writer, UavSlot& slot) {
   const UavState& s = sample->state;
@@ -108,8 +118,8 @@ std::shared_ptr<const StateSample> WorldNode::checked(
       ++dropped_[reason::kNotFramed];
       return nullptr;
   }
-  slot.accepted = result->state;
-  slot.accepted->observed.clear();
+  if (!slot.accepted) slot.accepted.emplace();
+  assign_pose(*slot.accepted, result->state);
   slot.accepted_from = from;
   return result;
 }
@@ -247,7 +257,7 @@ std::vector<UavState> WorldNode::states_for(Tick tick) {
     }
     if (it == slot.states.begin()) continue;
     const UavState& latest = (*std::prev(it))->state;
-    UavState relayed = latest;
+    UavState& relayed = out.emplace_back(latest);
     if (slot.last_relayed && *slot.last_relayed < latest.tick) {
       relayed.observed.clear();
       for (auto s = slot.states.begin(); s != it; ++s) {
@@ -259,7 +269,6 @@ std::vector<UavState> WorldNode::states_for(Tick tick) {
       relayed.observed.clear();  // relayed already: its sightings are not news
     }
     slot.last_relayed = latest.tick;
-    out.push_back(std::move(relayed));
   }
   return out;
 }
@@ -276,12 +285,11 @@ void WorldNode::publish_tick(Tick k, bool finished) {
   clock.barrier_timeouts = static_cast<std::uint64_t>(barrier_timeouts_);
   clock.states = states_for(k);
   if (!finished) {
-    std::vector<UavPosition> positions;
-    positions.reserve(clock.states.size());
-    for (const UavState& s : clock.states) positions.push_back({s.uav, s.position});
-    const TickCoverage coverage =
-        compute_coverage(config_.scenario.camera, *config_.terrain, truth, positions);
-    clock.frames = sim_.camera_frames(k, truth, positions, coverage);
+    positions_.clear();
+    for (const UavState& s : clock.states) positions_.push_back({s.uav, s.position});
+    compute_coverage(config_.scenario.camera, *config_.terrain, truth, positions_, coverage_);
+    coverage_tick_ = k;
+    sim_.camera_frames(k, truth, positions_, coverage_, clock.frames);
     for (const CameraFrame& f : clock.frames) {
       uavs_[f.uav].framed = k;
       sent_frames_.add(f);
