@@ -15,13 +15,15 @@ float64 camera_fov_rad
 float64 vmax_mps
 float64 umax_radps
 float64 d_safe_m
-uint8 avoidance            # 0 hold, 1 back_away
+uint8 avoidance            # 0 hold, 1 back_away, 2 keep_apart
 uint8 beta_shape           # 0 linear, 1 quadratic, 2 exponential
 float64 beta_hold_s
 float64 beta_rate
 float64 speed_error_mps
 float64 position_error_m
 bool paths_known
+uint8 search_mode          # paths unknown: 0 alone, 1 team
+float64 help_age_s         # team search: 0 = no bound
 float64 lane_spacing_m
 float64 lane_margin_m
 float64 trajectory_period_s
