@@ -41,6 +41,11 @@ Belief& Belief::operator=(const Belief& other) {
 }
 
 int Belief::index_of(TargetId target) const {
+  // Targets are usually numbered 1..M, and the entries are sorted by id: then the id is the place.
+  const auto guess = static_cast<std::size_t>(target) - 1;
+  if (target >= 1 && guess < entries_.size() && entries_[guess].entry.target == target) {
+    return static_cast<int>(guess);
+  }
   const auto it = std::lower_bound(
       entries_.begin(), entries_.end(), target,
       [](const Slot& slot, TargetId id) { return slot.entry.target < id; });

@@ -7,15 +7,22 @@ namespace uavcov {
 PathPredictor::PathPredictor(std::shared_ptr<const TargetPath> path) : path_(std::move(path)) {}
 
 void PathPredictor::update(const Observation& measurement) {
-  time_ = measurement.time;
-  arc_ = path_->project(measurement.position, measurement.velocity);
+  latest_ = measurement;
+  settled_ = false;
+}
+
+void PathPredictor::settle() const {
+  if (settled_) return;
+  arc_ = path_->project(latest_.position, latest_.velocity);
   // Only the speed along the path is meaningful; a measurement error can make it point
   // backwards when the target is slow, but targets do not reverse on their paths.
-  speed_ = std::max(0.0, measurement.velocity.dot(path_->direction(arc_)));
+  speed_ = std::max(0.0, latest_.velocity.dot(path_->direction(arc_)));
+  settled_ = true;
 }
 
 Vec2 PathPredictor::predict(double time) const {
-  return path_->position(arc_ + speed_ * (time - time_));
+  settle();
+  return path_->position(arc_ + speed_ * (time - latest_.time));
 }
 
 std::unique_ptr<TargetPredictor> PathPredictor::clone() const {

@@ -36,17 +36,29 @@ class PathPredictor final : public TargetPredictor {
   void update(const Observation& measurement) override;
   Vec2 predict(double time) const override;
   // Paths are followed at their arc length: the measured speed along them.
-  double speed_bound() const override { return speed_; }
+  double speed_bound() const override { return measured_speed(); }
   std::unique_ptr<TargetPredictor> clone() const override;
 
-  double measured_arc() const { return arc_; }
-  double measured_speed() const { return speed_; }
+  double measured_arc() const {
+    settle();
+    return arc_;
+  }
+  double measured_speed() const {
+    settle();
+    return speed_;
+  }
 
  private:
+  // A UAV merges every teammate's sightings each tick but predicts a target far less often, so
+  // the projection onto the path waits until it is read: the same arithmetic on the same
+  // measurement, done once instead of once per sighting.
+  void settle() const;
+
   std::shared_ptr<const TargetPath> path_;
-  double time_ = 0.0;
-  double arc_ = 0.0;
-  double speed_ = 0.0;
+  Observation latest_{};
+  mutable bool settled_ = true;
+  mutable double arc_ = 0.0;
+  mutable double speed_ = 0.0;
 };
 
 // Straight-line dead reckoning from the last measurement, kept inside the region (a target does

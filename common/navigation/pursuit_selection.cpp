@@ -52,6 +52,21 @@ TargetId best_for(const UavView& self, const std::vector<const TargetView*>& tar
   return best == nullptr ? kNoTarget : best->target;
 }
 
+// Whether the target's Voronoi cell is the selecting UAV's: voronoi_owners' answer for this one
+// UAV, which can stop at the first teammate nearer (or as near with a smaller id, or earlier in
+// the list with the same id) where the owners of every cell need the whole row.
+bool in_own_cell(const SelectionProblem& problem, const UavView& self, const TargetView& target) {
+  const double own = (target.position - self.position).squaredNorm();
+  for (const UavView& u : problem.uavs) {
+    if (&u == &self) continue;
+    const double d = (target.position - u.position).squaredNorm();
+    if (d < own || (d == own && (u.id < self.id || (u.id == self.id && &u < &self)))) {
+      return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 TargetId select_largest_gamma(const SelectionProblem& problem) {
@@ -75,10 +90,16 @@ TargetId select_gamma_matrix(const SelectionProblem& problem) {
     if (!t.eligible || committed_elsewhere(problem, t.id)) continue;
     for (const UavView* u : rows) elements.push_back(make_candidate(*u, t));
   }
-  std::sort(elements.begin(), elements.end(), better);
+  // The greedy assignment takes elements best first and stops at this UAV's row, which usually
+  // comes long before the end: a heap orders only the elements it reaches, where a sort ordered
+  // them all. Every element is distinct (its UAV and target), so the order is the sort's.
+  const auto worse = [](const Candidate& a, const Candidate& b) { return better(b, a); };
+  std::make_heap(elements.begin(), elements.end(), worse);
   std::vector<UavId> assigned_rows;
   std::vector<TargetId> assigned_columns;
-  for (const Candidate& c : elements) {
+  for (auto end = elements.end(); end != elements.begin(); --end) {
+    std::pop_heap(elements.begin(), end, worse);
+    const Candidate& c = *(end - 1);
     if (std::find(assigned_rows.begin(), assigned_rows.end(), c.uav) != assigned_rows.end()) continue;
     if (std::find(assigned_columns.begin(), assigned_columns.end(), c.target) !=
         assigned_columns.end())
@@ -111,12 +132,9 @@ std::vector<int> voronoi_owners(const std::vector<UavView>& uavs,
 TargetId select_voronoi(const SelectionProblem& problem) {
   const UavView* self = find_self(problem);
   if (self == nullptr) return kNoTarget;
-  const auto self_index = static_cast<int>(self - problem.uavs.data());
-  const std::vector<int> owners = voronoi_owners(problem.uavs, problem.targets);
   std::vector<const TargetView*> cell;
-  for (std::size_t j = 0; j < problem.targets.size(); ++j) {
-    const TargetView& t = problem.targets[j];
-    if (owners[j] == self_index && t.eligible && !committed_elsewhere(problem, t.id)) {
+  for (const TargetView& t : problem.targets) {
+    if (t.eligible && in_own_cell(problem, *self, t) && !committed_elsewhere(problem, t.id)) {
       cell.push_back(&t);
     }
   }

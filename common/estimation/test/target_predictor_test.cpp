@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <vector>
 
 namespace uavcov {
 namespace {
@@ -46,6 +47,31 @@ TEST(PathPredictor, ANewMeasurementReplacesTheOld) {
   expect_point(p.predict(30.0), 0.0, 0.0);
   // 40 s: s = 45, (5, 0).
   expect_point(p.predict(50.0), 5.0, 0.0);
+}
+
+TEST(PathPredictor, ReadAfterEveryMeasurementOrOnlyAtTheEndPredictsTheSame) {
+  // The projection waits until a prediction is read: a predictor read after each of several
+  // measurements, one read only after the last and a copy made before any read agree exactly.
+  const std::vector<Observation> measurements = {{1, 0.0, Vec2(0.0, 0.0), Vec2(1.0, 0.0)},
+                                                 {1, 10.0, Vec2(0.0, 5.0), Vec2(0.0, -0.25)},
+                                                 {1, 12.0, Vec2(9.8, 3.0), Vec2(0.1, 0.4)}};
+  PathPredictor every(square_loop());
+  PathPredictor last(square_loop());
+  for (const Observation& m : measurements) {
+    every.update(m);
+    (void)every.predict(m.time + 1.0);
+    last.update(m);
+  }
+  const std::unique_ptr<TargetPredictor> copy = last.clone();
+  for (const double t : {12.0, 20.0, 57.5}) {
+    EXPECT_EQ(last.predict(t), every.predict(t));
+    EXPECT_EQ(copy->predict(t), every.predict(t));
+  }
+  EXPECT_EQ(last.measured_arc(), every.measured_arc());
+  EXPECT_EQ(last.speed_bound(), every.speed_bound());
+  // (9.8, 3) lies on the side x = 10 at s = 13, moving (0.1, 0.4): 0.4 m/s along it.
+  EXPECT_NEAR(last.measured_arc(), 13.0, 1e-12);
+  EXPECT_NEAR(last.speed_bound(), 0.4, 1e-12);
 }
 
 TEST(PathPredictor, BackwardsMeasuredSpeedIsNotFollowed) {

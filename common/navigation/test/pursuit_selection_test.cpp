@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <random>
+#include <tuple>
 #include <vector>
 
 namespace uavcov {
@@ -204,6 +206,72 @@ TEST(Algorithm2, IneligibleTargetsAreNotMatched) {
   EXPECT_EQ(select_gamma_matrix(problem(2, uavs, targets)), 2);
 }
 
+// Algorithm 2 as first written: every element of Gamma sorted best first, then the greedy
+// matching down the sorted list (the selection now orders only the elements it reaches).
+TargetId sorted_greedy(const SelectionProblem& p) {
+  struct Element {
+    double gamma, distance;
+    UavId uav;
+    TargetId target;
+  };
+  std::vector<Element> elements;
+  for (const TargetView& t : p.targets) {
+    const bool struck = std::any_of(p.uavs.begin(), p.uavs.end(), [&](const UavView& u) {
+      return u.id != p.self && u.committed == t.id;
+    });
+    if (!t.eligible || struck) continue;
+    for (const UavView& u : p.uavs) {
+      if (u.id != p.self && u.committed != kNoTarget) continue;
+      const double d = (t.position - u.position).norm();
+      elements.push_back({gamma(t.beta, d), d, u.id, t.id});
+    }
+  }
+  std::sort(elements.begin(), elements.end(), [](const Element& a, const Element& b) {
+    return std::tie(b.gamma, a.distance, a.uav, a.target) <
+           std::tie(a.gamma, b.distance, b.uav, b.target);
+  });
+  std::vector<UavId> rows;
+  std::vector<TargetId> columns;
+  for (const Element& e : elements) {
+    if (std::find(rows.begin(), rows.end(), e.uav) != rows.end()) continue;
+    if (std::find(columns.begin(), columns.end(), e.target) != columns.end()) continue;
+    if (e.uav == p.self) return e.target;
+    rows.push_back(e.uav);
+    columns.push_back(e.target);
+  }
+  return kNoTarget;
+}
+
+TEST(Algorithm2, ChoosesWhatTheFullySortedMatchingChooses) {
+  // Random teams with ties made likely (positions and betas on a coarse grid), some teammates
+  // committed, some targets in view: every UAV's choice equals the sorted matching's.
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> coordinate(0, 6);
+  std::uniform_int_distribution<int> beta(0, 4);
+  std::uniform_int_distribution<int> percent(0, 99);
+  int compared = 0;
+  for (int round = 0; round < 300; ++round) {
+    const int uav_count = 1 + round % 7;
+    const int target_count = 1 + (round * 5) % 11;
+    std::vector<TargetView> targets;
+    for (int j = 1; j <= target_count; ++j) {
+      targets.push_back({j, Vec2(10.0 * coordinate(rng), 10.0 * coordinate(rng)),
+                         5.0 * beta(rng), percent(rng) >= 15});
+    }
+    std::vector<UavView> uavs;
+    for (int i = 1; i <= uav_count; ++i) {
+      const TargetId committed = percent(rng) < 25 ? 1 + percent(rng) % target_count : kNoTarget;
+      uavs.push_back({i, Vec2(10.0 * coordinate(rng), 10.0 * coordinate(rng)), committed});
+    }
+    for (int i = 1; i <= uav_count; ++i) {
+      const SelectionProblem p = problem(i, uavs, targets);
+      ASSERT_EQ(select_gamma_matrix(p), sorted_greedy(p)) << "round " << round << ", UAV " << i;
+      ++compared;
+    }
+  }
+  EXPECT_EQ(compared, 1197);  // the team sizes of the 300 rounds
+}
+
 TEST(Algorithm2, MoreUavsThanTargetsLeavesTheLastWithNoTarget) {
   // UAVs 1, 2, 3 at (0, 0), (10, 0), (20, 0); targets 1 (0, 5) and 2 (10, 5), beta 10.
   //   target 1: 10/5 = 2 | 10/11.18 = 0.894 | 10/20.6 = 0.485
@@ -258,6 +326,57 @@ TEST(Voronoi, OwnersAreTheNearestUavWithTiesToTheSmallerId) {
   EXPECT_EQ(owners[0], 1);
   EXPECT_EQ(owners[1], 0);
   EXPECT_EQ(owners[2], 1);
+}
+
+TEST(Voronoi, SelectionAgreesWithTheCellsOfEveryTarget) {
+  // The selection tests only its own cell, stopping at the first nearer teammate; it must choose
+  // what the cells of voronoi_owners give: the largest gamma among the eligible, uncommitted
+  // targets of the own cell, or Algorithm 2 when there is none. Positions on a coarse grid make
+  // equal distances (and a shared position) common; one round in four repeats a UAV id.
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> coordinate(0, 5);
+  std::uniform_int_distribution<int> percent(0, 99);
+  int compared = 0;
+  for (int round = 0; round < 300; ++round) {
+    const int uav_count = 1 + round % 6;
+    const int target_count = 1 + (round * 7) % 13;
+    std::vector<TargetView> targets;
+    for (int j = 1; j <= target_count; ++j) {
+      targets.push_back({j, Vec2(10.0 * coordinate(rng), 10.0 * coordinate(rng)),
+                         1.0 + percent(rng) % 5, percent(rng) >= 15});
+    }
+    std::vector<UavView> uavs;
+    for (int i = 1; i <= uav_count; ++i) {
+      const TargetId committed = percent(rng) < 20 ? 1 + percent(rng) % target_count : kNoTarget;
+      const UavId id = round % 4 == 3 && i == uav_count && i > 1 ? 1 : i;
+      uavs.push_back({id, Vec2(10.0 * coordinate(rng), 10.0 * coordinate(rng)), committed});
+    }
+    for (std::size_t self = 0; self < uavs.size(); ++self) {
+      // The selection looks itself up by id: a repeated id is the first of its UAVs.
+      if (std::find_if(uavs.begin(), uavs.end(), [&](const UavView& u) {
+            return u.id == uavs[self].id;
+          }) != uavs.begin() + static_cast<std::ptrdiff_t>(self)) {
+        continue;
+      }
+      const SelectionProblem p = problem(uavs[self].id, uavs, targets);
+      const std::vector<int> owners = voronoi_owners(uavs, targets);
+      SelectionProblem cell = p;
+      cell.targets.clear();
+      for (std::size_t j = 0; j < targets.size(); ++j) {
+        const bool struck = std::any_of(uavs.begin(), uavs.end(), [&](const UavView& u) {
+          return u.id != p.self && u.committed == targets[j].id;
+        });
+        if (owners[j] == static_cast<int>(self) && targets[j].eligible && !struck) {
+          cell.targets.push_back(targets[j]);
+        }
+      }
+      const TargetId expected =
+          cell.targets.empty() ? select_gamma_matrix(p) : select_largest_gamma(cell);
+      ASSERT_EQ(select_voronoi(p), expected) << "round " << round << ", UAV index " << self;
+      ++compared;
+    }
+  }
+  EXPECT_GE(compared, 900);
 }
 
 TEST(Voronoi, PursuitTargetComesFromTheOwnCellEvenWhenALargerGammaLiesElsewhere) {
