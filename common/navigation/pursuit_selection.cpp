@@ -81,32 +81,62 @@ TargetId select_largest_gamma(const SelectionProblem& problem) {
 
 TargetId select_gamma_matrix(const SelectionProblem& problem) {
   if (find_self(problem) == nullptr) return kNoTarget;
+  // Rows and columns are struck by id (a repeated id is one row); each element carries the
+  // index of its id's first row and column, so striking is a flag, not a search.
   std::vector<const UavView*> rows;
+  std::vector<std::size_t> row_group;
   for (const UavView& u : problem.uavs) {
-    if (u.id == problem.self || u.committed == kNoTarget) rows.push_back(&u);
+    if (u.id != problem.self && u.committed != kNoTarget) continue;
+    std::size_t group = rows.size();
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      if (rows[r]->id == u.id) {
+        group = r;
+        break;
+      }
+    }
+    rows.push_back(&u);
+    row_group.push_back(group);
   }
-  std::vector<Candidate> elements;
+  struct Element {
+    Candidate candidate;
+    std::size_t row;
+    std::size_t column;
+  };
+  std::vector<const TargetView*> columns;
   for (const TargetView& t : problem.targets) {
-    if (!t.eligible || committed_elsewhere(problem, t.id)) continue;
-    for (const UavView* u : rows) elements.push_back(make_candidate(*u, t));
+    if (t.eligible && !committed_elsewhere(problem, t.id)) columns.push_back(&t);
+  }
+  std::vector<std::pair<TargetId, std::size_t>> by_id;
+  for (std::size_t c = 0; c < columns.size(); ++c) by_id.emplace_back(columns[c]->id, c);
+  std::sort(by_id.begin(), by_id.end());
+  std::vector<std::size_t> column_group(columns.size());
+  for (std::size_t k = 0; k < by_id.size(); ++k) {
+    const bool repeated = k > 0 && by_id[k].first == by_id[k - 1].first;
+    column_group[by_id[k].second] = repeated ? column_group[by_id[k - 1].second] : by_id[k].second;
+  }
+  std::vector<Element> elements;
+  elements.reserve(columns.size() * rows.size());
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      elements.push_back({make_candidate(*rows[r], *columns[c]), row_group[r], column_group[c]});
+    }
   }
   // The greedy assignment takes elements best first and stops at this UAV's row, which usually
   // comes long before the end: a heap orders only the elements it reaches, where a sort ordered
   // them all. Every element is distinct (its UAV and target), so the order is the sort's.
-  const auto worse = [](const Candidate& a, const Candidate& b) { return better(b, a); };
+  const auto worse = [](const Element& a, const Element& b) {
+    return better(b.candidate, a.candidate);
+  };
   std::make_heap(elements.begin(), elements.end(), worse);
-  std::vector<UavId> assigned_rows;
-  std::vector<TargetId> assigned_columns;
+  std::vector<char> row_taken(rows.size(), 0);
+  std::vector<char> column_taken(columns.size(), 0);
   for (auto end = elements.end(); end != elements.begin(); --end) {
     std::pop_heap(elements.begin(), end, worse);
-    const Candidate& c = *(end - 1);
-    if (std::find(assigned_rows.begin(), assigned_rows.end(), c.uav) != assigned_rows.end()) continue;
-    if (std::find(assigned_columns.begin(), assigned_columns.end(), c.target) !=
-        assigned_columns.end())
-      continue;
-    if (c.uav == problem.self) return c.target;
-    assigned_rows.push_back(c.uav);
-    assigned_columns.push_back(c.target);
+    const Element& e = *(end - 1);
+    if (row_taken[e.row] || column_taken[e.column]) continue;
+    if (e.candidate.uav == problem.self) return e.candidate.target;
+    row_taken[e.row] = 1;
+    column_taken[e.column] = 1;
   }
   return kNoTarget;
 }

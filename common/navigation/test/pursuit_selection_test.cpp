@@ -255,13 +255,17 @@ TEST(Algorithm2, ChoosesWhatTheFullySortedMatchingChooses) {
     const int target_count = 1 + (round * 5) % 11;
     std::vector<TargetView> targets;
     for (int j = 1; j <= target_count; ++j) {
-      targets.push_back({j, Vec2(10.0 * coordinate(rng), 10.0 * coordinate(rng)),
+      // One round in five lists a target id twice: one column, as the sorted matching has it.
+      const TargetId id = round % 5 == 4 && j == target_count && j > 1 ? 1 : j;
+      targets.push_back({id, Vec2(10.0 * coordinate(rng), 10.0 * coordinate(rng)),
                          5.0 * beta(rng), percent(rng) >= 15});
     }
     std::vector<UavView> uavs;
     for (int i = 1; i <= uav_count; ++i) {
       const TargetId committed = percent(rng) < 25 ? 1 + percent(rng) % target_count : kNoTarget;
-      uavs.push_back({i, Vec2(10.0 * coordinate(rng), 10.0 * coordinate(rng)), committed});
+      // And one round in three a UAV id twice: one row.
+      const UavId id = round % 3 == 2 && i == uav_count && i > 1 ? 1 : i;
+      uavs.push_back({id, Vec2(10.0 * coordinate(rng), 10.0 * coordinate(rng)), committed});
     }
     for (int i = 1; i <= uav_count; ++i) {
       const SelectionProblem p = problem(i, uavs, targets);
