@@ -74,6 +74,53 @@ BENCHMARK(AgentStep)
     ->Args({2, 80})->Args({32, 80})->Args({64, 80})
     ->Complexity(benchmark::oN);
 
+// As AgentStep, but as a real tick has it: every teammate reports three sightings of this tick,
+// which the step fuses into the belief (N - 1) * 3 times. At 64 UAVs this, not the selection,
+// was most of a tick (docs/benchmarks.md, "What a 64-UAV tick really costs").
+void AgentStepWithSightings(benchmark::State& state) {
+  const int uavs = static_cast<int>(state.range(0));
+  const int targets = static_cast<int>(state.range(1));
+  const uavcov::Mission mission =
+      uavcov::make_mission(uavcov::load_scenario_text(team_yaml(uavs, targets), "bench", {}));
+  uavcov::UavAgent agent(mission, 1);
+  std::vector<uavcov::UavState> team;
+  for (int i = 2; i <= uavs; ++i) team.push_back(uavcov::UavAgent(mission, i).initial_state());
+  constexpr int kSightingsPerTeammate = 3;
+  const auto sight = [&](uavcov::Tick tick, double time) {
+    std::size_t next = static_cast<std::size_t>(tick) * 7;
+    for (uavcov::UavState& s : team) {
+      s.tick = tick;
+      s.time = time;
+      s.observed.clear();
+      for (int k = 0; k < kSightingsPerTeammate; ++k) {
+        const uavcov::TargetPrior& prior = mission.priors[next++ % mission.priors.size()];
+        s.observed.push_back({prior.target, time, prior.position, prior.velocity});
+      }
+    }
+  };
+  uavcov::CameraFrame frame;
+  frame.uav = 1;
+  sight(0, 0.0);
+  // Writing the sightings (3 (N - 1) stores) is timed with the step: pausing the timer costs more.
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(agent.step(frame, team));
+    ++frame.tick;
+    frame.time = mission.scenario.time_of(frame.tick);
+    if (frame.tick >= mission.scenario.tick_count() - 1) {
+      state.PauseTiming();
+      agent = uavcov::UavAgent(mission, 1);
+      frame.tick = 0;
+      frame.time = 0.0;
+      state.ResumeTiming();
+    }
+    sight(frame.tick, frame.time);
+  }
+  state.SetComplexityN(static_cast<std::int64_t>(uavs) * targets);
+}
+
+BENCHMARK(AgentStepWithSightings)
+    ->Args({2, 20})->Args({8, 80})->Args({32, 320})->Args({64, 640})->Args({128, 1280});
+
 }  // namespace
 
 namespace {
