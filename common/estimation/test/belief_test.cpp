@@ -31,6 +31,23 @@ Observation obs(TargetId id, double time, const Vec2& where, const Vec2& velocit
   return {id, time, where, velocity};
 }
 
+TEST(Belief, FindsTargetsWhoseIdsAreNotTheirPlaces) {
+  // Ids 2, 5 and 9: the lookup that tries id - 1 as the place must fall back to the search, and
+  // an id whose place would hold another target is not found there.
+  Scenario s = three_targets();
+  s.targets = {stationary_target(9, Vec2(80.0, 80.0)), stationary_target(5, Vec2(10.0, 10.0)),
+               stationary_target(2, Vec2(20.0, 30.0))};
+  Belief b(make_mission(s));
+  EXPECT_EQ(b.index_of(2), 0);
+  EXPECT_EQ(b.index_of(5), 1);
+  EXPECT_EQ(b.index_of(9), 2);
+  for (const TargetId absent : {0, 1, 3, 4, 10, -1}) EXPECT_EQ(b.index_of(absent), -1) << absent;
+  EXPECT_TRUE(b.merge(obs(9, 1.0, Vec2(81.0, 80.0)), 1));
+  EXPECT_FALSE(b.merge(obs(3, 1.0, Vec2(0.0, 0.0)), 1));
+  EXPECT_EQ(b.last_seen_at(2), 1.0);
+  EXPECT_EQ(b.last_seen_at(1), 0.0);
+}
+
 TEST(Belief, StartsFromTheBriefingSortedById) {
   const Belief b(make_mission(three_targets()));
   ASSERT_EQ(b.size(), 3u);
