@@ -561,6 +561,7 @@ struct PartitionInputs {
   double way_in_weight = 0.0;
   TourCosts tours;
   std::vector<double> way_in;  // row i: how far UAV i is from each target's footprint
+  std::vector<double> age;     // per target, m: its age now at Vmax (0 in view)
 
   explicit PartitionInputs(const RolloutProblem& problem)
       : q(positions(problem)),
@@ -569,6 +570,10 @@ struct PartitionInputs {
               problem.uavs.size() == 2 ? kFootprintUse : kTeamFootprintUse),
         way_in(problem.uavs.size() * q.size()) {
     const std::size_t m = q.size();
+    age.reserve(m);
+    for (const RolloutTarget& t : problem.targets) {
+      age.push_back(t.eligible ? (problem.time - t.last_seen) * problem.limits.vmax : 0.0);
+    }
     for (std::size_t i = 0; i < problem.uavs.size(); ++i) {
       for (std::size_t j = 0; j < m; ++j) {
         way_in[i * m + j] =
@@ -627,8 +632,20 @@ ScoredPartition search_with(const RolloutProblem& problem, const std::vector<int
     for (const std::uint32_t j : set) d = std::min(d, way_in[i * m + j]);
     return d;
   };
+  // A part's cost is at least the age each of its targets will have when the owner first gets
+  // to it: its age now plus the direct flight there (the tour and way in count every target as
+  // if just seen). Without it the split of
+  // scenarios/wide.yaml (two UAVs, five targets on a 200 m square) left two targets near UAV 1's
+  // start in UAV 2's part, unseen for 170 s, while UAV 1 flew 85 m to a lone target and circled
+  // it: wide seeds 1-10, median tau 175.9 -> 162.2 s; figures 9 and 11 58.0 -> 58.7 and
+  // 58.2 -> 56.3 s; team4, crossing unchanged (teams count the way in in full, which the bound
+  // rarely exceeds).
+  const std::vector<double>& age = inputs.age;
   const auto part_cost = [&](const TourCosts::Members& set, std::size_t i) {
-    return set.empty() ? 0.0 : tours.cost(set) + way_in_weight * nearest(set, i);
+    if (set.empty()) return 0.0;
+    double cost = tours.cost(set) + way_in_weight * nearest(set, i);
+    for (const std::uint32_t j : set) cost = std::max(cost, age[j] + way_in[i * m + j]);
+    return cost;
   };
   const auto score_of = [](std::vector<double> costs) {
     std::sort(costs.begin(), costs.end(), std::greater<>());

@@ -310,6 +310,31 @@ TEST(RolloutPartition, ATeamCountsTheWholeWayIntoAFarGroup) {
   EXPECT_EQ(balanced_partition(p), (std::vector<int>{0, 0, 0, 2, 2, 2}));
 }
 
+TEST(RolloutPartition, AnOldTargetGoesToTheUavThatReachesItFirst) {
+  // UAV 1 over target 1 with target 2 100 m south (a shuttle of 152 s), UAV 2 over target 3
+  // 200 m east; target 4 lies between them, 90 m from UAV 1 and 110 m from UAV 2. Counted as
+  // if just seen, target 4 goes to the idle UAV 2 (a shuttle of 172 s against UAV 1's tour of
+  // 253 s). Unseen for 300 s it would be 392 s old before UAV 2 got there and 372 s before
+  // UAV 1 did: it stays with UAV 1 (scenarios/wide.yaml: two targets near UAV 1's start left
+  // in UAV 2's part, first seen at 173 s).
+  RolloutProblem p;
+  p.self = 1;
+  p.time = 400.0;
+  p.limits = paper_limits();
+  p.uavs = {{1, Vec2(0.0, 0.0), Vec2(1.0, 0.0), kNoTarget},
+            {2, Vec2(200.0, 0.0), Vec2(-1.0, 0.0), kNoTarget}};
+  p.targets = {target(1, 400.0, standing(Vec2(0.0, 0.0))),
+               target(2, 400.0, standing(Vec2(0.0, -100.0))),
+               target(3, 400.0, standing(Vec2(200.0, 0.0))),
+               target(4, 400.0, standing(Vec2(90.0, 0.0)))};
+  EXPECT_EQ(balanced_partition(p), (std::vector<int>{0, 0, 1, 1}));
+  p.targets[3].last_seen = 100.0;
+  EXPECT_EQ(balanced_partition(p), (std::vector<int>{0, 0, 1, 0}));
+  // In view it has no age, whenever it was last seen.
+  p.targets[3].eligible = false;
+  EXPECT_EQ(balanced_partition(p), (std::vector<int>{0, 0, 1, 1}));
+}
+
 TEST(RolloutPartition, SearchesFromSeveralStartsShareWorkNotResults) {
   // GIVEN four UAVs and twenty targets on loops of a 150 m square (team4's size)
   RolloutProblem p;
