@@ -89,14 +89,17 @@ struct EnumTable<InitialBelief> {
   };
 };
 
-// Who searches for a lost target (paths unknown): the UAV that lost it alone, or the team, a
-// teammate whose own targets can wait joining the search (navigation/team_search.hpp).
-enum class SearchMode { alone, team };
+// Who searches for a lost target (paths unknown), and how: the UAV that lost it alone, or the
+// team, a teammate whose own targets can wait joining the search (navigation/team_search.hpp),
+// both flying expanding squares; or the team sweeping the set the target can have reached
+// (`front`, navigation/search_front.hpp).
+enum class SearchMode { alone, team, front };
 template <>
 struct EnumTable<SearchMode> {
   static constexpr std::array table = {
       EnumName<SearchMode>{SearchMode::alone, "alone"},
       EnumName<SearchMode>{SearchMode::team, "team"},
+      EnumName<SearchMode>{SearchMode::front, "front"},
   };
 };
 

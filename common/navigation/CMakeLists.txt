@@ -10,6 +10,7 @@ add_library(uavcov_navigation STATIC
   kinematics.cpp
   pursuit_selection.cpp
   rollout_planner.cpp
+  search_front.cpp
   search_pattern.cpp
   team_partition.cpp
   team_search.cpp

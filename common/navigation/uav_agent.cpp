@@ -57,7 +57,12 @@ UavAgent::UavAgent(const Mission& mission, UavId id, const AgentOptions& options
   // in-process one). Over high ground the true footprint is smaller and the lanes leave gaps.
   search_radius_ = footprint_radius(s.camera);
   team_search_ = searches_ && s.algorithm != Algorithm::single_uav &&
-                 s.estimation.search == SearchMode::team;
+                 s.estimation.search != SearchMode::alone;
+  front_ = searches_ && s.estimation.search == SearchMode::front;
+  if (front_) {
+    reach_.assign(belief_.size(), ReachableSet(s.region, reachable_cell(search_radius_, s.region)));
+    for (std::size_t j = 0; j < belief_.size(); ++j) reset_reach(j);
+  }
 }
 
 UavState UavAgent::initial_state() const {
@@ -173,6 +178,59 @@ SearchFollower UavAgent::plan_search(TargetId target, double time, bool helper) 
                         arrive, umax_ > 0.0 ? vmax_ / umax_ : 0.0, 0.5 * search_radius_);
 }
 
+const ReachableSet* UavAgent::reachable(TargetId target) const {
+  const int index = belief_.index_of(target);
+  return front_ && index >= 0 ? &reach_[static_cast<std::size_t>(index)] : nullptr;
+}
+
+void UavAgent::reset_reach(std::size_t index) {
+  const double seen = belief_.last_seen_at(index);
+  // The paper's section 3: a target keeps about its speed, which is measured within epsilon.
+  reach_[index].reset(belief_.predict_at(index, seen), seen,
+                      belief_.speed_bound_at(index) + mission_.scenario.estimation.speed_error);
+}
+
+void UavAgent::update_reach(double time, const std::vector<UavState>& team) {
+  for (std::size_t j = 0; j < reach_.size(); ++j) {
+    ReachableSet& set = reach_[j];
+    if (belief_.last_seen_at(j) != set.since()) reset_reach(j);
+    set.grow_to(time);
+    // The footprints of this tick: a target inside one would be in that frame, and a sighting
+    // the state channel brings only next tick resets the set then.
+    set.clear(state_.position, search_radius_);
+    for (const UavState& other : team) {
+      if (other.uav != id_) set.clear(other.position, search_radius_);
+    }
+    if (set.empty()) set.refill(time, 1.5 * set.speed());
+  }
+}
+
+Vec2 UavAgent::front_aim(Search& search, double time, const std::vector<UavState>& team) {
+  Vec2 aim = search.follower.target(state_.position, state_.heading);
+  if (!search.follower.finished()) return aim;
+  // The goal is reached (or none yet): the next. Held until reached, as a goal chosen afresh every
+  // tick is given up as soon as the footprint starts to clear it.
+  const auto index = static_cast<std::size_t>(belief_.index_of(search.target));
+  std::vector<FrontSearcher> party{{id_, state_.position}};
+  if (const auto named = parties_.find(search.target); named != parties_.end()) {
+    for (const UavState& other : team) {
+      if (other.uav != id_ && std::count(named->second.begin(), named->second.end(), other.uav) != 0)
+        party.push_back({other.uav, other.position});
+    }
+  }
+  const double block = search_spacing(search_radius_);
+  std::optional<Vec2> goal = front_goal(reach_[index], id_, party, block);
+  // The partner holds all that is left: sweep it too rather than wait.
+  if (!goal && party.size() > 1) goal = front_goal(reach_[index], id_, {party.front()}, block);
+  SearchPattern leg;
+  leg.spacing = block;
+  leg.waypoints = {goal.value_or(belief_.predict_at(index, time))};
+  // Reached once the footprint is well over it (within R / 2, so the block is in view).
+  search.follower = SearchFollower(std::move(leg), 0.5 * search_radius_,
+                                   umax_ > 0.0 ? vmax_ / umax_ : 0.0, 0.5 * search_radius_);
+  return search.follower.target(state_.position, state_.heading);
+}
+
 void UavAgent::update_search(double time) {
   // The search ends with the pursuit: the target was seen (by anyone) or a teammate took it.
   if (search_ && search_->target != state_.pursuit) search_.reset();
@@ -183,9 +241,10 @@ void UavAgent::update_search(double time) {
     // Lost: the prediction is well inside the footprint (half its radius) and the target is not
     // in view, or it would have been surveyed and released above.
     if ((predicted - state_.position).norm() <= 0.5 * search_radius_) {
-      search_.emplace(Search{state_.pursuit, plan_search(state_.pursuit, time, false)});
+      search_.emplace(Search{state_.pursuit, front_ ? SearchFollower(SearchPattern{}, 0.0)
+                                                    : plan_search(state_.pursuit, time, false)});
     }
-  } else if (search_->follower.finished()) {
+  } else if (!front_ && search_->follower.finished()) {
     // The pattern covered the region and missed a moving target: start again from where it is
     // predicted now, with the covariance grown since.
     search_->follower = plan_search(state_.pursuit, time, false);
@@ -218,6 +277,8 @@ void UavAgent::update_help(double time, const SearchTeamMember& sent,
   const double bound = mission_.scenario.estimation.help_age;
   const double help_age = bound > 0.0 ? bound : std::numeric_limits<double>::infinity();
   const std::vector<SearchHelp> help = assign_search_help(members, targets, help_age);
+  parties_.clear();
+  for (const SearchHelp& h : help) parties_[h.target] = {h.searcher, h.helper};
   const auto mine = std::find_if(help.begin(), help.end(),
                                  [&](const SearchHelp& h) { return h.helper == id_; });
   if (mine == help.end()) {
@@ -229,8 +290,9 @@ void UavAgent::update_help(double time, const SearchTeamMember& sent,
     // The helper leaves its own pursuit to the rest of the team for the time it helps.
     state_.pursuit = kNoTarget;
     search_.reset();
-    help_.emplace(Search{mine->target, plan_search(mine->target, time, true)});
-  } else if (help_->follower.finished()) {
+    help_.emplace(Search{mine->target, front_ ? SearchFollower(SearchPattern{}, 0.0)
+                                              : plan_search(mine->target, time, true)});
+  } else if (!front_ && help_->follower.finished()) {
     help_->follower = plan_search(mine->target, time, true);
   }
 }
@@ -255,6 +317,7 @@ UavState UavAgent::step(const CameraFrame& frame, const std::vector<UavState>& t
     }
   }
   for (const Observation& o : frame.seen) belief_.merge(o, id_);
+  if (front_) update_reach(time, team);
 
   // Keep the pursuit target until it is surveyed (by anyone, when the team shares).
   if (state_.pursuit != kNoTarget && (pursuit_surveyed() || pursuit_conflicts(team))) {
@@ -273,7 +336,11 @@ UavState UavAgent::step(const CameraFrame& frame, const std::vector<UavState>& t
   bool steering = false;
   UavMode mode = UavMode::idle;
   if (help_ || search_) {
-    aim = (help_ ? help_->follower : search_->follower).target(state_.position, state_.heading);
+    if (front_) {
+      aim = front_aim(help_ ? *help_ : *search_, time, team);
+    } else {
+      aim = (help_ ? help_->follower : search_->follower).target(state_.position, state_.heading);
+    }
     steering = true;
     mode = UavMode::searching;
   } else if (coverage_) {

@@ -5,6 +5,7 @@
 #include "coverage_path.hpp"
 #include "messages.hpp"
 #include "mission.hpp"
+#include "search_front.hpp"
 #include "search_pattern.hpp"
 #include "team_search.hpp"
 #include "team_partition.hpp"
@@ -50,6 +51,9 @@ class UavAgent {
   // The teammate's lost target this UAV helps search for (mode searching, no pursuit), or
   // kNoTarget.
   TargetId helping() const { return help_ ? help_->target : kNoTarget; }
+  // `search: front`: where this UAV believes the target can be (search_front.hpp); nullptr in
+  // the other modes or for an unknown id.
+  const ReachableSet* reachable(TargetId target) const;
 
  private:
   bool pursuit_surveyed() const;
@@ -68,11 +72,18 @@ class UavAgent {
   // keeps the helper's pattern going.
   void update_help(double time, const SearchTeamMember& sent, const std::vector<UavState>& team);
   SearchFollower plan_search(TargetId target, double time, bool helper) const;
+  // `search: front`: keeps every target's reachable set: a new sighting resets it, it grows to
+  // `time`, and this tick's footprints of the whole team cut it back.
+  void update_reach(double time, const std::vector<UavState>& team);
+  void reset_reach(std::size_t index);
 
   struct Search {
     TargetId target = 0;
     SearchFollower follower;
   };
+  // `search: front`: the point to steer to in `search`: the goal chosen last until it is
+  // reached, then the next (search_front.hpp), from this tick's team.
+  Vec2 front_aim(Search& search, double time, const std::vector<UavState>& team);
 
   Mission mission_;
   UavId id_;
@@ -86,6 +97,11 @@ class UavAgent {
   std::optional<Search> search_;
   bool team_search_ = false;        // teammates join a search (estimation.search: team)
   std::optional<Search> help_;      // the teammate's search this UAV helps (mode searching)
+  bool front_ = false;              // estimation.search: front
+  std::vector<ReachableSet> reach_;  // front: one per target, in belief order
+  // Front: the team's searches of this tick as assign_search_help named them: target ->
+  // searcher and helper ids.
+  std::map<TargetId, std::vector<UavId>> parties_;
   // Searches under way in the team as the states showed them: searcher -> (target, since when).
   std::map<UavId, std::pair<TargetId, double>> team_searches_;
   // The split adopted from the proposer (owner ids in target order; empty: none heard yet).

@@ -209,7 +209,7 @@ TEST(WireConvert, MissionCarriesEveryAvoidanceModeAndNoOther) {
 TEST(WireConvert, MissionCarriesTheSearchModeAndTheHelpAge) {
   // A distributed UAV must join searches as the in-process one does.
   std::string why;
-  for (SearchMode mode : {SearchMode::alone, SearchMode::team}) {
+  for (SearchMode mode : {SearchMode::alone, SearchMode::team, SearchMode::front}) {
     MissionSample m{"fig9-1", TimeMode::lockstep, 1.0, fig9()};
     m.mission.scenario.estimation.search = mode;
     m.mission.scenario.estimation.help_age = 42.5;
@@ -219,7 +219,7 @@ TEST(WireConvert, MissionCarriesTheSearchModeAndTheHelpAge) {
     EXPECT_EQ(back->mission.scenario.estimation.help_age, 42.5);
   }
   wire::Mission bad = to_wire(MissionSample{"fig9-1", TimeMode::lockstep, 1.0, fig9()});
-  bad.search_mode(2);
+  bad.search_mode(3);
   EXPECT_FALSE(from_wire(bad, &why));
   bad = to_wire(MissionSample{"fig9-1", TimeMode::lockstep, 1.0, fig9()});
   bad.help_age_s(-1.0);

@@ -297,7 +297,7 @@ TEST(ScenarioLoader, EveryEnumNameLoadsAndPrintsBack) {
         load_scenario_text(kMinimal + "uav: {avoidance: " + to_string(m) + "}\n", kSource);
     EXPECT_EQ(s.uav.avoidance, m) << to_string(m);
   }
-  for (SearchMode m : {SearchMode::alone, SearchMode::team}) {
+  for (SearchMode m : {SearchMode::alone, SearchMode::team, SearchMode::front}) {
     const Scenario s = load_scenario_text(
         kMinimal + "estimation: {search: " + to_string(m) + ", help_age: 45}\n", kSource);
     EXPECT_EQ(s.estimation.search, m) << to_string(m);
@@ -537,7 +537,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"EstimationInitialUnknown", "paths_known: false", "initial: guessed",
                 "estimation.initial", 32, "measured | exact", "guessed"},
         BadCase{"EstimationSearchUnknown", "paths_known: false", "search: everyone",
-                "estimation.search", 32, "alone | team", "everyone"},
+                "estimation.search", 32, "alone | team | front", "everyone"},
         BadCase{"EstimationHelpAgeNegative", "paths_known: false", "help_age: -5",
                 "estimation.help_age", 32, "a non-negative number (s, 0 = no bound)", "-5"},
         BadCase{"EstimationIsAScalar",

@@ -6,6 +6,7 @@ add_executable(uavcov_navigation_tests
   kinematics_test.cpp
   pursuit_selection_test.cpp
   rollout_planner_test.cpp
+  search_front_test.cpp
   search_pattern_test.cpp
   team_partition_test.cpp
   team_search_test.cpp

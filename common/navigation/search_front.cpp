@@ -1,0 +1,203 @@
+#include "search_front.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace uavcov {
+
+ReachableSet::ReachableSet(const RegionSpec& region, double cell)
+    : cell_(cell),
+      columns_(std::max(1, static_cast<int>(std::ceil(region.width / cell)))),
+      rows_(std::max(1, static_cast<int>(std::ceil(region.height / cell)))),
+      cells_(static_cast<std::size_t>(columns_) * static_cast<std::size_t>(rows_), 0),
+      scratch_(cells_.size(), 0),
+      seen_(cells_.size(), 0) {}
+
+void ReachableSet::reset(const Vec2& at_point, double time, double speed) {
+  if (count_ > 0) {
+    for (int r = min_row_; r <= max_row_; ++r)
+      std::fill_n(cells_.begin() + r * columns_ + min_column_, max_column_ - min_column_ + 1, 0);
+  }
+  if (any_seen_) std::fill(seen_.begin(), seen_.end(), 0);
+  any_seen_ = false;
+  const int c = std::clamp(static_cast<int>(std::floor(at_point.x() / cell_)), 0, columns_ - 1);
+  const int r = std::clamp(static_cast<int>(std::floor(at_point.y() / cell_)), 0, rows_ - 1);
+  at(c, r) = kUnseen;
+  count_ = 1;
+  min_column_ = max_column_ = c;
+  min_row_ = max_row_ = r;
+  origin_ = at_point;
+  since_ = time;
+  speed_ = std::max(0.0, speed);
+  steps_ = 0;
+}
+
+double ReachableSet::front_radius(double time) const {
+  return speed_ * std::max(0.0, time - since_);
+}
+
+void ReachableSet::grow_to(double time) {
+  // The target is within r of p, so its cell's centre within r + sqrt 2 cells of p's cell's.
+  const int due = static_cast<int>(std::ceil(front_radius(time) / cell_ + 1.5));
+  if (due <= steps_) return;
+  // Alternating 8- and 4-neighbour steps grow about one cell per step in every direction.
+  while (steps_ < due && count_ > 0) {
+    dilate(steps_ % 2 == 0);
+    ++steps_;
+  }
+  steps_ = due;
+  cut_to_disc(front_radius(time));
+}
+
+void ReachableSet::dilate(bool diagonal) {
+  const int c0 = std::max(0, min_column_ - 1), c1 = std::min(columns_ - 1, max_column_ + 1);
+  const int r0 = std::max(0, min_row_ - 1), r1 = std::min(rows_ - 1, max_row_ + 1);
+  for (int r = r0; r <= r1; ++r)
+    std::copy_n(cells_.begin() + r * columns_ + c0, c1 - c0 + 1, scratch_.begin() + r * columns_ + c0);
+  const auto old = [&](int c, int r) -> std::uint8_t {
+    return c >= 0 && c < columns_ && r >= 0 && r < rows_
+               ? scratch_[static_cast<std::size_t>(r * columns_ + c)]
+               : std::uint8_t{0};
+  };
+  count_ = 0;
+  int nc0 = columns_, nc1 = -1, nr0 = rows_, nr1 = -1;
+  for (int r = r0; r <= r1; ++r) {
+    for (int c = c0; c <= c1; ++c) {
+      std::uint8_t v = std::max({old(c, r), old(c - 1, r), old(c + 1, r), old(c, r - 1), old(c, r + 1)});
+      if (diagonal)
+        v = std::max({v, old(c - 1, r - 1), old(c + 1, r - 1), old(c - 1, r + 1), old(c + 1, r + 1)});
+      // A cell seen since the sighting can only have been refilled from its edge.
+      if (v > kRefilled && seen_[static_cast<std::size_t>(r * columns_ + c)] != 0) v = kRefilled;
+      at(c, r) = v;
+      if (v == 0) continue;
+      ++count_;
+      nc0 = std::min(nc0, c), nc1 = std::max(nc1, c), nr0 = std::min(nr0, r), nr1 = std::max(nr1, r);
+    }
+  }
+  min_column_ = nc0, max_column_ = nc1, min_row_ = nr0, max_row_ = nr1;
+}
+
+void ReachableSet::cut_to_disc(double radius) {
+  if (count_ == 0) return;
+  // 3/4 cell: a cell whose centre is outside the disc can still hold points inside it.
+  const double limit = radius + 0.75 * cell_;
+  for (int r = min_row_; r <= max_row_; ++r) {
+    for (int c = min_column_; c <= max_column_; ++c) {
+      std::uint8_t& v = at(c, r);
+      if (v != 0 && (centre_of(c, r) - origin_).norm() > limit) {
+        v = 0;
+        --count_;
+      }
+    }
+  }
+}
+
+void ReachableSet::clear(const Vec2& centre, double radius) {
+  if (count_ == 0) return;
+  const int c0 = std::max(min_column_, static_cast<int>(std::floor((centre.x() - radius) / cell_)));
+  const int c1 = std::min(max_column_, static_cast<int>(std::floor((centre.x() + radius) / cell_)));
+  const int r0 = std::max(min_row_, static_cast<int>(std::floor((centre.y() - radius) / cell_)));
+  const int r1 = std::min(max_row_, static_cast<int>(std::floor((centre.y() + radius) / cell_)));
+  const double inner = radius - cell_ / std::sqrt(2.0);
+  if (inner <= 0.0) return;
+  const double r2 = inner * inner;
+  for (int r = r0; r <= r1; ++r) {
+    for (int c = c0; c <= c1; ++c) {
+      std::uint8_t& v = at(c, r);
+      if (v == 0 || (centre_of(c, r) - centre).squaredNorm() > r2) continue;
+      v = 0;
+      --count_;
+      // Seen while the target could be there: what comes back is refilled from the edge.
+      seen_[static_cast<std::size_t>(r * columns_ + c)] = 1;
+      any_seen_ = true;
+    }
+  }
+}
+
+void ReachableSet::refill(double time, double speed) {
+  speed_ = std::max(speed_, speed);
+  const double limit = front_radius(time) + 0.75 * cell_;
+  std::fill(cells_.begin(), cells_.end(), 0);
+  count_ = 0;
+  min_column_ = columns_, max_column_ = -1, min_row_ = rows_, max_row_ = -1;
+  for (int r = 0; r < rows_; ++r) {
+    for (int c = 0; c < columns_; ++c) {
+      if ((centre_of(c, r) - origin_).norm() > limit) continue;
+      at(c, r) = seen_[static_cast<std::size_t>(r * columns_ + c)] != 0 ? kRefilled : kUnseen;
+      ++count_;
+      min_column_ = std::min(min_column_, c), max_column_ = std::max(max_column_, c);
+      min_row_ = std::min(min_row_, r), max_row_ = std::max(max_row_, r);
+    }
+  }
+  if (count_ == 0) {
+    // The origin's own cell at least (a disc smaller than a cell about a point off-centre).
+    reset(origin_, since_, speed_);
+  }
+  steps_ = static_cast<int>(std::ceil(front_radius(time) / cell_ + 1.5));
+}
+
+bool ReachableSet::contains(const Vec2& point) const {
+  const int c = static_cast<int>(std::floor(point.x() / cell_));
+  const int r = static_cast<int>(std::floor(point.y() / cell_));
+  return c >= 0 && c < columns_ && r >= 0 && r < rows_ && possible(c, r);
+}
+
+double reachable_cell(double footprint_radius, const RegionSpec& region) {
+  return std::max(footprint_radius / 8.0, std::max(region.width, region.height) / 400.0);
+}
+
+UavId front_share(const Vec2& point, const std::vector<FrontSearcher>& party) {
+  UavId best = 0;
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const FrontSearcher& m : party) {
+    const double d = (m.position - point).squaredNorm();
+    if (d < nearest || (d == nearest && m.id < best)) {
+      nearest = d;
+      best = m.id;
+    }
+  }
+  return best;
+}
+
+std::optional<Vec2> front_goal(const ReachableSet& set, UavId self,
+                               const std::vector<FrontSearcher>& party, double block) {
+  const auto me = std::find_if(party.begin(), party.end(),
+                               [&](const FrontSearcher& m) { return m.id == self; });
+  if (me == party.end() || set.empty()) return std::nullopt;
+  const int per_block = std::max(1, static_cast<int>(std::lround(block / set.cell())));
+  const int block_columns = (set.columns() + per_block - 1) / per_block;
+  const int block_rows = (set.rows() + per_block - 1) / per_block;
+  struct Mass {
+    double weight = 0.0;
+    Vec2 sum = Vec2::Zero();
+  };
+  std::vector<Mass> blocks(static_cast<std::size_t>(block_columns) *
+                           static_cast<std::size_t>(block_rows));
+  for (int r = 0; r < set.rows(); ++r) {
+    for (int c = 0; c < set.columns(); ++c) {
+      if (!set.possible(c, r)) continue;
+      const Vec2 centre = set.centre_of(c, r);
+      if (party.size() > 1 && front_share(centre, party) != self) continue;
+      Mass& m = blocks[static_cast<std::size_t>((r / per_block) * block_columns + c / per_block)];
+      const double w = set.unseen(c, r) ? 1.0 : kRefilledWeight;
+      m.weight += w;
+      m.sum += w * centre;
+    }
+  }
+  const double side = per_block * set.cell();
+  std::optional<Vec2> goal;
+  double best = 0.0;
+  for (const Mass& m : blocks) {  // row-major: ties stay with the lower row, then column
+    if (m.weight <= 0.0) continue;
+    const Vec2 centroid = m.sum / m.weight;
+    const double score = m.weight / ((centroid - me->position).norm() + side);
+    if (score > best) {
+      best = score;
+      goal = centroid;
+    }
+  }
+  return goal;
+}
+
+}  // namespace uavcov
