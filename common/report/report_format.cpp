@@ -1,7 +1,9 @@
 #include "report_format.hpp"
 
+#include <array>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 
@@ -9,8 +11,59 @@ namespace uavcov {
 
 namespace d = report_decimals;
 
-// std::to_chars prints what printf's "%.*f" prints (both exact, rounding half to even), about
-// ten times faster, which matters for the trajectory file's million numbers.
+namespace {
+
+// 10^k for k <= 9: exact doubles, and the divisors of the fixed-point digits.
+constexpr std::array<std::uint64_t, 10> kPowersOfTen = {
+    1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000, 1000000000};
+
+// The common case of the report's numbers (a few decimals, |value| * 10^decimals below 2^40) in
+// integer arithmetic: the product value * 10^decimals is y + error exactly (the fma gives the
+// rounding error of a product exactly, 10^decimals being exact), so its nearest integer, half to
+// even, is the digits printf and std::to_chars print, at a tenth of to_chars' cost. False when
+// the value is outside that range (to_chars prints it).
+bool append_fixed_small(std::string& out, double value, int decimals) {
+  if (decimals > 9) return false;
+  const double magnitude = std::fabs(value);
+  const auto scale = static_cast<double>(kPowersOfTen[static_cast<std::size_t>(decimals)]);
+  // Below 2^40 a product's rounding error is under 2^-13, so only a fraction near 0.5 can be
+  // turned by it; above 1e-200 the error is never subnormal (so exact).
+  const double y = magnitude * scale;
+  if (!(y < 0x1p40) || (magnitude != 0.0 && magnitude < 1e-200)) return false;
+  const double error = std::fma(magnitude, scale, -y);
+  const double whole = std::floor(y);
+  // The exact fraction is (y - whole) + error, y - whole being exact; its sign against one half
+  // is that of the rounded sum, (y - whole) - 0.5 being exact whenever it is near zero.
+  const double above_half = ((y - whole) - 0.5) + error;
+  auto digits = static_cast<std::uint64_t>(whole);
+  if (above_half > 0.0 || (above_half == 0.0 && digits % 2 == 1)) ++digits;
+  // From the last digit back: the fraction's digits (its leading zeros kept), the point, the
+  // integer part, the sign.
+  char buffer[32];
+  char* const end = buffer + sizeof buffer;
+  char* p = end;
+  const std::uint64_t divisor = kPowersOfTen[static_cast<std::size_t>(decimals)];
+  std::uint64_t integral = digits / divisor;
+  std::uint64_t fraction = digits % divisor;
+  for (int i = 0; i < decimals; ++i) {
+    *--p = static_cast<char>('0' + fraction % 10);
+    fraction /= 10;
+  }
+  if (decimals > 0) *--p = '.';
+  do {
+    *--p = static_cast<char>('0' + integral % 10);
+    integral /= 10;
+  } while (integral != 0);
+  if (std::signbit(value)) *--p = '-';  // as printf: "-0.000" for a negative that rounds to 0
+  out.append(p, end);
+  return true;
+}
+
+}  // namespace
+
+// What printf's "%.*f" prints (exact, rounding half to even): the small case in integers, the
+// rest by std::to_chars (also exact, about ten times faster than printf), which matters for the
+// trajectory file's million numbers.
 void append_fixed(std::string& out, double value, int decimals) {
   char buffer[400];  // DBL_MAX has 309 digits before the point
   if (!std::isfinite(value) || decimals < 0 || decimals > 60) {
@@ -18,6 +71,7 @@ void append_fixed(std::string& out, double value, int decimals) {
     out += buffer;
     return;
   }
+  if (append_fixed_small(out, value, decimals)) return;
   const auto [end, ec] =
       std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, decimals);
   out.append(buffer, ec == std::errc() ? end : buffer);

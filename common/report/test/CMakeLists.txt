@@ -3,6 +3,7 @@ add_executable(uavcov_report_tests
   link_statistics_test.cpp
   loss_statistics_test.cpp
   mission_recorder_test.cpp
+  report_format_test.cpp
   report_folder_test.cpp
   revisit_statistics_test.cpp
 )
