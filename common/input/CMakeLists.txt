@@ -17,6 +17,12 @@ add_library(uavcov_input STATIC
 )
 target_include_directories(uavcov_input PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(uavcov_input PUBLIC uavcov_world PRIVATE uavcov_warnings yaml-cpp)
-# GeoTIFF elevation files are read through GDAL, in geotiff_io.cpp only.
-find_package(GDAL REQUIRED)
-target_link_libraries(uavcov_input PRIVATE GDAL::GDAL)
+# GeoTIFF elevation files are read through GDAL, in geotiff_io.cpp only, which loads it (by its
+# soname) when a raster is first read or written: linked, GDAL's hundred libraries were relocated
+# at every start of every uavcov program (docs/benchmarks.md). Its headers only at build time.
+find_package(GDAL CONFIG REQUIRED)
+target_include_directories(uavcov_input PRIVATE
+  $<TARGET_PROPERTY:GDAL::GDAL,INTERFACE_INCLUDE_DIRECTORIES>)
+target_compile_definitions(uavcov_input PRIVATE
+  UAVCOV_GDAL_LIBRARY="$<TARGET_SONAME_FILE_NAME:GDAL::GDAL>")
+target_link_libraries(uavcov_input PRIVATE ${CMAKE_DL_LIBS})

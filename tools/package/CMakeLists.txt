@@ -47,7 +47,8 @@ endif()
 
 # The Debian package. Depends: the shared libraries' packages found by dpkg-shlibdeps, and what
 # the executables start: python3-matplotlib (plots), fastdds-tools (`fastdds discovery`, and
-# `fastdds shm clean` before a run) and openssl (`uavcov certs`). python3-munkres, first, only
+# `fastdds shm clean` before a run), openssl (`uavcov certs`) and libgdal32 (GeoTIFF terrain:
+# common/input loads GDAL when it reads one, so dpkg-shlibdeps does not see it). python3-munkres, first, only
 # steers apt: matplotlib's python3-fonttools wants "python3-scipy | python3-munkres", and apt
 # takes the first unless the second is already chosen; scipy pulls g++, Boost's headers and 57
 # more packages through pythran. With munkres named first, a clean Debian 12 gets 167 packages.
@@ -67,6 +68,6 @@ set(CPACK_STRIP_FILES ON)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)  # uavcov_<version>_<arch>.deb
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3-munkres, python3-matplotlib, fastdds-tools, openssl")
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3-munkres, python3-matplotlib, fastdds-tools, openssl, libgdal32")
 set(CPACK_PACKAGE_DIRECTORY ${CMAKE_BINARY_DIR})
 include(CPack)
