@@ -65,6 +65,9 @@ class Writer {
  public:
   virtual ~Writer() = default;
   virtual void write(const Sample& sample) = 0;
+  // As a moved-from value, `sample` is unspecified afterwards: MemoryBus hands back in it the
+  // buffers of an earlier sample no reader holds any more, so that a writer that refills every
+  // field of the same sample each tick allocates nothing.
   virtual void write(Sample&& sample) { write(static_cast<const Sample&>(sample)); }
   virtual std::int32_t matched_readers() const = 0;
   // Liveliness (state writers): every write asserts it; this asserts it without a sample.

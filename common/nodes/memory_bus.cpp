@@ -82,7 +82,11 @@ struct MemoryBus::Detail {
   std::vector<std::unique_ptr<Participant>> participants;
   std::array<std::vector<std::shared_ptr<ReaderRecord>>, static_cast<std::size_t>(Topic::count)> readers;
   std::array<std::vector<WriterRecord*>, static_cast<std::size_t>(Topic::count)> writers;
-  std::deque<Delivery> queue;
+  // Deliveries in order, from `queue_front`; the vector is emptied (its capacity kept) once all
+  // are delivered, so that queueing allocates nothing once the queue has its usual length.
+  std::vector<Delivery> queue;
+  std::size_t queue_front = 0;
+  bool queue_empty() const { return queue_front == queue.size(); }
   // Readers destroyed while deliveries to them may still be queued.
   std::vector<std::shared_ptr<ReaderRecord>> retired;
   WriterId next_writer = 1;
@@ -179,7 +183,7 @@ struct MemoryBus::Detail {
     r->alive = false;
     auto& list = readers_of(r->topic);
     list.erase(std::remove(list.begin(), list.end(), r), list.end());
-    if (!queue.empty()) retired.push_back(r);
+    if (!queue_empty()) retired.push_back(r);
   }
 
   void add_writer(WriterRecord* w) {
@@ -217,6 +221,33 @@ namespace {
 
 using Detail = MemoryBus::Detail;
 
+// A writer's samples, each reused once nothing else holds it (no reader, delivery or late
+// readers' history): a sample written every tick, with its vectors, is allocated a few dozen
+// times in a mission instead of every tick. The bus is single-threaded, so a sample whose only
+// reference is the pool's cannot be taken meanwhile: one that a reader still holds is never
+// written into, and keeps its value.
+template <typename Sample>
+class SamplePool {
+ public:
+  // More than a writer's history for late readers (kLockstepWindow) and the windows its readers
+  // keep (a world keeps 16 states of each UAV): the slot after the newest is nearly always free.
+  static constexpr std::size_t kDepth = 2 * static_cast<std::size_t>(kLockstepWindow);
+
+  // The sample to write next: the ring's oldest, with the buffers of what it held, when it is
+  // free; otherwise a new one in its place (the held one lives on with its holders).
+  const std::shared_ptr<Sample>& next() {
+    if (ring_.size() < kDepth) return ring_.emplace_back(std::make_shared<Sample>());
+    std::shared_ptr<Sample>& slot = ring_[next_];
+    next_ = (next_ + 1) % kDepth;
+    if (slot.use_count() != 1) slot = std::make_shared<Sample>();
+    return slot;
+  }
+
+ private:
+  std::vector<std::shared_ptr<Sample>> ring_;
+  std::size_t next_ = 0;
+};
+
 template <typename Sample>
 class MemoryWriter final : public Writer<Sample> {
  public:
@@ -228,12 +259,19 @@ class MemoryWriter final : public Writer<Sample> {
   }
   ~MemoryWriter() override { d_.remove_writer(&record_); }
 
+  // Copied into a recycled sample: its vectors keep their capacity.
   void write(const Sample& sample) override {
-    d_.publish(record_, key_of(sample), std::make_shared<const Sample>(sample));
+    const std::shared_ptr<Sample>& slot = pool_.next();
+    *slot = sample;
+    d_.publish(record_, key_of(*slot), slot);
   }
+  // Exchanged with a recycled sample: `sample` gets back the buffers of one no one holds any more
+  // (bus.hpp: its values unspecified), so a writer that refills the same sample allocates nothing.
   void write(Sample&& sample) override {
-    const std::int64_t key = key_of(sample);
-    d_.publish(record_, key, std::make_shared<const Sample>(std::move(sample)));
+    const std::shared_ptr<Sample>& slot = pool_.next();
+    using std::swap;
+    swap(*slot, sample);
+    d_.publish(record_, key_of(*slot), slot);
   }
   std::int32_t matched_readers() const override { return d_.matched_readers(record_); }
   void assert_alive() override { d_.alive(record_); }
@@ -242,6 +280,7 @@ class MemoryWriter final : public Writer<Sample> {
  private:
   Detail& d_;
   WriterRecord record_;
+  SamplePool<Sample> pool_;
 };
 
 class MemoryReader final : public Reader {
@@ -343,10 +382,18 @@ std::size_t MemoryBus::deliver(std::size_t most) {
   Detail& d = *detail_;
   std::size_t delivered = 0;
   for (;;) {
-    while (!d.queue.empty()) {
+    while (!d.queue_empty()) {
       if (delivered == most) return delivered;
-      Delivery next = std::move(d.queue.front());
-      d.queue.pop_front();
+      // Moved out before the handler runs: it may queue more (and the vector move).
+      Delivery next = std::move(d.queue[d.queue_front++]);
+      if (d.queue_empty()) {
+        d.queue.clear();
+        d.queue_front = 0;
+      } else if (d.queue_front >= 1024 && 2 * d.queue_front >= d.queue.size()) {
+        // A queue that is never emptied (deliver(1) while handlers write) keeps its length.
+        d.queue.erase(d.queue.begin(), d.queue.begin() + static_cast<std::ptrdiff_t>(d.queue_front));
+        d.queue_front = 0;
+      }
       ReaderRecord& r = *next.reader;
       if (!r.alive) continue;
       ++delivered;
@@ -361,7 +408,7 @@ std::size_t MemoryBus::deliver(std::size_t most) {
     }
     d.retired.clear();
     d.check_leases();
-    if (d.queue.empty()) return delivered;
+    if (d.queue_empty()) return delivered;
   }
 }
 

@@ -212,7 +212,11 @@ void UavNode::publish(UavState state) {
       published_[published_newest_] = pose;
     }
   }
-  state_writer_->write(StateSample{mission_->mission_id, config_.session, std::move(state)});
+  // Every field refilled: after a write, the sample holds an earlier one's values (bus.hpp).
+  state_sample_.mission_id = mission_->mission_id;
+  state_sample_.session = config_.session;
+  state_sample_.state = std::move(state);
+  state_writer_->write(std::move(state_sample_));
   last_write_ = last_state_ = time_.now();
 }
 

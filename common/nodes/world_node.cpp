@@ -243,10 +243,10 @@ void WorldNode::advance_lockstep() {
 
 // The latest state of each live UAV with a pose at or before `tick`, as the clock relays it.
 // When a barrier timeout made the world skip one of a UAV's states, the observations of the
-// skipped ones ride along with the newer state, so the team loses no sighting.
-std::vector<UavState> WorldNode::states_for(Tick tick) {
-  std::vector<UavState> out;
-  out.reserve(uavs_.size());
+// skipped ones ride along with the newer state, so the team loses no sighting. Into `out`, whose
+// elements are assigned over (their buffers kept).
+void WorldNode::states_for(Tick tick, std::vector<UavState>& out) {
+  std::size_t n = 0;
   for (auto& [id, slot] : uavs_) {
     if (!slot.live) continue;
     // Nearly always the newest state is the one (lockstep: every UAV answered this tick).
@@ -257,7 +257,9 @@ std::vector<UavState> WorldNode::states_for(Tick tick) {
     }
     if (it == slot.states.begin()) continue;
     const UavState& latest = (*std::prev(it))->state;
-    UavState& relayed = out.emplace_back(latest);
+    if (n == out.size()) out.emplace_back();
+    UavState& relayed = out[n++];
+    relayed = latest;
     if (slot.last_relayed && *slot.last_relayed < latest.tick) {
       relayed.observed.clear();
       for (auto s = slot.states.begin(); s != it; ++s) {
@@ -270,33 +272,41 @@ std::vector<UavState> WorldNode::states_for(Tick tick) {
     }
     slot.last_relayed = latest.tick;
   }
-  return out;
+  out.resize(n);
 }
 
 void WorldNode::publish_tick(Tick k, bool finished) {
   tick_ = k;
   const double t = config_.scenario.time_of(k);
-  std::vector<TargetTruth> truth = sim_.truth(k);
-  ClockSample clock;
+  // Every field refilled: after a write, the samples hold an earlier one's values (bus.hpp).
+  TruthSample& truth = truth_sample_;
+  truth.mission_id = config_.mission_id;
+  truth.tick = k;
+  truth.time = t;
+  sim_.truth(k, truth.targets);
+  ClockSample& clock = clock_sample_;
   clock.mission_id = config_.mission_id;
   clock.tick = k;
   clock.time = t;
   clock.finished = finished;
   clock.barrier_timeouts = static_cast<std::uint64_t>(barrier_timeouts_);
-  clock.states = states_for(k);
+  states_for(k, clock.states);
   if (!finished) {
     positions_.clear();
     for (const UavState& s : clock.states) positions_.push_back({s.uav, s.position});
-    compute_coverage(config_.scenario.camera, *config_.terrain, truth, positions_, coverage_);
+    compute_coverage(config_.scenario.camera, *config_.terrain, truth.targets, positions_,
+                     coverage_);
     coverage_tick_ = k;
-    sim_.camera_frames(k, truth, positions_, coverage_, clock.frames);
+    sim_.camera_frames(k, truth.targets, positions_, coverage_, clock.frames);
     for (const CameraFrame& f : clock.frames) {
       uavs_[f.uav].framed = k;
       sent_frames_.add(f);
     }
+  } else {
+    clock.frames.clear();  // the last clock carries no frames
   }
   clock.dropped = dropped();
-  truth_writer_->write(TruthSample{config_.mission_id, k, t, std::move(truth)});
+  truth_writer_->write(std::move(truth));
   clock_writer_->write(std::move(clock));
 }
 

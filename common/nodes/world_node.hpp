@@ -91,7 +91,7 @@ class WorldNode final : public Node {
   void fly();
   void advance_lockstep();
   void publish_tick(Tick k, bool finished);
-  std::vector<UavState> states_for(Tick tick);
+  void states_for(Tick tick, std::vector<UavState>& out);
   bool owes_answer(const UavSlot& slot, Tick tick) const;
   std::size_t live_count() const;
   void end();
@@ -119,7 +119,9 @@ class WorldNode final : public Node {
   Plausibility trust_;
   WriterBinding binding_;
   FrameLog sent_frames_;  // what the camera told each UAV: its states' sightings are checked
-  // publish_tick's, kept for their buffers (the frames and the truth go out in the samples).
+  // publish_tick's, kept for their buffers: the samples get back an earlier one's from the bus.
+  TruthSample truth_sample_;
+  ClockSample clock_sample_;
   std::vector<UavPosition> positions_;
   TickCoverage coverage_;
   Tick coverage_tick_ = -1;  // the tick of coverage_ and positions_

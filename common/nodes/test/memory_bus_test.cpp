@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -104,6 +106,84 @@ TEST_F(MemoryBusTest, APartitionCutsBothWaysAndHealingResendsTheDurableSamples) 
   bus.set_connected(*a, true);
   bus.deliver();
   EXPECT_EQ(heard, (std::vector<std::pair<UavId, Tick>>{{1, 7}}));
+}
+
+// A clock of tick k whose values all tell k: a recycled sample written into would show another.
+void fill_clock(ClockSample& c, Tick k) {
+  c.mission_id = "mission " + std::to_string(k % 7);
+  c.tick = k;
+  c.time = static_cast<double>(k);
+  c.states.resize(3);
+  for (std::size_t i = 0; i < c.states.size(); ++i) {
+    UavState& s = c.states[i];  // its other fields are never set: they stay as they are
+    s.uav = static_cast<UavId>(i + 1);
+    s.tick = k;
+    s.observed.assign(2, Observation{static_cast<TargetId>(k), 0.0, Vec2::Zero(), Vec2::Zero()});
+  }
+  c.frames.clear();
+}
+
+bool tells(const ClockSample& c, Tick k) {
+  ClockSample expected;
+  fill_clock(expected, k);
+  return c == expected;
+}
+
+// The writer recycles its samples (memory_bus.cpp): never one that a reader, the delivery queue or
+// a late reader's history still holds.
+TEST_F(MemoryBusTest, ASampleAReaderHoldsKeepsItsValueWhileItsWriterRecyclesSamples) {
+  std::vector<std::shared_ptr<const ClockSample>> held;
+  const auto reader = b->read_clock({}, [&](const std::shared_ptr<const ClockSample>& c, WriterId) {
+    if (c->tick % 5 == 0) held.push_back(c);  // some kept for good, the others let go
+  });
+  const auto writer = a->clock_writer(TimeMode::lockstep);
+  ClockSample sample;
+  constexpr Tick kTicks = 600;
+  for (Tick k = 0; k < kTicks; ++k) {
+    fill_clock(sample, k);
+    if (k % 2 == 0) {
+      writer->write(std::move(sample));
+    } else {
+      writer->write(static_cast<const ClockSample&>(sample));
+    }
+    if (k % 3 == 0) bus.deliver();  // some wait in the queue while more are written
+  }
+  bus.deliver();
+  ASSERT_EQ(held.size(), static_cast<std::size_t>(kTicks / 5));
+  for (std::size_t i = 0; i < held.size(); ++i) {
+    EXPECT_TRUE(tells(*held[i], static_cast<Tick>(5 * i))) << "held sample " << 5 * i;
+  }
+  // The history a late reader gets is intact too: the last kLockstepWindow clocks, oldest first.
+  std::vector<std::shared_ptr<const ClockSample>> late;
+  const auto late_reader = b->read_clock(
+      {}, [&](const std::shared_ptr<const ClockSample>& c, WriterId) { late.push_back(c); });
+  bus.deliver();
+  ASSERT_EQ(late.size(), static_cast<std::size_t>(kLockstepWindow));
+  for (std::size_t i = 0; i < late.size(); ++i) {
+    EXPECT_TRUE(tells(*late[i], kTicks - kLockstepWindow + static_cast<Tick>(i)));
+  }
+}
+
+TEST_F(MemoryBusTest, AWriterThatRefillsItsSampleGetsBackBuffersNoOneHolds) {
+  const auto reader = b->read_clock({}, [](const auto&, WriterId) {});
+  const auto writer = a->clock_writer(TimeMode::lockstep);
+  ClockSample sample;
+  std::set<const UavState*> buffers;
+  int came_back_with_buffers = 0;
+  constexpr int kWrites = 1000;
+  for (Tick k = 0; k < kWrites; ++k) {
+    fill_clock(sample, k);
+    buffers.insert(sample.states.data());
+    writer->write(std::move(sample));
+    bus.deliver();
+    if (sample.states.capacity() >= 3 && sample.states[0].observed.capacity() >= 2) {
+      ++came_back_with_buffers;
+    }
+  }
+  // After the first round of the pool, every write hands back a sample's buffers, and the
+  // samples' vectors are a bounded set, allocated once each.
+  EXPECT_GE(came_back_with_buffers, kWrites - 2 * kLockstepWindow - 1);
+  EXPECT_LE(buffers.size(), static_cast<std::size_t>(2 * kLockstepWindow + 2));
 }
 
 TEST_F(MemoryBusTest, AnOnArrivalHandlerMayNotMakeAReader) {
