@@ -14,9 +14,11 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cstdio>
 #include <map>
 #include <optional>
+#include <set>
 #include <stdexcept>
 #include <string>
 
@@ -129,8 +131,9 @@ struct DdsBus::Core : dds::DataReaderListener {
   void on_liveliness_changed(dds::DataReader*, const dds::LivelinessChangedStatus&) override {
     bus.doorbell_.ring();
   }
-  void on_subscription_matched(dds::DataReader*, const dds::SubscriptionMatchedStatus& s) override {
-    bus.log_.debug("reader on " + topic + ": " + std::to_string(s.current_count) +
+  void on_subscription_matched(dds::DataReader* r, const dds::SubscriptionMatchedStatus& s) override {
+    const std::string name = r != nullptr && r == presence ? topics::kUavPresence : topic;
+    bus.log_.debug("reader on " + name + ": " + std::to_string(s.current_count) +
                    " writers matched (" + signed_count(s.current_count_change) + ")");
     bus.doorbell_.ring();
   }
@@ -159,6 +162,8 @@ struct DdsBus::Core : dds::DataReaderListener {
   bool on_arrival;
   std::atomic<bool> detached{false};
   dds::DataReader* reader = nullptr;
+  // The state topic's companion on topics::kUavPresence, whose liveliness tells lost writers.
+  dds::DataReader* presence = nullptr;
   std::map<std::string, std::int64_t> dropped;
   int told = 0;
 };
@@ -198,9 +203,32 @@ struct TypedCore final : DdsBus::Core {
       if (on_lost) writers[info.instance_handle] = writer;
       on_sample(std::make_shared<const Sample>(std::move(*sample)), writer);
     }
+    if (presence != nullptr) drop_presence_samples(w, info);
     if (on_lost && !detached.load()) {
-      if (const auto lost = watch.poll(*reader)) on_lost(writer_id(*lost));
+      const auto lost = watch.poll(presence != nullptr ? *presence : *reader);
+      if (lost) report_lost(writer_id(*lost));
     }
+  }
+
+  // The presence topic carries no samples; a peer that writes some gets them dropped and counted.
+  void drop_presence_samples(Wire& w, dds::SampleInfo& info) {
+    while (!detached.load() && presence->take_next_sample(&w, &info) == ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data) drop("a sample on uavcov/uav_presence, which carries none");
+    }
+  }
+
+  // A lost presence writer is its participant's state writer lost: the nodes know writers by the
+  // states they sent (bus::participant_of tells the process).
+  void report_lost(bus::WriterId lost) {
+    if (presence == nullptr) {
+      on_lost(lost);
+      return;
+    }
+    std::set<bus::WriterId> of_process;
+    for (const auto& [instance, writer] : writers) {
+      if (bus::participant_of(writer) == bus::participant_of(lost)) of_process.insert(writer);
+    }
+    for (const bus::WriterId writer : of_process) on_lost(writer);
   }
 
   // Serialized again with the type's own serializer: the bytes the writer sent.
@@ -241,11 +269,17 @@ class DdsReader final : public bus::Reader {
 template <typename Wire, typename Sample>
 class DdsWriter final : public bus::Writer<Sample> {
  public:
-  DdsWriter(DdsBus& bus, Participant& p, dds::DataWriter* w, std::unique_ptr<WriterNews> news)
-      : bus_(bus), participant_(p), writer_(w), news_(std::move(news)),
+  // `presence`: the state writer's companion on topics::kUavPresence, which carries its
+  // liveliness (qos.cpp); null for the other topics.
+  DdsWriter(DdsBus& bus, Participant& p, dds::DataWriter* w, std::unique_ptr<WriterNews> news,
+            dds::DataWriter* presence = nullptr)
+      : bus_(bus), participant_(p), writer_(w), presence_(presence), news_(std::move(news)),
         may_block_(w->get_qos().history().kind == dds::KEEP_ALL_HISTORY_QOS &&
                    w->get_qos().reliability().kind == dds::RELIABLE_RELIABILITY_QOS) {}
-  ~DdsWriter() override { participant_.publisher()->delete_datawriter(writer_); }
+  ~DdsWriter() override {
+    participant_.publisher()->delete_datawriter(writer_);
+    if (presence_ != nullptr) participant_.publisher()->delete_datawriter(presence_);
+  }
 
   using bus::Writer<Sample>::write;
   void write(const Sample& sample) override {
@@ -255,13 +289,25 @@ class DdsWriter final : public bus::Writer<Sample> {
       return;
     }
     writer_->write(w.get());
+    // Every write keeps the writer alive (bus.hpp), but asserting costs timer wake-ups: a few
+    // times a lease is enough.
+    if (presence_ != nullptr) {
+      const auto now = std::chrono::steady_clock::now();
+      if (now >= next_presence_) assert_presence(now);
+    }
   }
   std::int32_t matched_readers() const override {
     dds::PublicationMatchedStatus status;
     writer_->get_publication_matched_status(status);
     return status.current_count;
   }
-  void assert_alive() override { writer_->assert_liveliness(); }
+  void assert_alive() override {
+    if (presence_ != nullptr) {
+      assert_presence(std::chrono::steady_clock::now());
+    } else {
+      writer_->assert_liveliness();
+    }
+  }
   void flush(double seconds) override {
     if (t_on_receive_thread) {
       throw std::logic_error("flushing a writer inside an on-arrival handler (bus.hpp)");
@@ -270,9 +316,18 @@ class DdsWriter final : public bus::Writer<Sample> {
   }
 
  private:
+  void assert_presence(std::chrono::steady_clock::time_point now) {
+    presence_->assert_liveliness();
+    next_presence_ = now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                               std::chrono::duration<double>(bus::kLivelinessLease /
+                                                             kPresenceAssertions));
+  }
+
   DdsBus& bus_;
   Participant& participant_;
   dds::DataWriter* writer_;
+  dds::DataWriter* presence_;
+  std::chrono::steady_clock::time_point next_presence_{};
   std::unique_ptr<WriterNews> news_;  // the writer's listener: deleted after the writer
   bool may_block_;  // a full history waits for acknowledgements (keep all, reliable)
 };
@@ -339,6 +394,7 @@ void DdsBus::spin(double seconds, std::uint64_t rings) {
 void DdsBus::delete_retired() {
   for (const auto& r : retired_) {
     participant_.subscriber()->delete_datareader(r->reader);
+    if (r->presence != nullptr) participant_.subscriber()->delete_datareader(r->presence);
     detached_.push_back(r);
   }
   retired_.clear();
@@ -349,7 +405,8 @@ std::unique_ptr<bus::Reader> DdsBus::make_reader(const char* topic, const char* 
                                                  const dds::DataReaderQos& qos,
                                                  const bus::ReaderOptions& options,
                                                  bus::Handler<Sample> on_sample,
-                                                 bus::LostHandler on_lost) {
+                                                 bus::LostHandler on_lost,
+                                                 const dds::DataReaderQos* presence) {
   refuse_on_receive_thread("making a reader");
   auto core = std::make_shared<TypedCore<Wire, PubSub, Sample>>(*this, topic, what, options.on_arrival);
   core->on_sample = std::move(on_sample);
@@ -360,6 +417,20 @@ std::unique_ptr<bus::Reader> DdsBus::make_reader(const char* topic, const char* 
   dds::DataReaderQos q = qos;
   profiles_.apply(topic, *participant_.subscriber(), q);
   core->reader = participant_.reader(participant_.topic<PubSub>(topic), q, core.get());
+  if (presence != nullptr) {
+    dds::DataReaderQos pq = *presence;
+    profiles_.apply(topics::kUavPresence, *participant_.subscriber(), pq);
+    try {
+      core->presence =
+          participant_.reader(participant_.topic<PubSub>(topics::kUavPresence), pq, core.get());
+    } catch (...) {
+      core->detached.store(true);
+      participant_.subscriber()->delete_datareader(core->reader);
+      readers_.pop_back();
+      detached_.push_back(core);
+      throw;
+    }
+  }
   std::weak_ptr<Core> weak = core;
   return std::make_unique<DdsReader>(core, [this, weak] {
     const auto c = weak.lock();
@@ -403,8 +474,26 @@ std::unique_ptr<bus::Writer<TruthSample>> DdsBus::truth_writer(TimeMode mode) {
 
 std::unique_ptr<bus::Writer<StateSample>> DdsBus::state_writer(TimeMode mode,
                                                               RadioDelivery delivery) {
-  return make_writer<wire::UavState, wire::UavStatePubSubType, StateSample>(
-      topics::kUavState, state_writer_qos(mode, delivery));
+  refuse_on_receive_thread("making a writer");
+  dds::DataWriterQos q = state_writer_qos(mode, delivery);
+  profiles_.apply(topics::kUavState, *participant_.publisher(), q);
+  dds::DataWriterQos presence_q = presence_writer_qos();
+  profiles_.apply(topics::kUavPresence, *participant_.publisher(), presence_q);
+  auto news = std::make_unique<WriterNews>(topics::kUavState, log_);
+  dds::DataWriter* w =
+      participant_.writer(participant_.topic<wire::UavStatePubSubType>(topics::kUavState), q,
+                          news.get());
+  // Of the state's type, though it carries none: no type of its own on the wire.
+  dds::DataWriter* presence = nullptr;
+  try {
+    presence = participant_.writer(
+        participant_.topic<wire::UavStatePubSubType>(topics::kUavPresence), presence_q);
+  } catch (...) {
+    participant_.publisher()->delete_datawriter(w);
+    throw;
+  }
+  return std::make_unique<DdsWriter<wire::UavState, StateSample>>(*this, participant_, w,
+                                                                  std::move(news), presence);
 }
 
 std::unique_ptr<bus::Writer<BeliefSample>> DdsBus::belief_writer() {
@@ -442,10 +531,13 @@ std::unique_ptr<bus::Reader> DdsBus::read_states(const bus::ReaderOptions& optio
   const dds::DataReaderQos qos =
       options.every_sample ? monitor_state_reader_qos(sizing_of(options), options.states)
                            : state_reader_qos(options.mode, sizing_of(options), options.states);
-  // Lost writers are watched whether or not the node listens for them (the liveliness status).
+  // Lost writers are watched whether or not the node listens for them (the liveliness status,
+  // of the presence topic).
   if (!on_lost) on_lost = [](bus::WriterId) {};
+  const dds::DataReaderQos presence = presence_reader_qos(sizing_of(options));
   return make_reader<wire::UavState, wire::UavStatePubSubType, StateSample>(
-      topics::kUavState, "UAV state", qos, options, std::move(on_sample), std::move(on_lost));
+      topics::kUavState, "UAV state", qos, options, std::move(on_sample), std::move(on_lost),
+      &presence);
 }
 
 std::unique_ptr<bus::Reader> DdsBus::read_beliefs(const bus::ReaderOptions& options,

@@ -106,7 +106,9 @@ class DdsBus final : public bus::Bus {
                                            const eprosima::fastdds::dds::DataReaderQos& qos,
                                            const bus::ReaderOptions& options,
                                            bus::Handler<Sample> on_sample,
-                                           bus::LostHandler on_lost);
+                                           bus::LostHandler on_lost,
+                                           const eprosima::fastdds::dds::DataReaderQos* presence =
+                                               nullptr);
   template <typename Wire, typename PubSub, typename Sample>
   std::unique_ptr<bus::Writer<Sample>> make_writer(const char* topic,
                                                    const eprosima::fastdds::dds::DataWriterQos& qos);

@@ -69,17 +69,17 @@ void durable_single(dds::DataWriterQos& q) {
   keep_last(q, 1, 1);
 }
 
-// Manual by topic: every state written asserts the writer's liveliness, and the UAV asserts it
-// itself only while it has nothing to write (UavNode). AUTOMATIC liveliness sends its own
-// announcements through the participant's liveliness writer to every participant of the domain:
-// at a quarter of a 1 s lease that is 4 N (N + 2) messages per second, measured at N = 32 as
-// 46 lockstep ticks/s against 67 without them.
-void liveliness(dds::DataWriterQos& q) {
-  q.liveliness().kind = dds::MANUAL_BY_TOPIC_LIVELINESS_QOS;
-  q.liveliness().lease_duration = Duration_t(bus::kLivelinessLease);
-}
-
-void liveliness(dds::DataReaderQos& q) {
+// Manual by topic, on the presence topic only. A reader with a finite lease asserts the writer's
+// liveliness on every sample it receives, and a manual-by-topic writer on every sample it
+// writes; in Fast DDS 2.9 each assertion cancels and restarts the participant's liveliness timer,
+// two wake-ups of its event thread: on the state topic that was 2 per UAV and tick in the world
+// (on the barrier's path) and 2 more in each UAV. On the presence topic a UAV asserts a few
+// times a lease (kPresenceAssertions), whatever the tick rate. AUTOMATIC liveliness is no
+// cheaper: it is announced through each participant's builtin liveliness writer to every
+// participant of the domain, 4 N (N + 2) messages per second at a quarter of a 1 s lease
+// (measured at N = 32 as 46 lockstep ticks/s against 67 without them).
+template <typename Qos>
+void liveliness(Qos& q) {
   q.liveliness().kind = dds::MANUAL_BY_TOPIC_LIVELINESS_QOS;
   q.liveliness().lease_duration = Duration_t(bus::kLivelinessLease);
 }
@@ -163,7 +163,7 @@ dds::DataWriterQos state_writer_qos(TimeMode mode, RadioDelivery delivery) {
     // what repairs it either way.
     q.reliable_writer_qos().disable_heartbeat_piggyback = true;
   }
-  liveliness(q);
+  // No liveliness here: the presence writer beside it carries it (presence_writer_qos).
   best_effort_states(q, mode, delivery);
   return q;
 }
@@ -172,7 +172,6 @@ dds::DataReaderQos state_reader_qos(TimeMode mode, const QosSizing& s, RadioDeli
   dds::DataReaderQos q = dds::DATAREADER_QOS_DEFAULT;
   base(q);
   keep_last(q, mode == TimeMode::lockstep ? kLockstepStateDepth : kRealtimeStateDepth, s.uavs);
-  liveliness(q);
   best_effort_states(q, mode, delivery);
   return q;
 }
@@ -182,6 +181,23 @@ dds::DataReaderQos monitor_state_reader_qos(const QosSizing& s, RadioDelivery de
   // The monitor takes its samples in batches (every 20 ms or so) only to count them: room for
   // a batch at high rates, or it would count overwritten states as lost.
   keep_last(q, kLockstepStateDepth, s.uavs);
+  return q;
+}
+
+// Reliable whatever the radio: the assertions are heartbeats, which Fast DDS sends to reliable
+// readers only. Nothing is ever written, so the history is the smallest there is.
+dds::DataWriterQos presence_writer_qos() {
+  dds::DataWriterQos q = dds::DATAWRITER_QOS_DEFAULT;
+  durable_single(q);
+  liveliness(q);
+  return q;
+}
+
+dds::DataReaderQos presence_reader_qos(const QosSizing& s) {
+  dds::DataReaderQos q = dds::DATAREADER_QOS_DEFAULT;
+  base(q);
+  keep_last(q, 1, s.uavs);
+  liveliness(q);
   return q;
 }
 
@@ -423,7 +439,8 @@ TopicProfiles TopicProfiles::load(const std::string& file) {
         throw std::runtime_error(file + ": the " + kind + " profile '" + name +
                                  "' is named after no uavcov topic (profiles take the topic names "
                                  "uavcov/mission, uavcov/terrain, uavcov/clock, uavcov/uav_state, "
-                                 "uavcov/team_belief, uavcov/target_truth, with --ros2-names too)");
+                                 "uavcov/uav_presence, uavcov/team_belief, uavcov/target_truth, "
+                                 "with --ros2-names too)");
       }
       continue;  // another application's profile
     }

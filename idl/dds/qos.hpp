@@ -33,6 +33,10 @@ eprosima::fastdds::dds::DataReaderQos state_reader_qos(TimeMode mode, const QosS
 // Real time only: the monitor counts every state the UAVs publish.
 eprosima::fastdds::dds::DataReaderQos monitor_state_reader_qos(const QosSizing& s,
                                                                RadioDelivery delivery);
+// A UAV's presence (topics::kUavPresence): the liveliness of its state writer, which is watched
+// here instead of on the state topic (qos.cpp says why).
+eprosima::fastdds::dds::DataWriterQos presence_writer_qos();
+eprosima::fastdds::dds::DataReaderQos presence_reader_qos(const QosSizing& s);
 eprosima::fastdds::dds::DataWriterQos belief_writer_qos();
 eprosima::fastdds::dds::DataReaderQos belief_reader_qos(const QosSizing& s);
 eprosima::fastdds::dds::DataWriterQos truth_writer_qos(TimeMode mode);
@@ -81,6 +85,11 @@ inline constexpr std::int32_t kLockstepStateDepth = 2 * bus::kLockstepWindow;
 inline constexpr std::int32_t kRealtimeStateDepth = 2;
 // Heartbeat period of the per-tick lockstep writers (clock, truth, UAV state), s.
 inline constexpr double kLockstepHeartbeat = 0.05;
+
+// How often a state writer that writes asserts its presence, per liveliness lease (DdsBus): often
+// enough that losing a few of these messages on a lossy link does not lose the UAV (with 30 %
+// loss, all of a lease's 8 with probability 7e-5), rarely enough to cost nothing per tick.
+inline constexpr int kPresenceAssertions = 8;
 
 // The participant's lease, and how often it is announced, s (idl/dds/participant.cpp): a dead
 // process's endpoints are removed within seconds instead of Fast DDS's default 20 s.

@@ -85,16 +85,35 @@ TEST(ArchitectureDoc, TruthIsAsTheClock) {
   numbers_in_doc(R"(`uavcov/target_truth` .*? \| as the clock \|)");
 }
 
-TEST(ArchitectureDoc, UavStateDepthsAndLiveliness) {
+TEST(ArchitectureDoc, UavStateDepthsAndNoLiveliness) {
   const auto doc = numbers_in_doc(
-      R"(keep last (\d+) in lockstep, (\d+) in real time; liveliness manual by topic with a (\d+) s lease)");
-  ASSERT_EQ(doc.size(), 3u);
+      R"(keep last (\d+) in lockstep, (\d+) in real time; no liveliness of its own)");
+  ASSERT_EQ(doc.size(), 2u);
   EXPECT_EQ(doc[0], state_writer_qos(TimeMode::lockstep, RadioDelivery::reliable).history().depth);
   EXPECT_EQ(doc[1], state_writer_qos(TimeMode::realtime, RadioDelivery::reliable).history().depth);
-  const dds::DataWriterQos q = state_writer_qos(TimeMode::lockstep, RadioDelivery::reliable);
-  EXPECT_EQ(q.liveliness().kind, dds::MANUAL_BY_TOPIC_LIVELINESS_QOS);
-  EXPECT_EQ(doc[2], seconds(q.liveliness().lease_duration));
-  EXPECT_EQ(doc[2], seconds(state_reader_qos(TimeMode::realtime, {}, RadioDelivery::reliable).liveliness().lease_duration));
+  // A finite lease on either side would cost timer wake-ups per state (qos.cpp).
+  for (const TimeMode mode : {TimeMode::lockstep, TimeMode::realtime}) {
+    EXPECT_EQ(state_writer_qos(mode, RadioDelivery::reliable).liveliness().lease_duration,
+              eprosima::fastrtps::c_TimeInfinite);
+    EXPECT_EQ(state_reader_qos(mode, {}, RadioDelivery::reliable).liveliness().lease_duration,
+              eprosima::fastrtps::c_TimeInfinite);
+  }
+}
+
+TEST(ArchitectureDoc, PresenceCarriesTheStateWritersLiveliness) {
+  const auto doc = numbers_in_doc(
+      R"(`uavcov/uav_presence` .*? liveliness manual by topic with a (\d+) s lease, asserted (\d+) times a lease)");
+  ASSERT_EQ(doc.size(), 2u);
+  const dds::DataWriterQos w = presence_writer_qos();
+  const dds::DataReaderQos r = presence_reader_qos({});
+  EXPECT_EQ(w.liveliness().kind, dds::MANUAL_BY_TOPIC_LIVELINESS_QOS);
+  EXPECT_EQ(r.liveliness().kind, dds::MANUAL_BY_TOPIC_LIVELINESS_QOS);
+  EXPECT_EQ(doc[0], seconds(w.liveliness().lease_duration));
+  EXPECT_EQ(doc[0], seconds(r.liveliness().lease_duration));
+  EXPECT_EQ(doc[1], kPresenceAssertions);
+  // Liveliness assertions are heartbeats, which only reliable readers get.
+  EXPECT_EQ(w.reliability().kind, dds::RELIABLE_RELIABILITY_QOS);
+  EXPECT_EQ(r.reliability().kind, dds::RELIABLE_RELIABILITY_QOS);
 }
 
 TEST(ArchitectureDoc, BeliefKeepsTheLatestOfEach) {

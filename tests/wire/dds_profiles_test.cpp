@@ -87,8 +87,9 @@ TEST_F(DdsProfiles, WriterProfileChangesWhatItNamesAndTheWriterHasIt) {
   profiles.apply(topics::kUavState, *participant.publisher(), q);
   EXPECT_EQ(q.reliability().kind, dds::BEST_EFFORT_RELIABILITY_QOS);
   EXPECT_EQ(q.history().depth, 9);
-  // What the profile does not name stays uavcov's: liveliness, durability, the heartbeat.
-  EXPECT_EQ(q.liveliness().kind, dds::MANUAL_BY_TOPIC_LIVELINESS_QOS);
+  // What the profile does not name stays uavcov's: liveliness (none: its presence has it),
+  // durability, the heartbeat.
+  EXPECT_EQ(q.liveliness().lease_duration, ours.liveliness().lease_duration);
   EXPECT_EQ(q.durability().kind, dds::TRANSIENT_LOCAL_DURABILITY_QOS);
   EXPECT_EQ(q.reliable_writer_qos().times.heartbeatPeriod,
             ours.reliable_writer_qos().times.heartbeatPeriod);

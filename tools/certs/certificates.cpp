@@ -54,14 +54,16 @@ bool is_uav_identity(const std::string& identity) {
 Grant grant_of(const std::string& identity) {
   using namespace wire::topics;
   if (identity == "world") {
-    return {{kMission, kTerrain, kClock, kTargetTruth}, {kUavState}};
+    return {{kMission, kTerrain, kClock, kTargetTruth}, {kUavState, kUavPresence}};
   }
   if (identity == "monitor") {
-    return {{}, {kMission, kTerrain, kClock, kUavState, kTeamBelief, kTargetTruth}};
+    return {{}, {kMission, kTerrain, kClock, kUavState, kUavPresence, kTeamBelief, kTargetTruth}};
   }
   if (is_uav_identity(identity)) {
-    // uav_state: teammates in real time, and at start-up a second UAV with the same id.
-    return {{kUavState, kTeamBelief}, {kMission, kTerrain, kClock, kUavState, kTeamBelief}};
+    // uav_state (and its presence): teammates in real time, and at start-up a second UAV with
+    // the same id.
+    return {{kUavState, kUavPresence, kTeamBelief},
+            {kMission, kTerrain, kClock, kUavState, kUavPresence, kTeamBelief}};
   }
   throw std::invalid_argument("unknown security identity '" + identity +
                               "' (expected world, monitor or uav<N>)");
