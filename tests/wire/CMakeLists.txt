@@ -24,7 +24,7 @@ set_tests_properties(wire_injected_malformed_samples PROPERTIES TIMEOUT 300 LABE
 
 # --dds-profile's per-topic profiles and the wire names, on real participants (needs root: its
 # own network namespace). One process for the suite: Fast DDS's factory keeps what it loaded.
-add_executable(uavcov_dds_tests dds_profiles_test.cpp)
+add_executable(uavcov_dds_tests dds_profiles_test.cpp presence_test.cpp)
 target_link_libraries(uavcov_dds_tests PRIVATE uavcov_dds GTest::gtest_main uavcov_warnings)
 add_test(NAME wire_dds_profiles
   COMMAND ${PROJECT_SOURCE_DIR}/tools/isolated $<TARGET_FILE:uavcov_dds_tests>)
