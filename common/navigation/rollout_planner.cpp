@@ -60,6 +60,13 @@ constexpr double kPairWayInWeight = 0.7;
 constexpr double kPairLookAhead = 10.0;  // s
 // Local search passes of the partition (each pass tries every single move).
 constexpr int kPartitionPasses = 20;
+// The split counts a target's age (the bound in search_with) only once it has been out of view
+// this long: younger ages are what the UAVs' own tours make on layouts of figure 9's size
+// (tau 55-60 s), and counting them too only dealt targets back and forth between tours that
+// already cover them (fig9 seeds 1-10, median tau 58.0 s without the bound, 58.7 s counting
+// every age, 63.5 s from 40 s on; from 55 s and 75 s every run the same as without; wide
+// 175.9, 162.2, 162.2, 165.8 and 166.9 s).
+constexpr double kOldAge = 55.0;  // s
 
 Vec2 rotated(const Vec2& v, double angle) {
   const double c = std::cos(angle), s = std::sin(angle);
@@ -561,7 +568,7 @@ struct PartitionInputs {
   double way_in_weight = 0.0;
   TourCosts tours;
   std::vector<double> way_in;  // row i: how far UAV i is from each target's footprint
-  std::vector<double> age;     // per target, m: its age now at Vmax (0 in view)
+  std::vector<double> age;     // per target, m: its age now at Vmax, 0 unless older than kOldAge
 
   explicit PartitionInputs(const RolloutProblem& problem)
       : q(positions(problem)),
@@ -572,7 +579,8 @@ struct PartitionInputs {
     const std::size_t m = q.size();
     age.reserve(m);
     for (const RolloutTarget& t : problem.targets) {
-      age.push_back(t.eligible ? (problem.time - t.last_seen) * problem.limits.vmax : 0.0);
+      const double since = problem.time - t.last_seen;
+      age.push_back(t.eligible && since > kOldAge ? since * problem.limits.vmax : 0.0);
     }
     for (std::size_t i = 0; i < problem.uavs.size(); ++i) {
       for (std::size_t j = 0; j < m; ++j) {
@@ -632,9 +640,9 @@ ScoredPartition search_with(const RolloutProblem& problem, const std::vector<int
     for (const std::uint32_t j : set) d = std::min(d, way_in[i * m + j]);
     return d;
   };
-  // A part's cost is at least the age each of its targets will have when the owner first gets
-  // to it: its age now plus the direct flight there (the tour and way in count every target as
-  // if just seen). Without it the split of
+  // A part's cost is at least the age each of its old targets (kOldAge) will have when the owner
+  // first gets to it: its age now plus the direct flight there (the tour and way in count every
+  // target as if just seen). Without it the split of
   // scenarios/wide.yaml (two UAVs, five targets on a 200 m square) left two targets near UAV 1's
   // start in UAV 2's part, unseen for 170 s, while UAV 1 flew 85 m to a lone target and circled
   // it: wide seeds 1-10, median tau 175.9 -> 162.2 s; figures 9 and 11 58.0 -> 58.7 and
@@ -644,7 +652,9 @@ ScoredPartition search_with(const RolloutProblem& problem, const std::vector<int
   const auto part_cost = [&](const TourCosts::Members& set, std::size_t i) {
     if (set.empty()) return 0.0;
     double cost = tours.cost(set) + way_in_weight * nearest(set, i);
-    for (const std::uint32_t j : set) cost = std::max(cost, age[j] + way_in[i * m + j]);
+    for (const std::uint32_t j : set) {
+      if (age[j] > 0.0) cost = std::max(cost, age[j] + way_in[i * m + j]);
+    }
     return cost;
   };
   const auto score_of = [](std::vector<double> costs) {

@@ -80,8 +80,9 @@ double rollout_cost(const RolloutProblem& problem, TargetId first,
 // target to another UAV while they lower the largest per-UAV cost (then the total), the cost
 // being the shortest closed tour of the UAV's targets (each leg shortened by 0.3 of both
 // footprints; two UAVs: 0.8) plus its way into them (two UAVs: 0.7 of it, at the targets.
-// positions 10 s ahead), and at least, for each of its targets, the target's age now plus the
-// UAV's direct flight into its footprint (a target out of view for long is reached first).
+// positions 10 s ahead), and at least, for each of its targets out of view for over 55 s, the
+// target's age now plus the UAV's direct flight into its footprint (an old target goes to the
+// UAV that reaches it first).
 // Two targets far apart in one Voronoi cell (one UAV shuttling 80 m while its teammate circles
 // three close ones) is what sets Algorithm 3's worst gaps.
 std::vector<int> balanced_partition(const RolloutProblem& problem);

@@ -335,6 +335,26 @@ TEST(RolloutPartition, AnOldTargetGoesToTheUavThatReachesItFirst) {
   EXPECT_EQ(balanced_partition(p), (std::vector<int>{0, 0, 1, 1}));
 }
 
+TEST(RolloutPartition, OnlyATargetOutOfViewForOverAMinuteCountsItsAge) {
+  // The same on a smaller scale: target 4 lies 45 m from UAV 1 (a tour of 74 s with it) and
+  // 55 m from UAV 2 (a shuttle of 62 s). Out of view for 50 s it would be 87 s old before
+  // UAV 2 got there and 77 s before UAV 1 did, but an age that young is what the tours make
+  // anyway: it goes to UAV 2. Out of view for 60 s it stays with UAV 1.
+  RolloutProblem p;
+  p.self = 1;
+  p.time = 400.0;
+  p.limits = paper_limits();
+  p.uavs = {{1, Vec2(0.0, 0.0), Vec2(1.0, 0.0), kNoTarget},
+            {2, Vec2(100.0, 0.0), Vec2(-1.0, 0.0), kNoTarget}};
+  p.targets = {target(1, 400.0, standing(Vec2(0.0, 0.0))),
+               target(2, 400.0, standing(Vec2(0.0, -40.0))),
+               target(3, 400.0, standing(Vec2(100.0, 0.0))),
+               target(4, 350.0, standing(Vec2(45.0, 0.0)))};
+  EXPECT_EQ(balanced_partition(p), (std::vector<int>{0, 0, 1, 1}));
+  p.targets[3].last_seen = 340.0;
+  EXPECT_EQ(balanced_partition(p), (std::vector<int>{0, 0, 1, 0}));
+}
+
 TEST(RolloutPartition, SearchesFromSeveralStartsShareWorkNotResults) {
   // GIVEN four UAVs and twenty targets on loops of a 150 m square (team4's size)
   RolloutProblem p;
