@@ -642,12 +642,11 @@ ScoredPartition search_with(const RolloutProblem& problem, const std::vector<int
   };
   // A part's cost is at least the age each of its old targets (kOldAge) will have when the owner
   // first gets to it: its age now plus the direct flight there (the tour and way in count every
-  // target as if just seen). Without it the split of
-  // scenarios/wide.yaml (two UAVs, five targets on a 200 m square) left two targets near UAV 1's
-  // start in UAV 2's part, unseen for 170 s, while UAV 1 flew 85 m to a lone target and circled
-  // it: wide seeds 1-10, median tau 175.9 -> 162.2 s; figures 9 and 11 58.0 -> 58.7 and
-  // 58.2 -> 56.3 s; team4, crossing unchanged (teams count the way in in full, which the bound
-  // rarely exceeds).
+  // target as if just seen). Without it the split of scenarios/wide.yaml (two UAVs, five targets
+  // on a 200 m square) left two targets near UAV 1's start in UAV 2's part, unseen for 170 s,
+  // while UAV 1 flew 85 m to a lone target and circled it: wide seeds 1-10, median tau
+  // 175.9 -> 165.8 s; figures 9 and 11, team4, clusters and crossing every run the same; team8
+  // the same median (docs/results.md, "Why `wide` loses").
   const std::vector<double>& age = inputs.age;
   const auto part_cost = [&](const TourCosts::Members& set, std::size_t i) {
     if (set.empty()) return 0.0;
