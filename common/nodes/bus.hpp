@@ -65,15 +65,21 @@ class Writer {
  public:
   virtual ~Writer() = default;
   virtual void write(const Sample& sample) = 0;
-  // As a moved-from value, `sample` is unspecified afterwards: MemoryBus hands back in it the
-  // buffers of an earlier sample no reader holds any more, so that a writer that refills every
-  // field of the same sample each tick allocates nothing.
   virtual void write(Sample&& sample) { write(static_cast<const Sample&>(sample)); }
+  // A sample to fill and then write with write_loaned(), for a writer that publishes every tick:
+  // MemoryBus lends one that no reader holds any more, with its buffers and an earlier sample's
+  // values (every field must be set), so that neither allocates nor copies; by default, the
+  // writer's own sample, written as write(const Sample&) writes.
+  virtual Sample& loan() { return loaned_; }
+  virtual void write_loaned() { write(static_cast<const Sample&>(loaned_)); }
   virtual std::int32_t matched_readers() const = 0;
   // Liveliness (state writers): every write asserts it; this asserts it without a sample.
   virtual void assert_alive() = 0;
   // Waits at most `seconds` until every matched reader has acknowledged what was written.
   virtual void flush(double seconds) = 0;
+
+ private:
+  Sample loaned_;
 };
 
 class Reader {

@@ -223,7 +223,7 @@ using Detail = MemoryBus::Detail;
 
 // A writer's samples, each reused once nothing else holds it (no reader, delivery or late
 // readers' history): a sample written every tick, with its vectors, is allocated a few dozen
-// times in a mission instead of every tick. The bus is single-threaded, so a sample whose only
+// times in a mission instead of every tick (a loaned one is filled in place, bus.hpp). The bus is single-threaded, so a sample whose only
 // reference is the pool's cannot be taken meanwhile: one that a reader still holds is never
 // written into, and keeps its value.
 template <typename Sample>
@@ -259,19 +259,26 @@ class MemoryWriter final : public Writer<Sample> {
   }
   ~MemoryWriter() override { d_.remove_writer(&record_); }
 
-  // Copied into a recycled sample: its vectors keep their capacity.
+  // Into a recycled sample: copied, its vectors keep their capacity.
   void write(const Sample& sample) override {
     const std::shared_ptr<Sample>& slot = pool_.next();
     *slot = sample;
     d_.publish(record_, key_of(*slot), slot);
   }
-  // Exchanged with a recycled sample: `sample` gets back the buffers of one no one holds any more
-  // (bus.hpp: its values unspecified), so a writer that refills the same sample allocates nothing.
   void write(Sample&& sample) override {
     const std::shared_ptr<Sample>& slot = pool_.next();
-    using std::swap;
-    swap(*slot, sample);
+    *slot = std::move(sample);
     d_.publish(record_, key_of(*slot), slot);
+  }
+  // The recycled sample itself, filled in place.
+  Sample& loan() override {
+    lent_ = pool_.next();
+    return *lent_;
+  }
+  void write_loaned() override {
+    if (!lent_) throw std::logic_error("write_loaned without a loan");
+    const std::int64_t key = key_of(*lent_);
+    d_.publish(record_, key, std::move(lent_));  // lent_ is empty again
   }
   std::int32_t matched_readers() const override { return d_.matched_readers(record_); }
   void assert_alive() override { d_.alive(record_); }
@@ -281,6 +288,7 @@ class MemoryWriter final : public Writer<Sample> {
   Detail& d_;
   WriterRecord record_;
   SamplePool<Sample> pool_;
+  std::shared_ptr<Sample> lent_;  // loan()'s, until write_loaned()
 };
 
 class MemoryReader final : public Reader {

@@ -35,6 +35,9 @@ T& entry(std::deque<std::pair<Tick, T>>& window, Tick tick) {
 
 template <typename T>
 const T* find(const std::deque<std::pair<Tick, T>>& window, Tick tick) {
+  // Nearly always the newest (the tick that just came), or nothing newer.
+  if (window.empty() || window.back().first < tick) return nullptr;
+  if (window.back().first == tick) return &window.back().second;
   auto it = std::lower_bound(window.begin(), window.end(), tick,
                              [](const auto& e, Tick t) { return e.first < t; });
   return it != window.end() && it->first == tick ? &it->second : nullptr;

@@ -212,11 +212,12 @@ void UavNode::publish(UavState state) {
       published_[published_newest_] = pose;
     }
   }
-  // Every field refilled: after a write, the sample holds an earlier one's values (bus.hpp).
-  state_sample_.mission_id = mission_->mission_id;
-  state_sample_.session = config_.session;
-  state_sample_.state = std::move(state);
-  state_writer_->write(std::move(state_sample_));
+  // Loaned: every field set, the sample holding an earlier one's values (bus.hpp).
+  StateSample& sample = state_writer_->loan();
+  sample.mission_id = mission_->mission_id;
+  sample.session = config_.session;
+  sample.state = std::move(state);
+  state_writer_->write_loaned();
   last_write_ = last_state_ = time_.now();
 }
 

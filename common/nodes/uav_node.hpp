@@ -141,7 +141,6 @@ class UavNode final : public Node {
   std::unique_ptr<bus::Reader> state_reader_;   // real time, and the duplicate-id check
   std::unique_ptr<bus::Reader> belief_reader_;  // real time, and a late joiner's briefing
   std::unique_ptr<bus::Writer<StateSample>> state_writer_;
-  StateSample state_sample_;  // publish()'s, kept for the buffers the bus hands back
   std::unique_ptr<bus::Writer<BeliefSample>> belief_writer_;
 
   // The duplicate-id check: it ends once the matched writers stayed the same for a moment.

@@ -278,13 +278,13 @@ void WorldNode::states_for(Tick tick, std::vector<UavState>& out) {
 void WorldNode::publish_tick(Tick k, bool finished) {
   tick_ = k;
   const double t = config_.scenario.time_of(k);
-  // Every field refilled: after a write, the samples hold an earlier one's values (bus.hpp).
-  TruthSample& truth = truth_sample_;
+  // Loaned: every field set, the samples holding an earlier one's values (bus.hpp).
+  TruthSample& truth = truth_writer_->loan();
   truth.mission_id = config_.mission_id;
   truth.tick = k;
   truth.time = t;
   sim_.truth(k, truth.targets);
-  ClockSample& clock = clock_sample_;
+  ClockSample& clock = clock_writer_->loan();
   clock.mission_id = config_.mission_id;
   clock.tick = k;
   clock.time = t;
@@ -306,8 +306,8 @@ void WorldNode::publish_tick(Tick k, bool finished) {
     clock.frames.clear();  // the last clock carries no frames
   }
   clock.dropped = dropped();
-  truth_writer_->write(std::move(truth));
-  clock_writer_->write(std::move(clock));
+  truth_writer_->write_loaned();
+  clock_writer_->write_loaned();
 }
 
 void WorldNode::end() { state_ = State::ending; }

@@ -119,9 +119,7 @@ class WorldNode final : public Node {
   Plausibility trust_;
   WriterBinding binding_;
   FrameLog sent_frames_;  // what the camera told each UAV: its states' sightings are checked
-  // publish_tick's, kept for their buffers: the samples get back an earlier one's from the bus.
-  TruthSample truth_sample_;
-  ClockSample clock_sample_;
+  // publish_tick's, kept for their buffers (the frames and the truth go out in loaned samples).
   std::vector<UavPosition> positions_;
   TickCoverage coverage_;
   Tick coverage_tick_ = -1;  // the tick of coverage_ and positions_

@@ -140,13 +140,18 @@ TEST_F(MemoryBusTest, ASampleAReaderHoldsKeepsItsValueWhileItsWriterRecyclesSamp
   ClockSample sample;
   constexpr Tick kTicks = 600;
   for (Tick k = 0; k < kTicks; ++k) {
-    fill_clock(sample, k);
-    if (k % 2 == 0) {
-      writer->write(std::move(sample));
+    if (k % 3 == 0) {  // filled in place
+      fill_clock(writer->loan(), k);
+      writer->write_loaned();
     } else {
-      writer->write(static_cast<const ClockSample&>(sample));
+      fill_clock(sample, k);
+      if (k % 3 == 1) {
+        writer->write(static_cast<const ClockSample&>(sample));
+      } else {
+        writer->write(std::move(sample));
+      }
     }
-    if (k % 3 == 0) bus.deliver();  // some wait in the queue while more are written
+    if (k % 4 == 0) bus.deliver();  // some wait in the queue while more are written
   }
   bus.deliver();
   ASSERT_EQ(held.size(), static_cast<std::size_t>(kTicks / 5));
@@ -164,26 +169,35 @@ TEST_F(MemoryBusTest, ASampleAReaderHoldsKeepsItsValueWhileItsWriterRecyclesSamp
   }
 }
 
-TEST_F(MemoryBusTest, AWriterThatRefillsItsSampleGetsBackBuffersNoOneHolds) {
-  const auto reader = b->read_clock({}, [](const auto&, WriterId) {});
+TEST_F(MemoryBusTest, ALoanedSampleComesWithTheBuffersOfOneNoOneHolds) {
+  std::vector<Tick> heard_ticks;
+  const auto reader = b->read_clock(
+      {}, [&](const std::shared_ptr<const ClockSample>& c, WriterId) {
+        heard_ticks.push_back(c->tick);
+        EXPECT_TRUE(tells(*c, c->tick));
+      });
   const auto writer = a->clock_writer(TimeMode::lockstep);
-  ClockSample sample;
   std::set<const UavState*> buffers;
-  int came_back_with_buffers = 0;
+  int came_with_buffers = 0;
   constexpr int kWrites = 1000;
   for (Tick k = 0; k < kWrites; ++k) {
+    ClockSample& sample = writer->loan();
+    if (sample.states.capacity() >= 3 && !sample.states.empty() &&
+        sample.states[0].observed.capacity() >= 2) {
+      ++came_with_buffers;
+    }
     fill_clock(sample, k);
     buffers.insert(sample.states.data());
-    writer->write(std::move(sample));
+    writer->write_loaned();
     bus.deliver();
-    if (sample.states.capacity() >= 3 && sample.states[0].observed.capacity() >= 2) {
-      ++came_back_with_buffers;
-    }
   }
-  // After the first round of the pool, every write hands back a sample's buffers, and the
-  // samples' vectors are a bounded set, allocated once each.
-  EXPECT_GE(came_back_with_buffers, kWrites - 2 * kLockstepWindow - 1);
-  EXPECT_LE(buffers.size(), static_cast<std::size_t>(2 * kLockstepWindow + 2));
+  // Every sample reached the reader with its own values; after the pool's first round every
+  // loan brings an earlier sample's buffers, and the samples' vectors are a bounded set,
+  // allocated once each.
+  ASSERT_EQ(heard_ticks.size(), static_cast<std::size_t>(kWrites));
+  for (std::size_t i = 0; i < heard_ticks.size(); ++i) EXPECT_EQ(heard_ticks[i], static_cast<Tick>(i));
+  EXPECT_GE(came_with_buffers, kWrites - 2 * kLockstepWindow);
+  EXPECT_LE(buffers.size(), static_cast<std::size_t>(2 * kLockstepWindow));
 }
 
 TEST_F(MemoryBusTest, AnOnArrivalHandlerMayNotMakeAReader) {

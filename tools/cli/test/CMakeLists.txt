@@ -9,3 +9,7 @@ target_include_directories(uavcov_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/
 target_compile_features(uavcov_cli_tests PRIVATE cxx_std_20)
 target_link_libraries(uavcov_cli_tests PRIVATE Boost::program_options GTest::gtest_main uavcov_warnings)
 gtest_discover_tests(uavcov_cli_tests)
+
+# What uavcov loads when it starts: not GDAL (see the script).
+add_test(NAME uavcov_starts_without_gdal
+  COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:uavcov> -P ${CMAKE_CURRENT_SOURCE_DIR}/no_gdal_at_start.cmake)
