@@ -39,14 +39,23 @@ std::string team_yaml(int uavs, int targets) {
   return y.str();
 }
 
+uavcov::Mission team_mission(int uavs, int targets) {
+  return uavcov::make_mission(uavcov::load_scenario_text(team_yaml(uavs, targets), "bench", {}));
+}
+
+// UAVs 2..N as they start: the team UAV 1 steps with.
+std::vector<uavcov::UavState> teammates_of_uav_1(const uavcov::Mission& mission, int uavs) {
+  std::vector<uavcov::UavState> team;
+  for (int i = 2; i <= uavs; ++i) team.push_back(uavcov::UavAgent(mission, i).initial_state());
+  return team;
+}
+
 void AgentStep(benchmark::State& state) {
   const int uavs = static_cast<int>(state.range(0));
   const int targets = static_cast<int>(state.range(1));
-  const uavcov::Mission mission =
-      uavcov::make_mission(uavcov::load_scenario_text(team_yaml(uavs, targets), "bench", {}));
+  const uavcov::Mission mission = team_mission(uavs, targets);
   uavcov::UavAgent agent(mission, 1);
-  std::vector<uavcov::UavState> team;
-  for (int i = 2; i <= uavs; ++i) team.push_back(uavcov::UavAgent(mission, i).initial_state());
+  std::vector<uavcov::UavState> team = teammates_of_uav_1(mission, uavs);
   uavcov::CameraFrame frame;
   frame.uav = 1;
   for (auto _ : state) {
@@ -80,11 +89,9 @@ BENCHMARK(AgentStep)
 void AgentStepWithSightings(benchmark::State& state) {
   const int uavs = static_cast<int>(state.range(0));
   const int targets = static_cast<int>(state.range(1));
-  const uavcov::Mission mission =
-      uavcov::make_mission(uavcov::load_scenario_text(team_yaml(uavs, targets), "bench", {}));
+  const uavcov::Mission mission = team_mission(uavs, targets);
   uavcov::UavAgent agent(mission, 1);
-  std::vector<uavcov::UavState> team;
-  for (int i = 2; i <= uavs; ++i) team.push_back(uavcov::UavAgent(mission, i).initial_state());
+  std::vector<uavcov::UavState> team = teammates_of_uav_1(mission, uavs);
   constexpr int kSightingsPerTeammate = 3;
   const auto sight = [&](uavcov::Tick tick, double time) {
     std::size_t next = static_cast<std::size_t>(tick) * 7;
