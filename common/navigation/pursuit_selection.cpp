@@ -1,5 +1,6 @@
 #include "pursuit_selection.hpp"
 
+#include "nearest.hpp"
 #include "uncertainty.hpp"
 
 #include <algorithm>
@@ -52,9 +53,9 @@ TargetId best_for(const UavView& self, const std::vector<const TargetView*>& tar
   return best == nullptr ? kNoTarget : best->target;
 }
 
-// Whether the target's Voronoi cell is the selecting UAV's: voronoi_owners' answer for this one
-// UAV, which can stop at the first teammate nearer (or as near with a smaller id, or earlier in
-// the list with the same id) where the owners of every cell need the whole row.
+// Whether the target's Voronoi cell is the selecting UAV's: nearest_by_id's rule asked of this
+// one UAV, which can stop at the first teammate nearer (or as near with a smaller id, or earlier
+// in the list with the same id) where finding the owner needs the whole row.
 bool in_own_cell(const SelectionProblem& problem, const UavView& self, const TargetView& target) {
   const double own = (target.position - self.position).squaredNorm();
   for (const UavView& u : problem.uavs) {
@@ -144,18 +145,7 @@ TargetId select_gamma_matrix(const SelectionProblem& problem) {
 std::vector<int> voronoi_owners(const std::vector<UavView>& uavs,
                                 const std::vector<TargetView>& targets) {
   std::vector<int> owners(targets.size(), -1);
-  for (std::size_t j = 0; j < targets.size(); ++j) {
-    double best = 0.0;
-    for (std::size_t i = 0; i < uavs.size(); ++i) {
-      const double d = (targets[j].position - uavs[i].position).squaredNorm();
-      const int current = owners[j];
-      if (current < 0 || d < best ||
-          (d == best && uavs[i].id < uavs[static_cast<std::size_t>(current)].id)) {
-        owners[j] = static_cast<int>(i);
-        best = d;
-      }
-    }
-  }
+  for (std::size_t j = 0; j < targets.size(); ++j) owners[j] = nearest_by_id(uavs, targets[j].position);
   return owners;
 }
 

@@ -1,8 +1,9 @@
 #include "search_front.hpp"
 
+#include "nearest.hpp"
+
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace uavcov {
 
@@ -148,16 +149,8 @@ double reachable_cell(double footprint_radius, const RegionSpec& region) {
 }
 
 UavId front_share(const Vec2& point, const std::vector<FrontSearcher>& party) {
-  UavId best = 0;
-  double nearest = std::numeric_limits<double>::infinity();
-  for (const FrontSearcher& m : party) {
-    const double d = (m.position - point).squaredNorm();
-    if (d < nearest || (d == nearest && m.id < best)) {
-      nearest = d;
-      best = m.id;
-    }
-  }
-  return best;
+  const int nearest = nearest_by_id(party, point);
+  return nearest < 0 ? 0 : party[static_cast<std::size_t>(nearest)].id;
 }
 
 std::optional<Vec2> front_goal(const ReachableSet& set, UavId self,

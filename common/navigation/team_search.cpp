@@ -1,7 +1,8 @@
 #include "team_search.hpp"
 
+#include "nearest.hpp"
+
 #include <algorithm>
-#include <limits>
 #include <map>
 #include <set>
 
@@ -39,16 +40,8 @@ std::vector<SearchHelp> assign_search_help(const std::vector<SearchTeamMember>& 
   for (const SearchTeamMember& m : members) stalest[m.id] = 0.0;
   for (const SearchTargetView& t : targets) {
     if (lost.count(t.id) != 0) continue;
-    const SearchTeamMember* owner = nullptr;
-    double best = std::numeric_limits<double>::infinity();
-    for (const SearchTeamMember& m : members) {
-      const double d = (m.position - t.position).squaredNorm();
-      if (d < best) {  // strict: ties stay with the smaller id (members are sorted)
-        best = d;
-        owner = &m;
-      }
-    }
-    stalest[owner->id] = std::max(stalest[owner->id], t.age);
+    const UavId owner = members[static_cast<std::size_t>(nearest_by_id(members, t.position))].id;
+    stalest[owner] = std::max(stalest[owner], t.age);
   }
   for (const SearchTeamMember& m : members) {
     const auto t = by_id.find(m.pursuit);
@@ -58,20 +51,14 @@ std::vector<SearchHelp> assign_search_help(const std::vector<SearchTeamMember>& 
   std::vector<SearchHelp> out;
   std::set<UavId> busy;
   for (const Search& s : searches) {
-    const SearchTeamMember* helper = nullptr;
-    double best = std::numeric_limits<double>::infinity();
-    for (const SearchTeamMember& m : members) {
+    const int helper = nearest_by_id(members, s.target->position, [&](const SearchTeamMember& m) {
       const bool own_search = m.searching && m.pursuit != 0;
-      if (own_search || busy.count(m.id) != 0 || stalest[m.id] >= help_age) continue;
-      const double d = (m.position - s.target->position).squaredNorm();
-      if (d < best) {
-        best = d;
-        helper = &m;
-      }
-    }
-    if (helper == nullptr) continue;
-    busy.insert(helper->id);
-    out.push_back({helper->id, s.searcher, s.target->id});
+      return !own_search && busy.count(m.id) == 0 && stalest[m.id] < help_age;
+    });
+    if (helper < 0) continue;
+    const UavId helper_id = members[static_cast<std::size_t>(helper)].id;
+    busy.insert(helper_id);
+    out.push_back({helper_id, s.searcher, s.target->id});
   }
   return out;
 }
