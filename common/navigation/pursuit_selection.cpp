@@ -145,7 +145,9 @@ TargetId select_gamma_matrix(const SelectionProblem& problem) {
 std::vector<int> voronoi_owners(const std::vector<UavView>& uavs,
                                 const std::vector<TargetView>& targets) {
   std::vector<int> owners(targets.size(), -1);
-  for (std::size_t j = 0; j < targets.size(); ++j) owners[j] = nearest_by_id(uavs, targets[j].position);
+  for (std::size_t j = 0; j < targets.size(); ++j) {
+    owners[j] = nearest_by_id(uavs, targets[j].position);
+  }
   return owners;
 }
 

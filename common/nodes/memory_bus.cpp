@@ -223,9 +223,9 @@ using Detail = MemoryBus::Detail;
 
 // A writer's samples, each reused once nothing else holds it (no reader, delivery or late
 // readers' history): a sample written every tick, with its vectors, is allocated a few dozen
-// times in a mission instead of every tick (a loaned one is filled in place, bus.hpp). The bus is single-threaded, so a sample whose only
-// reference is the pool's cannot be taken meanwhile: one that a reader still holds is never
-// written into, and keeps its value.
+// times in a mission instead of every tick (a loaned one is filled in place, bus.hpp). The bus
+// is single-threaded, so a sample whose only reference is the pool's cannot be taken meanwhile:
+// one that a reader still holds is never written into, and keeps its value.
 template <typename Sample>
 class SamplePool {
  public:
