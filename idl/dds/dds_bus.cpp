@@ -283,12 +283,14 @@ class DdsWriter final : public bus::Writer<Sample> {
 
   using bus::Writer<Sample>::write;
   void write(const Sample& sample) override {
-    auto w = std::make_shared<Wire>(to_wire(sample));
     if (t_on_receive_thread && may_block_) {
-      bus_.hand_over_write([writer = writer_, w] { writer->write(w.get()); });
+      // Kept alive until the main thread writes it; a write made here needs no copy on the heap.
+      auto handed = std::make_shared<Wire>(to_wire(sample));
+      bus_.hand_over_write([writer = writer_, handed] { writer->write(handed.get()); });
       return;
     }
-    writer_->write(w.get());
+    Wire w = to_wire(sample);
+    writer_->write(&w);
     // Every write keeps the writer alive (bus.hpp), but asserting costs timer wake-ups: a few
     // times a lease is enough.
     if (presence_ != nullptr) {
