@@ -128,6 +128,24 @@ std::int32_t participant_id_of(const std::string& identity) {
   return id + 1;
 }
 
+std::int32_t participant_id_clear_of_segments(std::int32_t hint, std::uint32_t domain,
+                                              const eprosima::fastrtps::rtps::PortParameters& port,
+                                              const std::string& shm_dir) {
+  const auto has_segment = [&](std::uint32_t port_number) {
+    std::error_code ignored;
+    return std::filesystem::exists(shm_dir + "/fastrtps_port" + std::to_string(port_number),
+                                   ignored);
+  };
+  constexpr std::int32_t kTries = 100;
+  for (std::int32_t id = hint; id < hint + kTries; ++id) {
+    const std::uint32_t base = std::uint32_t{port.portBase} + port.domainIDGain * domain +
+                               port.participantIDGain * static_cast<std::uint32_t>(id);
+    if (base + port.offsetd1 > 65535 || base + port.offsetd3 > 65535) break;  // no such port
+    if (!has_segment(base + port.offsetd1) && !has_segment(base + port.offsetd3)) return id;
+  }
+  return hint;  // every one taken: let Fast DDS look further
+}
+
 Participant::Participant(const BusOptions& options) : naming_(options.naming) {
   auto* factory = dds::DomainParticipantFactory::get_instance();
   std::lock_guard<std::mutex> lock(factory_mutex());
@@ -149,7 +167,11 @@ Participant::Participant(const BusOptions& options) : naming_(options.naming) {
     set_transports(q, options.transport.value_or(Transport::local), options.shm_segment_bytes);
   }
   if (options.profile_file.empty()) set_short_lease(q);
-  if (options.participant_id >= 0) q.wire_protocol().participant_id = options.participant_id;
+  if (options.participant_id >= 0) {
+    q.wire_protocol().participant_id = participant_id_clear_of_segments(
+        options.participant_id, static_cast<std::uint32_t>(options.domain),
+        q.wire_protocol().port);
+  }
   if (!options.discovery_server.empty()) set_discovery_client(q, options.discovery_server);
   if (!options.security_dir.empty()) {
     for (auto& [name, value] : security_properties(options.security_dir, options.identity)) {

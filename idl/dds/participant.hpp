@@ -11,6 +11,7 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+#include <fastdds/rtps/common/PortParameters.h>
 
 #include <map>
 #include <memory>
@@ -49,6 +50,17 @@ struct BusOptions {
 // chooses) for any other identity and for UAV ids beyond kHintedUavs.
 inline constexpr int kHintedUavs = 500;
 std::int32_t participant_id_of(const std::string& identity);
+
+// The first participant id from `hint` on (at most 100 on, as Fast DDS itself tries) whose
+// two unicast ports, by the RTPS port formula with `port`, have no shared-memory port segment
+// (`fastrtps_port<P>`) in `shm_dir`. A segment there belongs to a live participant or was left by
+// a killed one; reopening a left one makes Fast DDS 2.9 delete and recreate it while the
+// participants that wrote to the killed process keep writing into the deleted copy, so a
+// restarted process on the same ports could go unheard over shared memory (eProsima/Fast-DDS
+// pull request 4728, after 2.9). A UDP-only participant has no segments: it keeps `hint`.
+std::int32_t participant_id_clear_of_segments(std::int32_t hint, std::uint32_t domain,
+                                              const eprosima::fastrtps::rtps::PortParameters& port,
+                                              const std::string& shm_dir = "/dev/shm");
 
 // Parses "HOST:PORT" (HOST an IPv4 address or a name). @throws std::invalid_argument
 std::pair<std::string, std::uint16_t> parse_host_port(const std::string& text);

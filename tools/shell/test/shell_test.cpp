@@ -10,6 +10,10 @@
 
 #include <fastrtps/config.h>
 
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 #include <regex>
 #include <string>
 
@@ -79,6 +83,31 @@ TEST(BusOptions, TeamProcessesStartOnParticipantIdsOfTheirOwn) {
     EXPECT_EQ(wire::participant_id_of(other), -1) << other;
   }
   EXPECT_EQ(wire::participant_id_of("uav" + std::to_string(wire::kHintedUavs + 1)), -1);
+}
+
+// A killed process leaves its shared-memory port segments behind; the process that replaces it
+// (a restarted monitor, a UAV started again by hand) must not reopen them (participant.hpp).
+TEST(BusOptions, AReplacedProcessStartsPastThePortsAKilledOneLeft) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("uavcov-shm-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const eprosima::fastrtps::rtps::PortParameters port;  // 7400 + 250 d + 10 + 2 id (+ 1)
+  const auto leave = [&](std::uint32_t p) {
+    std::ofstream(dir / ("fastrtps_port" + std::to_string(p)));
+  };
+  constexpr std::uint32_t domain = 73;
+  const std::uint32_t id0 = 7400 + 250 * domain + 10;
+  EXPECT_EQ(wire::participant_id_clear_of_segments(1, domain, port, dir.string()), 1);
+  leave(id0 + 2);  // id 1's metatraffic port
+  EXPECT_EQ(wire::participant_id_clear_of_segments(1, domain, port, dir.string()), 2);
+  leave(id0 + 5);  // id 2's user port
+  EXPECT_EQ(wire::participant_id_clear_of_segments(1, domain, port, dir.string()), 3);
+  EXPECT_EQ(wire::participant_id_clear_of_segments(0, domain, port, dir.string()), 0);
+  // Another domain's ports are not these.
+  EXPECT_EQ(wire::participant_id_clear_of_segments(1, domain + 1, port, dir.string()), 1);
+  // Past the last port number there is nothing to choose: the hint stays, Fast DDS decides.
+  EXPECT_EQ(wire::participant_id_clear_of_segments(200, 232, port, dir.string()), 200);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Version, NamesProgramVersionAndFastDds) {
