@@ -57,6 +57,18 @@ case $case in
          2>/dev/null | sed -n '/<publish>/,/<\/publish>/p' | grep -q clock; then
       fail "uav1 may publish the clock (which carries the camera frames)"
     fi
+    # The governance: whole messages encrypted; a second, per-writer payload key for the topics
+    # some identity may not read (the truth: the UAVs; the beliefs: the world), in rules that
+    # come before the catch-all (Fast DDS applies the first matching rule).
+    openssl smime -verify -text -in "$certs/governance.p7s" -CAfile "$certs/ca.pem" -purpose any \
+      2>/dev/null >"$dir/governance.xml" || fail "the governance does not verify"
+    grep -q "<rtps_protection_kind>ENCRYPT</rtps_protection_kind>" "$dir/governance.xml" ||
+      fail "the governance does not encrypt whole RTPS messages"
+    rules=$(sed -n -E 's/.*<(topic_expression|data_protection_kind)>(.*)<.*/\2/p' "$dir/governance.xml" |
+            paste -sd ' ' | sed -E 's/([^ ]+) ([^ ]+) ?/\1=\2 /g')
+    expected="uavcov/team_belief=ENCRYPT uavcov/target_truth=ENCRYPT rt/uavcov/team_belief=ENCRYPT"
+    expected+=" rt/uavcov/target_truth=ENCRYPT uavcov/*=NONE rt/uavcov/*=NONE "
+    [[ $rules == "$expected" ]] || fail "governance topic rules: '$rules', expected '$expected'"
     before=$(sha256sum "$certs/world.pem")
     "$bin/uavcov" certs "$certs" --uavs 3 >"$dir/second.log" 2>&1 || fail "second call exited with $?"
     grep -q ": 1 identities made, 4 kept" "$dir/second.log" || fail "second call: $(cat "$dir/second.log")"
@@ -170,7 +182,19 @@ case $case in
       esac
       rtps=$(tshark -n -r "$dir/$mode.pcap" -Y rtps 2>/dev/null | wc -l)
       ((rtps > 100)) || fail "the $mode capture holds only $rtps RTPS packets"
-      echo "[$case] $mode capture: $size bytes, $rtps RTPS packets, marker found on $hits lines of the file"
+      # Secured, no data, heartbeat, acknowledgement or gap travels in clear: every message is
+      # encrypted whole (SRTPS_PREFIX), but for the participant announcements (SPDP, writer
+      # 0x000100c2) and the authentication handshake (stateless, 0x000201c3), which come before
+      # any key, and the key exchange, whose submessages are encrypted (SEC_PREFIX). Open, the
+      # control: every data message is in clear.
+      clear=$(tshark -n -r "$dir/$mode.pcap" -Y 'rtps.sm.id in {0x06, 0x07, 0x08, 0x12, 0x13, 0x15, 0x16}
+        && !(rtps.sm.wrEntityId in {0x000100c2, 0x000201c3})' 2>/dev/null | wc -l)
+      case $mode in
+        open) ((clear > 1000)) || fail "control: only $clear RTPS packets in clear in the open capture" ;;
+        secure) ((clear == 0)) || fail "$clear RTPS packets with submessages in clear in the secured capture" ;;
+      esac
+      echo "[$case] $mode capture: $size bytes, $rtps RTPS packets ($clear in clear)," \
+        "marker found on $hits lines of the file"
     done
     ;;
 

@@ -338,8 +338,11 @@ std::vector<std::string> team_identities(const std::vector<int>& uav_ids) {
   return ids;
 }
 
-// The access rule of the topics named by `expression`.
-std::string topic_rule(const std::string& expression) {
+namespace {
+
+// The access rule of the topics named by `expression`, their payloads encrypted with keys of
+// their own or not.
+std::string topic_rule(const std::string& expression, bool payload_keys) {
   return R"(        <topic_rule>
           <topic_expression>)" + expression + R"(</topic_expression>
           <enable_discovery_protection>true</enable_discovery_protection>
@@ -347,24 +350,53 @@ std::string topic_rule(const std::string& expression) {
           <enable_read_access_control>true</enable_read_access_control>
           <enable_write_access_control>true</enable_write_access_control>
           <metadata_protection_kind>NONE</metadata_protection_kind>
-          <data_protection_kind>ENCRYPT</data_protection_kind>
+          <data_protection_kind>)" + (payload_keys ? "ENCRYPT" : "NONE") + R"(</data_protection_kind>
         </topic_rule>
 )";
 }
 
+bool has(const std::vector<std::string>& names, const std::string& name) {
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+}  // namespace
+
+std::vector<std::string> topics_not_open_to_every_identity() {
+  std::vector<std::string> topics;
+  for (const char* topic : wire::topics::kAll) {
+    // Every UAV identity has the same grant: uav1 stands for them all.
+    for (const char* identity : {"world", "monitor", "uav1"}) {
+      const Grant g = grant_of(identity);
+      if (!has(g.publish, topic) && !has(g.subscribe, topic)) {
+        topics.emplace_back(topic);
+        break;
+      }
+    }
+  }
+  return topics;
+}
+
 std::string governance_xml() {
   // Every uavcov topic, under both namings (topics.hpp): discovery and liveliness protected,
-  // read and write access checked against the permissions, payloads encrypted. Whole RTPS
-  // messages are signed: the signature is what keeps a stranger from forging or altering any
-  // part of a message (header, GUIDs, heartbeats, acknowledgements, gaps). Submessages are not
-  // protected a second time on top (metadata NONE): Fast DDS 2.9 derives a session key (an
-  // HMAC) for every protected layer it decodes, so each layer costs per message, not per byte;
-  // without the submessage layer a secured lockstep tick took 30 % less CPU (docs/benchmarks.md).
-  // What it leaves in clear is the submessages' own header fields (sequence numbers, entity
-  // ids, key hashes), which tell an observer no more than the message flow does.
+  // read and write access checked against the permissions. Every RTPS message is encrypted and
+  // authenticated as a whole (AES-GCM with its sender's participant key, which every
+  // authenticated team member holds): nobody outside the team can read or forge any part of it
+  // (header, GUIDs, data, heartbeats, acknowledgements, gaps). A topic that some team identity
+  // may neither read nor write (the truth: the UAVs; the beliefs: the world) has its payloads
+  // encrypted once more, with keys that only its writer's matched, authorised readers get, so
+  // that such a member who sees the traffic still cannot read it. The first matching rule
+  // applies, so those come before the catch-all. Nothing else is protected twice: Fast DDS 2.9
+  // derives a session key (an HMAC) for every protected layer of every message it decodes, so
+  // each layer costs per message; signing every message and encrypting every payload took twice
+  // the layers of this (docs/benchmarks.md, "Security cost").
   std::string rules;
   for (const auto naming : {wire::Naming::uavcov, wire::Naming::ros2}) {
-    rules += topic_rule(wire::dds_topic_name("uavcov/*", naming));
+    for (const std::string& topic : topics_not_open_to_every_identity()) {
+      rules += topic_rule(wire::dds_topic_name(topic, naming), true);
+    }
+  }
+  for (const auto naming : {wire::Naming::uavcov, wire::Naming::ros2}) {
+    rules += topic_rule(wire::dds_topic_name("uavcov/*", naming), false);
   }
   return R"(<?xml version="1.0" encoding="UTF-8"?>
 <!-- uavcov governance, written by 'uavcov certs': only authenticated team members join. -->
@@ -379,7 +411,7 @@ std::string governance_xml() {
       <enable_join_access_control>true</enable_join_access_control>
       <discovery_protection_kind>ENCRYPT</discovery_protection_kind>
       <liveliness_protection_kind>ENCRYPT</liveliness_protection_kind>
-      <rtps_protection_kind>SIGN</rtps_protection_kind>
+      <rtps_protection_kind>ENCRYPT</rtps_protection_kind>
       <topic_access_rules>
 )" + rules + R"(      </topic_access_rules>
     </domain_rule>

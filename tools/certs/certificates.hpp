@@ -11,6 +11,10 @@ namespace uavcov::tools {
 // "world", "monitor", then "uav<id>" for each id, in that order.
 std::vector<std::string> team_identities(const std::vector<int>& uav_ids);
 
+// The topics (topics.hpp) that some identity of the team may neither publish nor subscribe to:
+// the governance encrypts their payloads with keys of their own.
+std::vector<std::string> topics_not_open_to_every_identity();
+
 // The governance document (unsigned text): who may join, what is protected and how.
 std::string governance_xml();
 
