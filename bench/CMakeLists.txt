@@ -13,3 +13,10 @@ add_executable(uavcov_record_bench
   record_bench.cpp
 )
 target_link_libraries(uavcov_record_bench PRIVATE uavcov_record benchmark::benchmark uavcov_warnings)
+
+# A lockstep clock sample on the wire (idl/wire_convert), per sample: what each UAV and the
+# monitor do with every tick's clock, and what the world does to write it.
+add_executable(uavcov_wire_bench
+  wire_bench.cpp
+)
+target_link_libraries(uavcov_wire_bench PRIVATE uavcov_wire uavcov_input benchmark::benchmark uavcov_warnings)
