@@ -62,23 +62,55 @@ bool valid_position(Check& c, const wire::Vec2& v, const char* what) {
   return c.coordinate(v.x(), what) && c.coordinate(v.y(), what);
 }
 
+// The squared length against the squared bound, not std::hypot: a lockstep UAV checks every
+// observation of the whole team's clock each tick, and glibc's hypot was 3 % of its time at
+// N = 64 (docs/benchmarks.md). Only a speed within rounding of the bound can tell them apart.
 bool valid_velocity(Check& c, const wire::Vec2& v, const char* what) {
   return c.that(std::isfinite(v.x()) && std::isfinite(v.y()) &&
-                    std::hypot(v.x(), v.y()) <= kMaxSpeed,
+                    v.x() * v.x() + v.y() * v.y() <= kMaxSpeed * kMaxSpeed,
                 what);
 }
 
+// Ids are usually 1..n in order (every shipped scenario's targets and UAVs): try the id as the
+// place first, as Belief::index_of does, then search.
 bool known_target(const uavcov::Mission& m, TargetId id) {
-  // Priors are sorted by id (make_mission, from_wire): every observation is checked, so search.
+  if (id > 0 && static_cast<std::size_t>(id) <= m.priors.size() && m.priors[id - 1].target == id) {
+    return true;
+  }
+  // Priors are sorted by id (make_mission, from_wire).
   const auto it = std::lower_bound(m.priors.begin(), m.priors.end(), id,
                                    [](const TargetPrior& p, TargetId v) { return p.target < v; });
   return it != m.priors.end() && it->target == id;
 }
 
 bool known_uav(const uavcov::Mission& m, UavId id) {
-  return std::any_of(m.scenario.uavs.begin(), m.scenario.uavs.end(),
-                     [id](const UavSpec& u) { return u.id == id; });
+  const std::vector<UavSpec>& uavs = m.scenario.uavs;
+  if (id > 0 && static_cast<std::size_t>(id) <= uavs.size() && uavs[id - 1].id == id) return true;
+  return std::any_of(uavs.begin(), uavs.end(), [id](const UavSpec& u) { return u.id == id; });
 }
+
+// The UAVs a clock had a state (or a frame) of so far, to find one named twice. The world writes
+// them in ascending id, so while they ascend a repeat is one comparison away; any other order is
+// searched.
+class UavIds {
+ public:
+  explicit UavIds(std::size_t expected) { ids_.reserve(expected); }
+  // False when `id` was added before.
+  bool add(UavId id) {
+    if (ascending_ && (ids_.empty() || ids_.back() < id)) {
+      ids_.push_back(id);
+      return true;
+    }
+    ascending_ = false;
+    if (std::find(ids_.begin(), ids_.end(), id) != ids_.end()) return false;
+    ids_.push_back(id);
+    return true;
+  }
+
+ private:
+  std::vector<UavId> ids_;
+  bool ascending_ = true;
+};
 
 wire::Observation to_wire(const uavcov::Observation& o) {
   wire::Observation w;
@@ -464,7 +496,8 @@ wire::UavState state_to_wire(const uavcov::UavState& s, const std::string& missi
 std::optional<uavcov::UavState> state_from_wire(const wire::UavState& w, const Expectations& e,
                                                 std::string* why) {
   Check c(why);
-  const double heading_norm = std::hypot(w.heading().x(), w.heading().y());
+  const double heading_norm =
+      std::sqrt(w.heading().x() * w.heading().x() + w.heading().y() * w.heading().y());
   if (!c.that(e.mission == nullptr || known_uav(*e.mission, w.uav_id()), "unknown UAV id") ||
       !c.that(w.tick() <= kMaxTick, "tick out of range") ||
       !c.non_negative(w.time_s(), "time not finite") ||
@@ -624,21 +657,32 @@ std::optional<ClockSample> from_wire(const wire::Clock& w, const Expectations& e
   tick.time = w.time_s();
   tick.finished = w.finished();
   tick.barrier_timeouts = w.barrier_timeouts();
-  std::set<UavId> with_state;
+  tick.states.reserve(w.states().size());
+  UavIds with_state(w.states().size());
   for (const wire::UavState& ws : w.states()) {
     auto s = state_from_wire(ws, e, why);
     if (!s) return std::nullopt;
     if (!c.that(s->tick <= tick.tick, "a state from the future") ||
-        !c.that(with_state.insert(s->uav).second, "two states of one UAV"))
+        !c.that(with_state.add(s->uav), "two states of one UAV"))
       return std::nullopt;
     tick.states.push_back(std::move(*s));
   }
-  std::set<UavId> with_frame;
+  tick.frames.reserve(e.only_frame_of != 0 ? 1 : w.frames().size());
+  UavIds with_frame(w.frames().size());
   for (const wire::CameraFrame& wf : w.frames()) {
+    if (e.only_frame_of != 0 && wf.uav_id() != e.only_frame_of) {
+      // Another UAV's frame, which this reader does not want: its id and tick only.
+      if (!c.that(e.mission == nullptr || known_uav(*e.mission, wf.uav_id()), "unknown UAV id") ||
+          !c.that(wf.tick() == static_cast<std::uint64_t>(tick.tick),
+                  "a camera frame of another tick") ||
+          !c.that(with_frame.add(wf.uav_id()), "two camera frames of one UAV"))
+        return std::nullopt;
+      continue;
+    }
     auto f = from_wire(wf, e, why);
     if (!f) return std::nullopt;
     if (!c.that(f->tick == tick.tick, "a camera frame of another tick") ||
-        !c.that(with_frame.insert(f->uav).second, "two camera frames of one UAV"))
+        !c.that(with_frame.add(f->uav), "two camera frames of one UAV"))
       return std::nullopt;
     tick.frames.push_back(std::move(*f));
   }

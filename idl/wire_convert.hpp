@@ -17,6 +17,9 @@ namespace uavcov::wire {
 // What a receiver checks samples against: the mission it flies (unknown ids are malformed).
 struct Expectations {
   const uavcov::Mission* mission = nullptr;
+  // Not 0: a clock's frames of other UAVs are checked only for their id and tick and left out of
+  // the ClockSample (bus::ReaderOptions::only_frame_of).
+  UavId only_frame_of = 0;
 };
 
 wire::Mission to_wire(const MissionSample& m);
@@ -30,6 +33,7 @@ std::optional<uavcov::CameraFrame> from_wire(const wire::CameraFrame& f, const E
 
 wire::Clock to_wire(const ClockSample& c);
 // Also checks the tick is consistent: frames of this tick, at most one state and frame per UAV.
+// With e.only_frame_of, only that UAV's frame is converted (the others' observations unchecked).
 std::optional<ClockSample> from_wire(const wire::Clock& c, const Expectations& e, std::string* why);
 
 wire::UavState to_wire(const StateSample& s);

@@ -58,6 +58,10 @@ struct ReaderOptions {
   bool every_sample = false;
   // How the UAV states travel: a best-effort reader is the one that matches best-effort writers.
   RadioDelivery states = RadioDelivery::reliable;
+  // A clock reader that needs only this UAV's camera frame (a lockstep UAV): the bus may leave
+  // the other UAVs' frames out of the samples it hands over (DdsBus does, and so does not convert
+  // them), so the handler must not look for them. 0: every frame.
+  UavId only_frame_of = 0;
 };
 
 template <typename Sample>

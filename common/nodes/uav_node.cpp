@@ -155,6 +155,9 @@ void UavNode::make_readers() {
   // barrier does; handing it to the main thread cost two more context switches per UAV and tick.
   bus::ReaderOptions clock_options = options;
   clock_options.on_arrival = lockstep();
+  // Real time checks the teammates' sightings against their frames (FrameLog); lockstep takes
+  // only its own from each clock, and at N = 64 converting the other 63 was a tenth of its work.
+  if (lockstep()) clock_options.only_frame_of = config_.id;
   clock_reader_ =
       bus_.read_clock(clock_options, [this](const auto& c, bus::WriterId w) { on_clock(c, w); });
 }

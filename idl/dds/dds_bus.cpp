@@ -175,7 +175,7 @@ struct TypedCore final : DdsBus::Core {
   using Core::Core;
 
   void drain() override {
-    Wire w;
+    Wire& w = wire_sample;
     dds::SampleInfo info;
     while (!detached.load() && reader->take_next_sample(&w, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) {
@@ -240,6 +240,10 @@ struct TypedCore final : DdsBus::Core {
   }
 
   PubSub type;
+  // Taken into again and again (drains run under the bus's lock, one at a time): deserializing
+  // into the buffers of the last sample allocates nothing where a fresh one allocated every
+  // sequence and string of it, a few hundred allocations a tick in each lockstep UAV at N = 64.
+  Wire wire_sample;
   eprosima::fastrtps::rtps::SerializedPayload_t payload;
   bus::Handler<Sample> on_sample;
   bus::LostHandler on_lost;  // the state topic only
@@ -414,6 +418,7 @@ std::unique_ptr<bus::Reader> DdsBus::make_reader(const char* topic, const char* 
   core->on_sample = std::move(on_sample);
   core->on_lost = std::move(on_lost);
   core->expect.mission = options.mission;
+  core->expect.only_frame_of = options.only_frame_of;
   // The reader exists (and its listener may be called) before create_datareader returns.
   readers_.push_back(core);
   dds::DataReaderQos q = qos;

@@ -3,6 +3,8 @@
 #include "default_mission.hpp"
 #include "briefing.hpp"
 #include "scenario_loader.hpp"
+#include "limits.hpp"
+#include "uavcovPubSubTypes.h"
 #include "wire_convert.hpp"
 
 #include <gtest/gtest.h>
@@ -302,6 +304,146 @@ TEST(WireConvert, ClockWithTwoStatesOfOneUavIsDropped) {
   std::string why;
   EXPECT_FALSE(from_wire(to_wire(tick), kExpect, &why));
   EXPECT_EQ(why, "two states of one UAV");
+}
+
+TEST(WireConvert, ClockWithTwoStatesOfOneUavOutOfOrderIsDropped) {
+  // The world writes states by id; a clock that does not is searched, and a repeat still found.
+  ClockSample tick;
+  tick.tick = 5;
+  tick.states = {state(2, 5), state(1, 5), state(2, 4)};
+  std::string why;
+  EXPECT_FALSE(from_wire(to_wire(tick), kExpect, &why));
+  EXPECT_EQ(why, "two states of one UAV");
+  tick.states.pop_back();
+  EXPECT_TRUE(from_wire(to_wire(tick), kExpect, &why)) << why;
+}
+
+// A lockstep UAV's reader (bus::ReaderOptions::only_frame_of): its own frame, every state.
+TEST(WireConvert, ClockForOneUavKeepsOnlyItsFrameAndEveryState) {
+  ClockSample sent;
+  sent.mission_id = "m";
+  sent.tick = 17;
+  sent.time = 1.7;
+  sent.states = {state(1, 17), state(2, 16)};
+  sent.frames = {frame(1, 17), frame(2, 17)};
+  Expectations for_uav_2 = kExpect;
+  for_uav_2.only_frame_of = 2;
+  std::string why;
+  const auto back = from_wire(to_wire(sent), for_uav_2, &why);
+  ASSERT_TRUE(back) << why;
+  ClockSample expected = sent;
+  expected.frames = {frame(2, 17)};
+  EXPECT_EQ(*back, expected);
+}
+
+TEST(WireConvert, ClockForOneUavStillDropsWhatIsWrongWithTheOtherFrames) {
+  Expectations for_uav_2 = kExpect;
+  for_uav_2.only_frame_of = 2;
+  ClockSample tick;
+  tick.tick = 5;
+  std::string why;
+  tick.frames = {frame(1, 4), frame(2, 5)};
+  EXPECT_FALSE(from_wire(to_wire(tick), for_uav_2, &why));
+  EXPECT_EQ(why, "a camera frame of another tick");
+  tick.frames = {frame(1, 5), frame(1, 5), frame(2, 5)};
+  EXPECT_FALSE(from_wire(to_wire(tick), for_uav_2, &why));
+  EXPECT_EQ(why, "two camera frames of one UAV");
+  tick.frames = {frame(9, 5), frame(2, 5)};
+  EXPECT_FALSE(from_wire(to_wire(tick), for_uav_2, &why));
+  EXPECT_EQ(why, "unknown UAV id");
+  tick.frames = {frame(1, 5), frame(2, 5), frame(2, 5)};
+  EXPECT_FALSE(from_wire(to_wire(tick), for_uav_2, &why));
+  EXPECT_EQ(why, "two camera frames of one UAV");
+  // Its own frame is checked whole; the others' observations are not read at all.
+  tick.frames = {frame(1, 5), frame(2, 5)};
+  wire::Clock w = to_wire(tick);
+  w.frames()[1].seen()[0].velocity_mps().x(kNaN);
+  EXPECT_FALSE(from_wire(w, for_uav_2, &why));
+  EXPECT_EQ(why, "observation velocity is not finite or out of range");
+  w = to_wire(tick);
+  w.frames()[0].seen()[0].velocity_mps().x(kNaN);
+  EXPECT_TRUE(from_wire(w, for_uav_2, &why)) << why;
+  EXPECT_FALSE(from_wire(w, kExpect, &why));
+}
+
+// Ids are tried as places first (1..n, every shipped scenario's); any other roster is searched.
+TEST(WireConvert, IdsThatAreNotTheirPlacesAreFoundAndUnknownOnesDropped) {
+  const uavcov::Mission mission = make_mission(load_scenario_text(
+      "name: ids\nduration: 10\nregion: {width: 100, height: 100}\nteam:\n"
+      "  - {id: 7, position: [10, 10], heading_deg: 0}\n"
+      "  - {id: 3, position: [50, 50], heading_deg: 0}\n"
+      "targets:\n"
+      "  - {id: 20, speed: 0.2, path: {kind: loop, points: [[1, 1], [9, 1], [9, 9]]}}\n"
+      "  - {id: 2, speed: 0.2, path: {kind: loop, points: [[1, 1], [9, 1], [9, 9]]}}\n",
+      "ids", {}));
+  const Expectations expect{&mission};
+  uavcov::UavState s = state(3, 4);
+  s.pursuit = 20;
+  s.observed = {observation(2, 0.3), observation(20, 0.3)};
+  s.partition = {7, 3};
+  std::string why;
+  EXPECT_TRUE(from_wire(to_wire(StateSample{"m", 1, s}), expect, &why)) << why;
+  s.uav = 7;
+  EXPECT_TRUE(from_wire(to_wire(StateSample{"m", 1, s}), expect, &why)) << why;
+  for (const UavId unknown : {1, 2, 4}) {
+    s.uav = unknown;
+    EXPECT_FALSE(from_wire(to_wire(StateSample{"m", 1, s}), expect, &why)) << unknown;
+    EXPECT_EQ(why, "unknown UAV id");
+  }
+  s.uav = 3;
+  s.observed = {observation(1, 0.3)};
+  EXPECT_FALSE(from_wire(to_wire(StateSample{"m", 1, s}), expect, &why));
+  EXPECT_EQ(why, "observation of an unknown target id");
+}
+
+TEST(WireConvert, AVelocityBeyondTheLimitIsDroppedAndOneWithinItKept) {
+  ClockSample tick;
+  tick.tick = 5;
+  tick.frames = {frame(1, 5)};
+  wire::Clock w = to_wire(tick);
+  w.frames()[0].seen()[0].velocity_mps().x(0.6 * limits::kMaxSpeed);
+  w.frames()[0].seen()[0].velocity_mps().y(-0.79 * limits::kMaxSpeed);
+  std::string why;
+  EXPECT_TRUE(from_wire(w, kExpect, &why)) << why;
+  w.frames()[0].seen()[0].velocity_mps().y(-0.81 * limits::kMaxSpeed);
+  EXPECT_FALSE(from_wire(w, kExpect, &why));
+  EXPECT_EQ(why, "observation velocity is not finite or out of range");
+  w.frames()[0].seen()[0].velocity_mps().x(1e300);  // its square is not finite
+  w.frames()[0].seen()[0].velocity_mps().y(0.0);
+  EXPECT_FALSE(from_wire(w, kExpect, &why));
+}
+
+// DdsBus's readers take every sample into the one they took the last into (dds_bus.cpp): what
+// the earlier sample had must not survive in the later one, whatever shrank or grew.
+TEST(WireConvert, AClockTakenIntoAnEarlierOneIsOnlyItself) {
+  ClockSample big;
+  big.mission_id = "a-longer-mission-id-than-fits-inline";
+  big.tick = 17;
+  big.time = 1.7;
+  big.states = {state(1, 17), state(2, 16)};
+  big.frames = {frame(1, 17), frame(2, 17)};
+  big.dropped = {{"malformed: NaN", 1}};
+  ClockSample small;
+  small.mission_id = "m";
+  small.tick = 18;
+  small.time = 1.8;
+  small.states = {state(2, 18)};
+  small.states[0].observed.clear();
+  small.states[0].partition.clear();
+  small.frames = {frame(2, 18)};
+  small.frames[0].seen.push_back(observation(4, 1.8));
+  wire::ClockPubSubType type;
+  wire::Clock taken;
+  for (const ClockSample* sent : {&big, &small, &big}) {
+    wire::Clock w = to_wire(*sent);
+    eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(&w)());
+    ASSERT_TRUE(type.serialize(&w, &payload));
+    ASSERT_TRUE(type.deserialize(&payload, &taken));
+    std::string why;
+    const auto back = from_wire(taken, kExpect, &why);
+    ASSERT_TRUE(back) << why;
+    EXPECT_EQ(*back, *sent);
+  }
 }
 
 TEST(WireConvert, ClockWithAStateFromTheFutureIsDropped) {
