@@ -92,14 +92,15 @@ struct EnumTable<InitialBelief> {
 // Who searches for a lost target (paths unknown), and how: the UAV that lost it alone, or the
 // team, a teammate whose own targets can wait joining the search (navigation/team_search.hpp),
 // both flying expanding squares; or the team sweeping the set the target can have reached
-// (`front`, navigation/search_front.hpp).
-enum class SearchMode { alone, team, front };
+// (`front`, navigation/search_front.hpp), or where it most likely is (`likely`, the same file).
+enum class SearchMode { alone, team, front, likely };
 template <>
 struct EnumTable<SearchMode> {
   static constexpr std::array table = {
       EnumName<SearchMode>{SearchMode::alone, "alone"},
       EnumName<SearchMode>{SearchMode::team, "team"},
       EnumName<SearchMode>{SearchMode::front, "front"},
+      EnumName<SearchMode>{SearchMode::likely, "likely"},
   };
 };
 

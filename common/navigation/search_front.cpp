@@ -1,5 +1,6 @@
 #include "search_front.hpp"
 
+#include "counter_rng.hpp"
 #include "nearest.hpp"
 
 #include <algorithm>
@@ -185,6 +186,151 @@ std::optional<Vec2> front_goal(const ReachableSet& set, UavId self,
     if (m.weight <= 0.0) continue;
     const Vec2 centroid = m.sum / m.weight;
     const double score = m.weight / ((centroid - me->position).norm() + side);
+    if (score > best) {
+      best = score;
+      goal = centroid;
+    }
+  }
+  return goal;
+}
+
+SearchParticles::SearchParticles(const RegionSpec& region, int count, Motion motion)
+    : region_(region), count_(count), motion_(motion) {
+  samples_.reserve(static_cast<std::size_t>(count));
+}
+
+double SearchParticles::uniform() { return unit_uniform(splitmix64(stream_++)); }
+
+double SearchParticles::normal() {
+  // Box-Muller from two counter draws (1 - u keeps the logarithm finite).
+  const double u = 1.0 - uniform();
+  const double v = uniform();
+  return std::sqrt(-2.0 * std::log(u)) * std::cos(2.0 * kPi * v);
+}
+
+double SearchParticles::wander_speed(double base) {
+  return base * (motion_.wander_slowest + (motion_.wander_fastest - motion_.wander_slowest) * uniform());
+}
+
+void SearchParticles::reset(const Vec2& at_point, const Vec2& velocity, double speed_error,
+                            double time, std::uint64_t seed) {
+  origin_ = at_point;
+  velocity_ = velocity;
+  speed_error_ = std::max(0.0, speed_error);
+  since_ = time;
+  steps_ = 0;
+  restarts_ = 0;
+  stream_ = splitmix64(seed);
+  draw(1.0);
+}
+
+void SearchParticles::draw(double speed_scale) {
+  samples_.clear();
+  for (int i = 0; i < count_; ++i) {
+    // The measured velocity is off by up to epsilon in any direction.
+    const double r = speed_error_ * std::sqrt(uniform());
+    const double a = 2.0 * kPi * uniform();
+    const Vec2 v = velocity_ + r * Vec2(std::cos(a), std::sin(a));
+    Sample s;
+    s.position = origin_;
+    s.heading = v.squaredNorm() > 0.0 ? std::atan2(v.y(), v.x()) : 2.0 * kPi * uniform();
+    s.base = speed_scale * v.norm();
+    if (i % 2 == 0) {
+      s.speed = s.base;
+      s.leg_left = -1.0;
+    } else {
+      s.speed = wander_speed(s.base);
+      s.leg_left = motion_.wander_leg * uniform();  // the walker is somewhere in its leg
+    }
+    samples_.push_back(s);
+  }
+}
+
+void SearchParticles::move(Sample& s, double dt) {
+  if (s.leg_left < 0.0) {
+    if (uniform() < motion_.straight_turn_rate * dt) s.heading = 2.0 * kPi * uniform();
+  } else {
+    s.heading += std::sqrt(motion_.wander_diffusion * dt) * normal();
+    s.leg_left -= dt;
+    if (s.leg_left <= 0.0) {
+      s.speed = wander_speed(s.base);
+      s.leg_left += motion_.wander_leg;
+    }
+  }
+  Vec2 p = s.position + s.speed * dt * Vec2(std::cos(s.heading), std::sin(s.heading));
+  // Reflected at the region's edges, as the targets are.
+  if (p.x() < 0.0) p.x() = -p.x(), s.heading = kPi - s.heading;
+  if (p.x() > region_.width) p.x() = 2.0 * region_.width - p.x(), s.heading = kPi - s.heading;
+  if (p.y() < 0.0) p.y() = -p.y(), s.heading = -s.heading;
+  if (p.y() > region_.height) p.y() = 2.0 * region_.height - p.y(), s.heading = -s.heading;
+  s.position = {std::clamp(p.x(), 0.0, region_.width), std::clamp(p.y(), 0.0, region_.height)};
+}
+
+void SearchParticles::advance_to(double time) {
+  const long due = static_cast<long>(std::floor((time - since_) / motion_.step + 1e-9));
+  for (; steps_ < due; ++steps_) {
+    for (Sample& s : samples_) move(s, motion_.step);
+  }
+}
+
+void SearchParticles::clear(const Vec2& centre, double radius) {
+  const double r2 = radius * radius;
+  const auto inside = [&](const Sample& s) { return (s.position - centre).squaredNorm() <= r2; };
+  samples_.erase(std::remove_if(samples_.begin(), samples_.end(), inside), samples_.end());
+  if (2 * count() >= count_) return;
+  // Faster than every sample: from the sighting afresh, half as fast again, moved to now (a
+  // few times at most: a footprint over the whole region leaves nothing whatever the speed).
+  while (samples_.empty() && restarts_ < kMaxRestarts) {
+    ++restarts_;
+    draw(std::pow(1.5, restarts_));
+    for (long k = 0; k < steps_; ++k) {
+      for (Sample& s : samples_) move(s, motion_.step);
+    }
+    samples_.erase(std::remove_if(samples_.begin(), samples_.end(), inside), samples_.end());
+  }
+  if (!samples_.empty()) resample();
+}
+
+void SearchParticles::resample() {
+  // Every survivor is as likely as any other: copies in turn, each turned a little apart so that
+  // copies of a straight mover do not stay one sample.
+  const std::vector<Sample> survivors = samples_;
+  samples_.clear();
+  for (int i = 0; i < count_; ++i) {
+    Sample s = survivors[static_cast<std::size_t>(i) % survivors.size()];
+    // Turned a little, not moved: a copy moved could land in the ground just seen.
+    if (i >= static_cast<int>(survivors.size())) s.heading += 0.1 * normal();
+    samples_.push_back(s);
+  }
+}
+
+std::optional<Vec2> likely_goal(const SearchParticles& particles, const RegionSpec& region,
+                                UavId self, const std::vector<FrontSearcher>& party, double block) {
+  const auto me = std::find_if(party.begin(), party.end(),
+                               [&](const FrontSearcher& m) { return m.id == self; });
+  if (me == party.end() || particles.samples().empty() || block <= 0.0) return std::nullopt;
+  const int block_columns = std::max(1, static_cast<int>(std::ceil(region.width / block)));
+  const int block_rows = std::max(1, static_cast<int>(std::ceil(region.height / block)));
+  struct Mass {
+    double weight = 0.0;
+    Vec2 sum = Vec2::Zero();
+  };
+  std::vector<Mass> blocks(static_cast<std::size_t>(block_columns) *
+                           static_cast<std::size_t>(block_rows));
+  for (const SearchParticles::Sample& s : particles.samples()) {
+    if (party.size() > 1 && front_share(s.position, party) != self) continue;
+    const int c = std::clamp(static_cast<int>(std::floor(s.position.x() / block)), 0, block_columns - 1);
+    const int r = std::clamp(static_cast<int>(std::floor(s.position.y() / block)), 0, block_rows - 1);
+    Mass& m = blocks[static_cast<std::size_t>(r * block_columns + c)];
+    m.weight += 1.0;
+    m.sum += s.position;
+  }
+  std::optional<Vec2> goal;
+  double best = 0.0;
+  for (const Mass& m : blocks) {  // row-major: ties stay with the lower row, then column
+    if (m.weight <= 0.0) continue;
+    const Vec2 centroid = m.sum / m.weight;
+    const double score = m.weight / ((centroid - me->position).norm() + block);
     if (score > best) {
       best = score;
       goal = centroid;

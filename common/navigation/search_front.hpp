@@ -113,4 +113,86 @@ inline constexpr double kRefilledWeight = 0.1;
 std::optional<Vec2> front_goal(const ReachableSet& set, UavId self,
                                const std::vector<FrontSearcher>& party, double block);
 
+// The likely search (issue 20, `estimation.search: likely`): where the lost target probably is,
+// not only where it can be. The front weights every reachable cell alike, so it sends the
+// searchers to the rim, which is right for a target that goes straight on and wrong for one that
+// wanders near where it was seen. SearchParticles carries samples of the target from its last
+// sighting under two motions the briefing cannot tell apart: half go straight on at the measured
+// speed (within epsilon) and turn now and then to any heading (a corner, a junction); half wander,
+// their heading diffusing and their speed drawn again every leg between half and twice the
+// measured one. A footprint that sees no target removes the samples inside it; the rest are drawn
+// again when fewer than half are left. So a wanderer keeps weight near the sighting as wanderers
+// walk back into seen ground, and a straight mover's weight is on its front.
+class SearchParticles {
+ public:
+  // How the samples move; the defaults are the ones measured in docs/results.md.
+  struct Motion {
+    double step = 0.5;              // s between moves
+    double straight_turn_rate = 1.0 / 40.0;  // 1/s: a straight mover's turns to any heading
+    double wander_diffusion = 0.05;  // rad^2/s: a wanderer's heading
+    double wander_leg = 5.0;         // s between a wanderer's speed draws
+    double wander_slowest = 0.5;     // wanderer speeds from this to wander_fastest times |v|
+    double wander_fastest = 2.0;
+  };
+
+  SearchParticles() = default;
+  // @pre count > 0, region of positive size.
+  SearchParticles(const RegionSpec& region, int count, Motion motion);
+  SearchParticles(const RegionSpec& region, int count) : SearchParticles(region, count, Motion{}) {}
+
+  // Seen at `at` moving at `velocity` (measured within `speed_error`) at `time`. The draws are a
+  // function of `seed` alone, so teammates with the same sighting hold the same samples.
+  void reset(const Vec2& at, const Vec2& velocity, double speed_error, double time,
+             std::uint64_t seed);
+  // Moves the samples on to `time` (whole steps from the sighting; earlier does nothing).
+  void advance_to(double time);
+  // A footprint of radius `radius` about `centre` saw no target: the samples inside go; drawn
+  // again from the rest when fewer than half are left, from the sighting afresh (half as fast
+  // again, up to four times) when none; empty only when even those are all inside it.
+  void clear(const Vec2& centre, double radius);
+
+  struct Sample {
+    Vec2 position = Vec2::Zero();
+    double heading = 0.0;  // rad
+    double speed = 0.0;    // m/s
+    double base = 0.0;     // m/s: the measured speed it was drawn from (a wanderer's legs scale it)
+    double leg_left = 0.0; // s: a wanderer's time to its next speed draw; < 0 for a straight mover
+  };
+  const std::vector<Sample>& samples() const { return samples_; }
+  int count() const { return static_cast<int>(samples_.size()); }
+  double since() const { return since_; }
+  const Vec2& origin() const { return origin_; }
+  // How many times every sample was gone and the set was drawn afresh since the sighting.
+  int restarts() const { return restarts_; }
+
+ private:
+  double uniform();
+  double normal();
+  double wander_speed(double base);
+  void draw(double speed_scale);
+  void move(Sample& sample, double dt);
+  void resample();
+
+  static constexpr int kMaxRestarts = 4;
+
+  RegionSpec region_{};
+  int count_ = 0;
+  Motion motion_{};
+  std::vector<Sample> samples_;
+  Vec2 origin_ = Vec2::Zero();
+  Vec2 velocity_ = Vec2::Zero();
+  double speed_error_ = 0.0;
+  double since_ = 0.0;
+  long steps_ = 0;  // moves done since the sighting
+  int restarts_ = 0;
+  std::uint64_t stream_ = 0;  // counter of the draws
+};
+
+// Where searcher `self` of `party` steers in the likely search: as front_goal, with the samples
+// of its share (front_share) in place of the possible cells: the sample centroid of the block
+// whose sample count per metre of flight, count / (distance + block), is the largest (ties: the
+// lower block row, then column). Nothing when its share holds no sample.
+std::optional<Vec2> likely_goal(const SearchParticles& particles, const RegionSpec& region,
+                                UavId self, const std::vector<FrontSearcher>& party, double block);
+
 }  // namespace uavcov

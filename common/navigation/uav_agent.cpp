@@ -3,11 +3,13 @@
 #include "algorithm_registry.hpp"
 #include "collision_avoidance.hpp"
 #include "camera.hpp"
+#include "counter_rng.hpp"
 #include "guidance.hpp"
 #include "kinematics.hpp"
 #include "uncertainty.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -15,6 +17,9 @@
 namespace uavcov {
 
 namespace {
+
+// Samples a likely search keeps: enough that a 14 m block of the share holds tens of them.
+constexpr int kLikelySamples = 500;
 
 const UavSpec& roster_entry(const Scenario& s, UavId id) {
   for (const UavSpec& u : s.uavs) {
@@ -58,8 +63,9 @@ UavAgent::UavAgent(const Mission& mission, UavId id, const AgentOptions& options
   search_radius_ = footprint_radius(s.camera);
   team_search_ = searches_ && s.algorithm != Algorithm::single_uav &&
                  s.estimation.search != SearchMode::alone;
-  front_ = searches_ && s.estimation.search == SearchMode::front;
-  if (front_) {
+  likely_ = searches_ && s.estimation.search == SearchMode::likely;
+  front_ = searches_ && (s.estimation.search == SearchMode::front || likely_);
+  if (front_ && !likely_) {
     reach_.assign(belief_.size(), ReachableSet(s.region, reachable_cell(search_radius_, s.region)));
     for (std::size_t j = 0; j < belief_.size(); ++j) reset_reach(j);
   }
@@ -180,7 +186,49 @@ SearchFollower UavAgent::plan_search(TargetId target, double time, bool helper) 
 
 const ReachableSet* UavAgent::reachable(TargetId target) const {
   const int index = belief_.index_of(target);
-  return front_ && index >= 0 ? &reach_[static_cast<std::size_t>(index)] : nullptr;
+  return front_ && !likely_ && index >= 0 ? &reach_[static_cast<std::size_t>(index)] : nullptr;
+}
+
+const SearchParticles* UavAgent::likely(TargetId target) const {
+  const auto found = likely_sets_.find(target);
+  return found == likely_sets_.end() ? nullptr : &found->second.particles;
+}
+
+void UavAgent::log_footprints(double time, Tick tick, const std::vector<UavState>& team) {
+  double oldest = time;
+  for (std::size_t j = 0; j < belief_.size(); ++j) oldest = std::min(oldest, belief_.last_seen_at(j));
+  while (!footprints_.empty() && footprints_.front().time <= oldest) footprints_.pop_front();
+  // One footprint a particle step: the UAV flies 0.5 m of its 2R-wide footprint meanwhile.
+  const auto every = std::max<Tick>(
+      1, static_cast<Tick>(std::lround(SearchParticles::Motion{}.step / mission_.scenario.dt)));
+  if (tick % every != 0) return;
+  Footprints now{time, {state_.position}};
+  for (const UavState& other : team) {
+    if (other.uav != id_) now.centres.push_back(other.position);
+  }
+  footprints_.push_back(std::move(now));
+}
+
+const SearchParticles& UavAgent::likely_now(TargetId target, double time) {
+  const auto index = static_cast<std::size_t>(belief_.index_of(target));
+  const double seen = belief_.last_seen_at(index);
+  Likely& set = likely_sets_[target];
+  if (!set.started || set.particles.since() != seen) {
+    set.started = true;
+    set.particles = SearchParticles(mission_.scenario.region, kLikelySamples);
+    set.particles.reset(belief_.predict_at(index, seen), belief_.entry_at(index).measurement.velocity,
+                        mission_.scenario.estimation.speed_error, seen,
+                        hash_counter(target, {std::bit_cast<std::uint64_t>(seen)}));
+    set.logged_to = seen;
+  }
+  for (const Footprints& f : footprints_) {
+    if (f.time <= set.logged_to) continue;
+    set.particles.advance_to(f.time);
+    for (const Vec2& c : f.centres) set.particles.clear(c, search_radius_);
+    set.logged_to = f.time;
+  }
+  set.particles.advance_to(time);
+  return set.particles;
 }
 
 void UavAgent::reset_reach(std::size_t index) {
@@ -219,9 +267,17 @@ Vec2 UavAgent::front_aim(Search& search, double time, const std::vector<UavState
     }
   }
   const double block = search_spacing(search_radius_);
-  std::optional<Vec2> goal = front_goal(reach_[index], id_, party, block);
-  // The partner holds all that is left: sweep it too rather than wait.
-  if (!goal && party.size() > 1) goal = front_goal(reach_[index], id_, {party.front()}, block);
+  std::optional<Vec2> goal;
+  if (likely_) {
+    const SearchParticles& particles = likely_now(search.target, time);
+    const RegionSpec& region = mission_.scenario.region;
+    goal = likely_goal(particles, region, id_, party, block);
+    if (!goal && party.size() > 1) goal = likely_goal(particles, region, id_, {party.front()}, block);
+  } else {
+    goal = front_goal(reach_[index], id_, party, block);
+    // The partner holds all that is left: sweep it too rather than wait.
+    if (!goal && party.size() > 1) goal = front_goal(reach_[index], id_, {party.front()}, block);
+  }
   SearchPattern leg;
   leg.spacing = block;
   leg.waypoints = {goal.value_or(belief_.predict_at(index, time))};
@@ -317,7 +373,11 @@ UavState UavAgent::step(const CameraFrame& frame, const std::vector<UavState>& t
     }
   }
   for (const Observation& o : frame.seen) belief_.merge(o, id_);
-  if (front_) update_reach(time, team);
+  if (likely_) {
+    log_footprints(time, frame.tick, team);
+  } else if (front_) {
+    update_reach(time, team);
+  }
 
   // Keep the pursuit target until it is surveyed (by anyone, when the team shares).
   if (state_.pursuit != kNoTarget && (pursuit_surveyed() || pursuit_conflicts(team))) {
@@ -331,6 +391,12 @@ UavState UavAgent::step(const CameraFrame& frame, const std::vector<UavState>& t
   }
 
   if (searches_ && !help_) update_search(time);
+  if (likely_) {
+    // Samples only for what this UAV searches for; a search taken up again replays the log.
+    std::erase_if(likely_sets_, [&](const auto& entry) {
+      return !(search_ && search_->target == entry.first) && !(help_ && help_->target == entry.first);
+    });
+  }
 
   Vec2 aim = state_.position;
   bool steering = false;

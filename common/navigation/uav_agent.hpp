@@ -10,6 +10,7 @@
 #include "team_search.hpp"
 #include "team_partition.hpp"
 
+#include <deque>
 #include <map>
 #include <optional>
 #include <utility>
@@ -54,6 +55,10 @@ class UavAgent {
   // `search: front`: where this UAV believes the target can be (search_front.hpp); nullptr in
   // the other modes or for an unknown id.
   const ReachableSet* reachable(TargetId target) const;
+  // `search: likely`: the samples of where the target this UAV searches for (or helps with) is
+  // likely to be, as of the last goal chosen (search_front.hpp); nullptr when it searches for
+  // nothing or in the other modes.
+  const SearchParticles* likely(TargetId target) const;
 
  private:
   bool pursuit_surveyed() const;
@@ -76,6 +81,11 @@ class UavAgent {
   // `time`, and this tick's footprints of the whole team cut it back.
   void update_reach(double time, const std::vector<UavState>& team);
   void reset_reach(std::size_t index);
+  // `search: likely`: notes this tick's footprints of the team once a particle step, and forgets
+  // those older than every target's last sighting.
+  void log_footprints(double time, Tick tick, const std::vector<UavState>& team);
+  // The samples for `target`, from its last sighting and every footprint logged since.
+  const SearchParticles& likely_now(TargetId target, double time);
 
   struct Search {
     TargetId target = 0;
@@ -99,6 +109,20 @@ class UavAgent {
   std::optional<Search> help_;      // the teammate's search this UAV helps (mode searching)
   bool front_ = false;              // estimation.search: front
   std::vector<ReachableSet> reach_;  // front: one per target, in belief order
+  bool likely_ = false;             // estimation.search: likely (steers as the front does)
+  // Likely: the team's footprint centres at particle steps since the oldest last sighting, so
+  // that a search's samples start from the sighting without being kept for every target.
+  struct Footprints {
+    double time = 0.0;
+    std::vector<Vec2> centres;
+  };
+  std::deque<Footprints> footprints_;
+  struct Likely {
+    SearchParticles particles;
+    bool started = false;
+    double logged_to = 0.0;  // the last footprint time applied
+  };
+  std::map<TargetId, Likely> likely_sets_;  // only the targets this UAV searches for
   // Front: the team's searches of this tick as assign_search_help named them: target ->
   // searcher and helper ids.
   std::map<TargetId, std::vector<UavId>> parties_;

@@ -140,6 +140,118 @@ TEST(FrontSearch, TwoSearchersTakeOppositeSidesOfTheFront) {
   EXPECT_FALSE(front_goal(set, 1, {{1, {-500.0, 50.0}}, {2, {50.0, 50.0}}}, 14.0).has_value());
 }
 
+// The likely search's samples: a target seen at (50, 50) going east at 0.2 m/s, epsilon 0.1.
+SearchParticles seen_going_east(SearchParticles::Motion motion = {}) {
+  SearchParticles particles(RegionSpec{100.0, 100.0}, 500, motion);
+  particles.reset(Vec2(50.0, 50.0), Vec2(0.2, 0.0), 0.1, 10.0, 7);
+  return particles;
+}
+
+double share_within(const SearchParticles& particles, const Vec2& centre, double radius) {
+  int inside = 0;
+  for (const SearchParticles::Sample& s : particles.samples())
+    inside += (s.position - centre).norm() <= radius;
+  return static_cast<double>(inside) / particles.count();
+}
+
+TEST(SearchParticles, StraightMoversOnTheFrontWanderersNearTheSighting) {
+  // GIVEN the target above, unseen for 30 s
+  // THEN no sample beyond what its motion reaches: a straight mover (|v| + epsilon) 30 s = 9 m,
+  //      a wanderer twice that; some weight is at the straight prediction (56, 50) and some
+  //      stays near the sighting, which the front's uniform weight does not tell apart.
+  SearchParticles particles = seen_going_east();
+  EXPECT_EQ(particles.count(), 500);
+  particles.advance_to(40.0);
+  for (const SearchParticles::Sample& s : particles.samples()) {
+    const double from = (s.position - Vec2(50.0, 50.0)).norm();
+    EXPECT_LE(from, (s.leg_left < 0.0 ? 1.0 : 2.0) * 0.3 * 30.0 + 1e-9);
+  }
+  EXPECT_GT(share_within(particles, Vec2(56.0, 50.0), 2.0), 0.15);
+  EXPECT_GT(share_within(particles, Vec2(50.0, 50.0), 4.0), 0.1);
+}
+
+TEST(SearchParticles, WanderersWalkBackIntoGroundSeenEmpty) {
+  // GIVEN the target above, 20 s unseen, and a footprint of 6 m over the sighting seeing nothing
+  // THEN no sample is left inside it, there are as many as before (drawn again from the rest),
+  //      and 40 s later wanderers have walked back into it; without wandering and turning
+  //      (every sample straight on) none does.
+  for (const bool wander : {true, false}) {
+    SearchParticles::Motion motion;
+    if (!wander) motion.wander_diffusion = 0.0, motion.straight_turn_rate = 0.0;
+    SearchParticles particles = seen_going_east(motion);
+    particles.advance_to(30.0);
+    particles.clear(Vec2(50.0, 50.0), 6.0);
+    EXPECT_EQ(share_within(particles, Vec2(50.0, 50.0), 6.0), 0.0);
+    EXPECT_EQ(particles.count(), 500);
+    EXPECT_EQ(particles.restarts(), 0);
+    particles.advance_to(70.0);
+    if (wander) {
+      EXPECT_GT(share_within(particles, Vec2(50.0, 50.0), 6.0), 0.01);
+    } else {
+      // Straight on from the sighting, each sample only moves away from it.
+      EXPECT_EQ(share_within(particles, Vec2(50.0, 50.0), 6.0), 0.0);
+    }
+  }
+}
+
+TEST(SearchParticles, ASetSeenEmptyStartsAgainFromTheSightingFaster) {
+  // GIVEN the target above, 30 s unseen: every sample within 18 m
+  // WHEN a footprint of 19 m over the sighting sees nothing
+  // THEN the samples are drawn afresh, half as fast again each time until some are outside it,
+  //      and moved to now: all outside it, within the raised bound.
+  SearchParticles particles = seen_going_east();
+  particles.advance_to(40.0);
+  particles.clear(Vec2(50.0, 50.0), 19.0);
+  ASSERT_GE(particles.restarts(), 1);
+  EXPECT_EQ(particles.count(), 500);
+  EXPECT_EQ(share_within(particles, Vec2(50.0, 50.0), 19.0), 0.0);
+  EXPECT_EQ(share_within(particles, Vec2(50.0, 50.0),
+                         std::pow(1.5, particles.restarts()) * 18.0 + 1e-9),
+            1.0);
+  // A footprint over the whole region: nothing is left, however fast.
+  particles.clear(Vec2(50.0, 50.0), 200.0);
+  EXPECT_EQ(particles.count(), 0);
+}
+
+TEST(SearchParticles, TheSameSightingAndFootprintsGiveTheSameSamples) {
+  // Teammates keep the same samples without a message: a function of the seed and the footprints.
+  SearchParticles a = seen_going_east();
+  SearchParticles b = seen_going_east();
+  for (SearchParticles* p : {&a, &b}) {
+    p->advance_to(25.0);
+    p->clear(Vec2(52.0, 50.0), 4.0);
+    p->advance_to(40.0);
+  }
+  ASSERT_EQ(a.count(), b.count());
+  for (int i = 0; i < a.count(); ++i) {
+    EXPECT_EQ(a.samples()[static_cast<std::size_t>(i)].position,
+              b.samples()[static_cast<std::size_t>(i)].position);
+  }
+  SearchParticles other(RegionSpec{100.0, 100.0}, 500);
+  other.reset(Vec2(50.0, 50.0), Vec2(0.2, 0.0), 0.1, 10.0, 8);
+  other.advance_to(40.0);
+  EXPECT_NE(other.samples()[1].position, a.samples()[1].position);
+}
+
+TEST(LikelySearch, SteersToTheSamplesOfItsShare) {
+  // GIVEN every sample straight on at exactly 0.2 m/s east: at (56, 50) after 30 s
+  // THEN a lone searcher steers there; of two, the one nearer takes it, the other has nothing.
+  SearchParticles::Motion motion;
+  motion.straight_turn_rate = 0.0, motion.wander_diffusion = 0.0;
+  motion.wander_slowest = motion.wander_fastest = 1.0;
+  SearchParticles particles(RegionSpec{100.0, 100.0}, 50, motion);
+  particles.reset(Vec2(50.0, 50.0), Vec2(0.2, 0.0), 0.0, 10.0, 3);
+  particles.advance_to(40.0);
+  const RegionSpec region{100.0, 100.0};
+  const std::optional<Vec2> alone = likely_goal(particles, region, 1, {{1, {10.0, 10.0}}}, 14.0);
+  ASSERT_TRUE(alone.has_value());
+  EXPECT_NEAR((*alone - Vec2(56.0, 50.0)).norm(), 0.0, 1e-6);
+  const std::vector<FrontSearcher> party = {{1, {20.0, 50.0}}, {2, {90.0, 50.0}}};
+  EXPECT_FALSE(likely_goal(particles, region, 1, party, 14.0).has_value());
+  ASSERT_TRUE(likely_goal(particles, region, 2, party, 14.0).has_value());
+  EXPECT_FALSE(likely_goal(particles, region, 3, party, 14.0).has_value());
+}
+
 // A target briefed at (60, 50) going east at 0.28 m/s that turns north at (65.6, 50), 20 s in,
 // while a single UAV (R = 10 m) is on its way from (10, 10): when the UAV comes to the
 // prediction, the target is 18 m off it and heading away. Returns when the UAV saw it again after

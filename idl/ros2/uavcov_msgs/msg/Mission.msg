@@ -22,7 +22,7 @@ float64 beta_rate
 float64 speed_error_mps
 float64 position_error_m
 bool paths_known
-uint8 search_mode          # paths unknown: 0 alone, 1 team, 2 front
+uint8 search_mode          # paths unknown: 0 alone, 1 team, 2 front, 3 likely
 float64 help_age_s         # team search: 0 = no bound
 float64 lane_spacing_m
 float64 lane_margin_m
