@@ -17,6 +17,10 @@ namespace uavcov {
 // near the prediction (median 2-4 s at Z = 20), and a helper called to those only leaves its own
 // targets (docs/results.md, "Unknown paths").
 inline constexpr double kSearchHelpAfter = 20.0;
+// The likely search (search_front.hpp) is joined at once: its samples split between searcher and
+// helper from the start, and at Z = 10 waiting left losses open for longer than 120 s (5 against
+// none on seeds 1-10, docs/results.md); at Z = 20 it costs random_walk's median tau.
+inline constexpr double kLikelySearchHelpAfter = 0.0;
 
 struct SearchTeamMember {
   UavId id = 0;

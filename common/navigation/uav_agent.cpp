@@ -332,7 +332,8 @@ void UavAgent::update_help(double time, const SearchTeamMember& sent,
   }
   const double bound = mission_.scenario.estimation.help_age;
   const double help_age = bound > 0.0 ? bound : std::numeric_limits<double>::infinity();
-  const std::vector<SearchHelp> help = assign_search_help(members, targets, help_age);
+  const std::vector<SearchHelp> help = assign_search_help(
+      members, targets, help_age, likely_ ? kLikelySearchHelpAfter : kSearchHelpAfter);
   parties_.clear();
   for (const SearchHelp& h : help) parties_[h.target] = {h.searcher, h.helper};
   const auto mine = std::find_if(help.begin(), help.end(),

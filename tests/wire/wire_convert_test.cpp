@@ -209,7 +209,7 @@ TEST(WireConvert, MissionCarriesEveryAvoidanceModeAndNoOther) {
 TEST(WireConvert, MissionCarriesTheSearchModeAndTheHelpAge) {
   // A distributed UAV must join searches as the in-process one does.
   std::string why;
-  for (SearchMode mode : {SearchMode::alone, SearchMode::team, SearchMode::front}) {
+  for (SearchMode mode : {SearchMode::alone, SearchMode::team, SearchMode::front, SearchMode::likely}) {
     MissionSample m{"fig9-1", TimeMode::lockstep, 1.0, fig9()};
     m.mission.scenario.estimation.search = mode;
     m.mission.scenario.estimation.help_age = 42.5;

@@ -297,7 +297,7 @@ TEST(ScenarioLoader, EveryEnumNameLoadsAndPrintsBack) {
         load_scenario_text(kMinimal + "uav: {avoidance: " + to_string(m) + "}\n", kSource);
     EXPECT_EQ(s.uav.avoidance, m) << to_string(m);
   }
-  for (SearchMode m : {SearchMode::alone, SearchMode::team, SearchMode::front}) {
+  for (SearchMode m : {SearchMode::alone, SearchMode::team, SearchMode::front, SearchMode::likely}) {
     const Scenario s = load_scenario_text(
         kMinimal + "estimation: {search: " + to_string(m) + ", help_age: 45}\n", kSource);
     EXPECT_EQ(s.estimation.search, m) << to_string(m);

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <optional>
 
 namespace uavcov {
@@ -261,7 +262,7 @@ struct TurnedTarget {
   std::optional<double> found;
 };
 
-TurnedTarget search_for_turned_target(SearchMode mode) {
+TurnedTarget search_for_target(SearchMode mode, const std::function<Vec2(double)>& truth) {
   Scenario s = test::paper_scenario(Algorithm::single_uav, 500.0);
   s.camera.altitude = 10.0;
   s.estimation.paths_known = false;
@@ -276,11 +277,6 @@ TurnedTarget search_for_turned_target(SearchMode mode) {
   t.speed_variation = 0.0;
   s.targets.push_back(t);
   const Mission mission = make_mission(s);
-  const auto truth = [](double time) {
-    const double along = 0.28 * time;
-    if (along <= 5.6) return Vec2(60.0 + along, 50.0);
-    return Vec2(65.6, std::min(95.0, 50.0 + along - 5.6));
-  };
   UavAgent agent(mission, 1);
   std::vector<UavState> team{agent.initial_state()};
   TurnedTarget out;
@@ -300,6 +296,47 @@ TurnedTarget search_for_turned_target(SearchMode mode) {
     if (!out.lost && team[0].mode == UavMode::searching) out.lost = time;
   }
   return out;
+}
+
+TurnedTarget search_for_turned_target(SearchMode mode) {
+  return search_for_target(mode, [](double time) {
+    const double along = 0.28 * time;
+    if (along <= 5.6) return Vec2(60.0 + along, 50.0);
+    return Vec2(65.6, std::min(95.0, 50.0 + along - 5.6));
+  });
+}
+
+// The same target, but it turns back at (65.6, 50) and wanders to a stop near where it was
+// briefed, (58, 60), off the UAV's way to the prediction: a walker, not a straight mover.
+TurnedTarget search_for_target_that_came_back(SearchMode mode) {
+  return search_for_target(mode, [](double time) {
+    const double along = 0.28 * time;
+    if (along <= 5.6) return Vec2(60.0 + along, 50.0);
+    const Vec2 turn(65.6, 50.0), rest(58.0, 60.0);
+    const double back = std::min(1.0, 0.15 * (time - 20.0) / (rest - turn).norm());
+    return Vec2(turn + back * (rest - turn));
+  });
+}
+
+TEST(LikelySearch, FindsATargetThatCameBackWhereTheFrontDoesNot) {
+  const TurnedTarget front = search_for_target_that_came_back(SearchMode::front);
+  const TurnedTarget likely = search_for_target_that_came_back(SearchMode::likely);
+  ASSERT_TRUE(front.lost.has_value());
+  ASSERT_TRUE(likely.lost.has_value());
+  EXPECT_NEAR(*front.lost, *likely.lost, 0.05);  // the same pursuit until the loss
+  ASSERT_TRUE(likely.found.has_value());
+  // The front sweeps its rim first; the likely search looks near the sighting early (12.2 s
+  // against 23.8 s when written).
+  EXPECT_TRUE(!front.found.has_value() ||
+              *likely.found - *likely.lost < *front.found - *front.lost - 10.0)
+      << "likely " << *likely.found - *likely.lost << " s, front " << *front.found - *front.lost;
+}
+
+TEST(LikelySearch, FindsATargetThatTurnedAsTheFrontDoes) {
+  const TurnedTarget likely = search_for_turned_target(SearchMode::likely);
+  ASSERT_TRUE(likely.lost.has_value());
+  ASSERT_TRUE(likely.found.has_value());
+  EXPECT_LT(*likely.found - *likely.lost, 120.0);  // 36.8 s when written
 }
 
 TEST(FrontSearch, FindsATargetThatTurnedWhereTheExpandingSquareDoesNot) {

@@ -156,6 +156,21 @@ TEST(TeamSearch, TheTeammateWhoseTargetCanWaitJoinsAndTheSearcherKeepsItsTarget)
   EXPECT_GT((r.uav2.back().position - Vec2(20.0, 80.0)).norm(), 10.0);
 }
 
+TEST(TeamSearch, TheLikelySearchIsJoinedAtOnce) {
+  // WHEN UAV 1 loses target 1 with `search: likely`
+  const TwoUavRun r = run_two(SearchMode::likely, 0.0, 1e9, 120.0);
+  std::size_t lost = 0;
+  while (lost < r.uav1.size() && r.uav1[lost].mode != UavMode::searching) ++lost;
+  ASSERT_LT(lost + 300, r.uav1.size()) << "UAV 1 never searched";
+  // THEN UAV 2 helps from the next tick (it decides from the states of the tick), long before
+  //      kSearchHelpAfter, and the searcher keeps its target.
+  EXPECT_EQ(r.helping2[lost], kNoTarget);
+  for (std::size_t k = lost + 1; k < r.uav1.size(); ++k) {
+    ASSERT_EQ(r.helping2[k], 1u) << k;
+    ASSERT_EQ(r.uav1[k].pursuit, 1u) << k;
+  }
+}
+
 TEST(TeamSearch, AloneNobodyJoins) {
   const TwoUavRun r = run_two(SearchMode::alone, 0.0, 1e9, 120.0);
   bool searched = false;
