@@ -8,7 +8,9 @@ runs `uavcov sim scenarios/X.yaml --seed S --set camera.altitude=Z [--set ...] -
 every scenario and seed, and prints per scenario: never found / longest loss (s) / median tau (s),
 where the longest loss is over every loss of losses.csv, an open one counted to the mission's end
 as the report counts it, and tau is report.json's max_revisit_s. Then every loss longer than
---long seconds, with whether it was still open at the end and how long before the end it opened.
+--long seconds, with whether it was still open at the end and how long before the end it opened,
+and how long before the end each loss never found opened (one that opened in the last --long
+seconds cannot last longer than that, whatever would have followed).
 """
 import argparse
 import csv
@@ -39,6 +41,7 @@ def main():
     root = pathlib.Path(args.keep) if args.keep else pathlib.Path(tempfile.mkdtemp(prefix="losses-"))
     rows = []
     long_losses = []
+    open_losses = []
     for name in args.scenarios:
         never = 0
         longest = None
@@ -60,6 +63,8 @@ def main():
                     length = float(loss["search_s"])
                     is_open = loss["found_s"] == ""
                     never += is_open
+                    if is_open:
+                        open_losses.append((name, seed, int(loss["target_id"]), end - float(loss["lost_s"])))
                     longest = length if longest is None else max(longest, length)
                     if length > args.long:
                         long_losses.append((name, seed, int(loss["target_id"]), float(loss["lost_s"]),
@@ -74,6 +79,10 @@ def main():
     for name, seed, target, lost, length, is_open, left in long_losses:
         state = f"open at the end, opened {left:.1f} s before it" if is_open else "found again"
         print(f"  {name} seed {seed} target {target}: lost at {lost:.1f} s for {length:.1f} s ({state})")
+    late = sum(left <= args.long for *_, left in open_losses)
+    print(f"never found: {len(open_losses)}, of which {late} opened in the last {args.long:g} s")
+    for name, seed, target, left in open_losses:
+        print(f"  {name} seed {seed} target {target}: opened {left:.1f} s before the end")
 
 
 if __name__ == "__main__":
