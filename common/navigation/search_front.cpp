@@ -247,22 +247,29 @@ void SearchParticles::draw(double speed_scale) {
 }
 
 void SearchParticles::move(Sample& s, double dt) {
+  // The unit heading is worked out again only when the heading changed (a straight mover's
+  // seldom does): the same value, without a sine and cosine per sample and step.
+  bool turned = s.direction.squaredNorm() == 0.0;
   if (s.leg_left < 0.0) {
-    if (uniform() < motion_.straight_turn_rate * dt) s.heading = 2.0 * kPi * uniform();
+    if (uniform() < motion_.straight_turn_rate * dt) s.heading = 2.0 * kPi * uniform(), turned = true;
   } else {
     s.heading += std::sqrt(motion_.wander_diffusion * dt) * normal();
+    turned = true;
     s.leg_left -= dt;
     if (s.leg_left <= 0.0) {
       s.speed = wander_speed(s.base);
       s.leg_left += motion_.wander_leg;
     }
   }
-  Vec2 p = s.position + s.speed * dt * Vec2(std::cos(s.heading), std::sin(s.heading));
+  if (turned) s.direction = Vec2(std::cos(s.heading), std::sin(s.heading));
+  Vec2 p = s.position + s.speed * dt * s.direction;
   // Reflected at the region's edges, as the targets are.
+  const double before = s.heading;
   if (p.x() < 0.0) p.x() = -p.x(), s.heading = kPi - s.heading;
   if (p.x() > region_.width) p.x() = 2.0 * region_.width - p.x(), s.heading = kPi - s.heading;
   if (p.y() < 0.0) p.y() = -p.y(), s.heading = -s.heading;
   if (p.y() > region_.height) p.y() = 2.0 * region_.height - p.y(), s.heading = -s.heading;
+  if (s.heading != before) s.direction = Vec2(std::cos(s.heading), std::sin(s.heading));
   s.position = {std::clamp(p.x(), 0.0, region_.width), std::clamp(p.y(), 0.0, region_.height)};
 }
 
@@ -299,7 +306,10 @@ void SearchParticles::resample() {
   for (int i = 0; i < count_; ++i) {
     Sample s = survivors[static_cast<std::size_t>(i) % survivors.size()];
     // Turned a little, not moved: a copy moved could land in the ground just seen.
-    if (i >= static_cast<int>(survivors.size())) s.heading += 0.1 * normal();
+    if (i >= static_cast<int>(survivors.size())) {
+      s.heading += 0.1 * normal();
+      s.direction = Vec2(std::cos(s.heading), std::sin(s.heading));
+    }
     samples_.push_back(s);
   }
 }

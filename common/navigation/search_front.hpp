@@ -154,6 +154,7 @@ class SearchParticles {
   struct Sample {
     Vec2 position = Vec2::Zero();
     double heading = 0.0;  // rad
+    Vec2 direction = Vec2::Zero();  // (cos, sin) of heading once it has moved
     double speed = 0.0;    // m/s
     double base = 0.0;     // m/s: the measured speed it was drawn from (a wanderer's legs scale it)
     double leg_left = 0.0; // s: a wanderer's time to its next speed draw; < 0 for a straight mover
