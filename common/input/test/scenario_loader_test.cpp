@@ -537,7 +537,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"EstimationInitialUnknown", "paths_known: false", "initial: guessed",
                 "estimation.initial", 32, "measured | exact", "guessed"},
         BadCase{"EstimationSearchUnknown", "paths_known: false", "search: everyone",
-                "estimation.search", 32, "alone | team | front", "everyone"},
+                "estimation.search", 32, "alone | team | front | likely", "everyone"},
         BadCase{"EstimationHelpAgeNegative", "paths_known: false", "help_age: -5",
                 "estimation.help_age", 32, "a non-negative number (s, 0 = no bound)", "-5"},
         BadCase{"EstimationIsAScalar",
