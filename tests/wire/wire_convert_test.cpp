@@ -219,7 +219,7 @@ TEST(WireConvert, MissionCarriesTheSearchModeAndTheHelpAge) {
     EXPECT_EQ(back->mission.scenario.estimation.help_age, 42.5);
   }
   wire::Mission bad = to_wire(MissionSample{"fig9-1", TimeMode::lockstep, 1.0, fig9()});
-  bad.search_mode(3);
+  bad.search_mode(4);  // one past likely
   EXPECT_FALSE(from_wire(bad, &why));
   bad = to_wire(MissionSample{"fig9-1", TimeMode::lockstep, 1.0, fig9()});
   bad.help_age_s(-1.0);
