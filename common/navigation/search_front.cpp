@@ -149,6 +149,35 @@ double reachable_cell(double footprint_radius, const RegionSpec& region) {
   return std::max(footprint_radius / 8.0, std::max(region.width, region.height) / 400.0);
 }
 
+namespace {
+
+// Weight gathered into one block of a search share: how much, and its weighted sum of places.
+struct BlockMass {
+  double weight = 0.0;
+  Vec2 sum = Vec2::Zero();
+};
+
+// The centroid of the block with the most weight per metre of flight from `from` (`side` added
+// to the distance, so that a block under the searcher is not worth infinitely much). Row-major:
+// ties stay with the lower row, then column.
+std::optional<Vec2> densest_block(const std::vector<BlockMass>& blocks, const Vec2& from,
+                                  double side) {
+  std::optional<Vec2> goal;
+  double best = 0.0;
+  for (const BlockMass& m : blocks) {
+    if (m.weight <= 0.0) continue;
+    const Vec2 centroid = m.sum / m.weight;
+    const double score = m.weight / ((centroid - from).norm() + side);
+    if (score > best) {
+      best = score;
+      goal = centroid;
+    }
+  }
+  return goal;
+}
+
+}  // namespace
+
 UavId front_share(const Vec2& point, const std::vector<FrontSearcher>& party) {
   const int nearest = nearest_by_id(party, point);
   return nearest < 0 ? 0 : party[static_cast<std::size_t>(nearest)].id;
@@ -162,36 +191,20 @@ std::optional<Vec2> front_goal(const ReachableSet& set, UavId self,
   const int per_block = std::max(1, static_cast<int>(std::lround(block / set.cell())));
   const int block_columns = (set.columns() + per_block - 1) / per_block;
   const int block_rows = (set.rows() + per_block - 1) / per_block;
-  struct Mass {
-    double weight = 0.0;
-    Vec2 sum = Vec2::Zero();
-  };
-  std::vector<Mass> blocks(static_cast<std::size_t>(block_columns) *
+  std::vector<BlockMass> blocks(static_cast<std::size_t>(block_columns) *
                            static_cast<std::size_t>(block_rows));
   for (int r = 0; r < set.rows(); ++r) {
     for (int c = 0; c < set.columns(); ++c) {
       if (!set.possible(c, r)) continue;
       const Vec2 centre = set.centre_of(c, r);
       if (party.size() > 1 && front_share(centre, party) != self) continue;
-      Mass& m = blocks[static_cast<std::size_t>((r / per_block) * block_columns + c / per_block)];
+      BlockMass& m = blocks[static_cast<std::size_t>((r / per_block) * block_columns + c / per_block)];
       const double w = set.unseen(c, r) ? 1.0 : kRefilledWeight;
       m.weight += w;
       m.sum += w * centre;
     }
   }
-  const double side = per_block * set.cell();
-  std::optional<Vec2> goal;
-  double best = 0.0;
-  for (const Mass& m : blocks) {  // row-major: ties stay with the lower row, then column
-    if (m.weight <= 0.0) continue;
-    const Vec2 centroid = m.sum / m.weight;
-    const double score = m.weight / ((centroid - me->position).norm() + side);
-    if (score > best) {
-      best = score;
-      goal = centroid;
-    }
-  }
-  return goal;
+  return densest_block(blocks, me->position, per_block * set.cell());
 }
 
 SearchParticles::SearchParticles(const RegionSpec& region, int count, Motion motion)
@@ -321,32 +334,17 @@ std::optional<Vec2> likely_goal(const SearchParticles& particles, const RegionSp
   if (me == party.end() || particles.samples().empty() || block <= 0.0) return std::nullopt;
   const int block_columns = std::max(1, static_cast<int>(std::ceil(region.width / block)));
   const int block_rows = std::max(1, static_cast<int>(std::ceil(region.height / block)));
-  struct Mass {
-    double weight = 0.0;
-    Vec2 sum = Vec2::Zero();
-  };
-  std::vector<Mass> blocks(static_cast<std::size_t>(block_columns) *
+  std::vector<BlockMass> blocks(static_cast<std::size_t>(block_columns) *
                            static_cast<std::size_t>(block_rows));
   for (const SearchParticles::Sample& s : particles.samples()) {
     if (party.size() > 1 && front_share(s.position, party) != self) continue;
     const int c = std::clamp(static_cast<int>(std::floor(s.position.x() / block)), 0, block_columns - 1);
     const int r = std::clamp(static_cast<int>(std::floor(s.position.y() / block)), 0, block_rows - 1);
-    Mass& m = blocks[static_cast<std::size_t>(r * block_columns + c)];
+    BlockMass& m = blocks[static_cast<std::size_t>(r * block_columns + c)];
     m.weight += 1.0;
     m.sum += s.position;
   }
-  std::optional<Vec2> goal;
-  double best = 0.0;
-  for (const Mass& m : blocks) {  // row-major: ties stay with the lower row, then column
-    if (m.weight <= 0.0) continue;
-    const Vec2 centroid = m.sum / m.weight;
-    const double score = m.weight / ((centroid - me->position).norm() + block);
-    if (score > best) {
-      best = score;
-      goal = centroid;
-    }
-  }
-  return goal;
+  return densest_block(blocks, me->position, block);
 }
 
 }  // namespace uavcov
