@@ -193,7 +193,8 @@ void UavNode::check_id() {
     check_stable_since_ = now;
   }
   const bool settled = now >= check_since_ + config_.identity_check &&
-                       now >= check_stable_since_ + kDiscoverySettled;
+                       now >= check_stable_since_ + kDiscoverySettled &&
+                       static_cast<std::int32_t>(check_heard_.size()) >= matched;
   if (settled || now >= check_since_ + config_.identity_check + kIdCheckSlack) go_live();
 }
 
@@ -395,6 +396,7 @@ std::vector<UavState> UavNode::heard_team() {
 
 void UavNode::on_state(const std::shared_ptr<const StateSample>& sample, bus::WriterId writer) {
   const UavState& s = sample->state;
+  if (state_ == State::checking_id) check_heard_.insert(writer);
   if (s.uav == config_.id) {
     if (sample->session == config_.session) return;
     if (state_ == State::checking_id) {

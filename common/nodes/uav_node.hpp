@@ -143,10 +143,12 @@ class UavNode final : public Node {
   std::unique_ptr<bus::Writer<StateSample>> state_writer_;
   std::unique_ptr<bus::Writer<BeliefSample>> belief_writer_;
 
-  // The duplicate-id check: it ends once the matched writers stayed the same for a moment.
+  // The duplicate-id check: it ends once the matched writers stayed the same for a moment and
+  // each of them was heard (its durable state can come well after the match on a loaded host).
   double check_since_ = 0.0;
   std::int32_t check_matched_ = -1;
   double check_stable_since_ = 0.0;
+  std::set<bus::WriterId> check_heard_;
 
   Tick last_stepped_ = -1;
   std::deque<std::shared_ptr<const ClockSample>> pending_;  // a late joiner's, until briefed
