@@ -228,7 +228,7 @@ case $case in
     # The monitor's process dies in flight (SIGKILL) under `uavcov run`: the launcher starts
     # another on the same --out, which merges the dead one's checkpoint, and the mission flies on.
     # The report covers the mission from tick 0, says that the monitor was restarted and which
-    # stretch it lacks, and the run exits 5 (statistics lost).
+    # stretch it lacks, if any, and the run exits 5 when statistics were lost.
     # 300 s at x10: the new monitor has some 25 wall seconds to find the mission. Under a loaded
     # suite one took more than the 7 s a 120 s mission left it (2 s on a quiet machine).
     start run "$bin/uavcov" run "$fig9" --seed 3 --mode realtime --rate 10 --set duration=300 \
@@ -251,18 +251,27 @@ case $case in
     [[ -n $(join -v 2 <(echo "$segments_before") <(echo "$segments_after")) ]] ||
       fail "the new monitor has no port segment of its own"
     wait_exit "$pid_run" 120; rc=$?
-    ((rc == 5)) || fail "uavcov run exited with $rc after the monitor's death, expected 5"
     grep -q "uavcov run: starting the monitor again (1 of at most 3)" "$dir/run.log" || fail "no restart said"
     report=$dir/report/report.json
     [[ -f $report ]] || { fail "no report"; exit 1; }
+    # The new monitor may get every tick it missed from the writers' histories (real time keeps
+    # the last 64 clocks): then the report is whole and the run a success; otherwise exit 5.
+    lost=$(json "$report" "r['ticks_missed']")
+    if ((lost > 0)); then
+      ((rc == 5)) || fail "uavcov run exited with $rc after the monitor's death lost $lost ticks, expected 5"
+      grep -q "the monitor missed .* ticks of the world's clock (t = " "$dir/run.log" ||
+        fail "the summary does not say what was lost"
+    else
+      ((rc == 0)) || fail "uavcov run exited with $rc after a restart that lost no tick, expected 0"
+    fi
     [[ $(json "$report" "r['counters'].get('monitor_restarts')") == 1 ]] || fail "the report does not say the monitor was restarted"
     [[ $(json "$report" "(r['observed_from_s'], r['observed_to_s'], r['end']['complete'])") == "(0.0, 300.0, True)" ]] ||
       fail "report period or end: $(json "$report" "(r['observed_from_s'], r['observed_to_s'], r['end'])")"
     [[ $(json "$report" "r['ticks_recorded'] + r['ticks_missed']") == 3001 ]] || fail "ticks recorded + missed != 3001"
-    # One stretch lost, of at most a few wall seconds (x10 real time: 10 mission seconds each).
-    [[ $(json "$report" "len(r['missed_tick_ranges']) == 1 and r['ticks_missed'] * r['dt_s'] <= 60") == True ]] ||
+    # At most one stretch lost, of at most a few wall seconds (x10 real time: 10 mission seconds
+    # each).
+    [[ $(json "$report" "len(r['missed_tick_ranges']) <= 1 and r['ticks_missed'] * r['dt_s'] <= 60") == True ]] ||
       fail "lost: $(json "$report" "r['missed_tick_ranges']")"
-    grep -q "the monitor missed .* ticks of the world's clock (t = " "$dir/run.log" || fail "the summary does not say what was lost"
     grep -q "the monitor was restarted 1 time(s)" "$dir/run.log" || fail "the summary does not say the monitor was restarted"
     # On loopback no state the world used goes unheard by the monitors: received >= expected
     # (more: states the world skipped, and the writers' history the new reader got for ticks of

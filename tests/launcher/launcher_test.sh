@@ -201,7 +201,8 @@ expect_out "max revisit time tau"
 expect_no_file term.uav-1 term.world term.monitor
 
 # (b1m) Without --strict, a monitor that dies in flight is started again with the same arguments
-# (so that it merges the checkpoint in --out); the report it writes says so and which ticks it
+# (so that it merges the checkpoint in --out), on participant ids past the team's (fig9's UAVs
+# take 2 and 3: not the killed one's ports); the report it writes says so and which ticks it
 # lacks, and a restart that lost ticks exits 5.
 new_case monitor_dies monitor_dies
 launch "$fig9" --out out
@@ -213,7 +214,7 @@ expect_err "uavcov run: the monitor was restarted 1 time(s) during the mission a
 expect_out "the monitor missed 20 ticks of the world's clock (t = 30.0-32.0 s)"
 expect_out "the monitor was restarted 1 time(s)"
 expect_out "max revisit time tau"
-[[ $(cat "$dir/restarts.monitor" 2>/dev/null) == "--out out --no-summary --domain 73" ]] ||
+[[ $(cat "$dir/restarts.monitor" 2>/dev/null) == "--out out --no-summary --domain 73 --participant-id 4" ]] ||
   fail "the monitor was not started again once with its arguments: $(cat "$dir/restarts.monitor" 2>/dev/null)"
 expect_no_file term.world
 

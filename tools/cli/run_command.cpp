@@ -17,6 +17,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
@@ -88,7 +89,10 @@ std::vector<ChildSpec> make_plan(const RunRequest& request, const Scenario& scen
     append(monitor_args, {"--foxglove-address", request.foxglove_address});
   }
   append(monitor_args, bus);
-  plan.push_back({Role::monitor, "monitor", bin / "uavcov-monitor", monitor_args});
+  // A monitor started again takes participant ids past every role's of this team.
+  int past_the_team = 2;  // the monitor's own is 1
+  for (const UavSpec& uav : scenario.uavs) past_the_team = std::max(past_the_team, uav.id + 2);
+  plan.push_back({Role::monitor, "monitor", bin / "uavcov-monitor", monitor_args, past_the_team});
   for (const UavSpec& uav : scenario.uavs) {
     // The roster's ids are unique, so the UAVs skip the duplicate-id check; in lockstep that
     // also spares them the teammates' reader that makes every UAV discover every other.

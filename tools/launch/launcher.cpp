@@ -199,12 +199,17 @@ void Launcher::on_exit(Child& c) {
 }
 
 bool Launcher::restart_monitor() {
-  const ChildSpec spec = monitor_to_restart_->spec;
+  ChildSpec spec = monitor_to_restart_->spec;
   monitor_to_restart_ = nullptr;
   ++monitor_restarts_;
   console_.note("uavcov run: starting the monitor again (" + std::to_string(monitor_restarts_) +
                 " of at most " + std::to_string(kMaxMonitorRestarts) +
                 "); it merges what the dead one checkpointed (--strict stops the run instead)");
+  if (spec.restart_participant_id >= 0) {
+    spec.args.insert(spec.args.end(),
+                     {"--participant-id",
+                      std::to_string(spec.restart_participant_id + monitor_restarts_ - 1)});
+  }
   try {
     start(spec);
   } catch (const std::system_error& e) {

@@ -25,6 +25,9 @@ struct ChildSpec {
   std::string label;  // "monitor", "uav 2", "world": in prefixes and messages
   std::filesystem::path program;
   std::vector<std::string> args;
+  // Started again (the monitor), the process gets `--participant-id` from here on: ports of its
+  // own, not the killed one's, which the others may still hold mapped (participant.hpp). -1: none.
+  int restart_participant_id = -1;
 };
 
 // Whether report.json is this run's: a file left by an earlier run into the same folder must not

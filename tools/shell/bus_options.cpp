@@ -29,6 +29,12 @@ void add_bus_options(po::options_description& options, BusCommandLine& cli, bool
        "name topics and types as ROS 2 does (rt/uavcov/..., uavcov_msgs::msg::dds_::X_), so "
        "that ROS 2 tools with the uavcov_msgs package see them (docs/interop.md); every "
        "process of a team must agree");
+  // Each node process's own (not passed on by the launcher, which would give all children one).
+  if (!launcher) {
+    options.add_options()("participant-id", po::value(&cli.participant_id),
+                          "where this process's participant id (and so its unicast ports) starts: "
+                          "by default its role's (world 0, monitor 1, uav<N> N + 1)");
+  }
 }
 
 BusOptions to_bus_options(const BusCommandLine& cli, const std::string& identity,
@@ -52,6 +58,17 @@ BusOptions to_bus_options(const BusCommandLine& cli, const std::string& identity
   o.naming = cli.ros2_names ? Naming::ros2 : Naming::uavcov;
   o.identity = identity;
   o.participant_id = participant_id_of(identity);
+  if (cli.participant_id >= 0) {
+    // Fast DDS exits when a port it computes exceeds 65535: refuse such an id here instead.
+    constexpr int kLastPort = 65535;
+    const int user_port = 7400 + 250 * cli.domain + 10 + 2 * cli.participant_id + 1;
+    if (user_port > kLastPort) {
+      throw std::invalid_argument("--participant-id " + std::to_string(cli.participant_id) +
+                                  " gives port " + std::to_string(user_port) + " on domain " +
+                                  std::to_string(cli.domain) + ", above 65535");
+    }
+    o.participant_id = cli.participant_id;
+  }
   o.name = name;
   return o;
 }

@@ -18,6 +18,7 @@ struct BusCommandLine {
   std::string discovery_server;
   std::string security_dir;
   bool ros2_names = false;
+  int participant_id = -1;  // --participant-id; -1: the role's (participant_id_of)
 };
 
 // The launcher's own command line (`launcher`) also accepts --discovery-server without a value:

@@ -83,6 +83,15 @@ TEST(BusOptions, TeamProcessesStartOnParticipantIdsOfTheirOwn) {
     EXPECT_EQ(wire::participant_id_of(other), -1) << other;
   }
   EXPECT_EQ(wire::participant_id_of("uav" + std::to_string(wire::kHintedUavs + 1)), -1);
+  // --participant-id (a monitor that `uavcov run` starts again) overrides the role's.
+  wire::BusCommandLine chosen;
+  chosen.participant_id = 7;
+  EXPECT_EQ(wire::to_bus_options(chosen, "monitor", "uavcov-monitor").participant_id, 7);
+  chosen.domain = 232;  // 7400 + 250 * 232 + 10 + 2 * 62 + 1 = 65535, the last port
+  chosen.participant_id = 62;
+  EXPECT_EQ(wire::to_bus_options(chosen, "monitor", "uavcov-monitor").participant_id, 62);
+  chosen.participant_id = 63;  // Fast DDS would exit on its port: refused with a message
+  EXPECT_THROW(wire::to_bus_options(chosen, "monitor", "uavcov-monitor"), std::invalid_argument);
 }
 
 // A killed process leaves its shared-memory port segments behind; the process that replaces it
