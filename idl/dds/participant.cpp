@@ -138,10 +138,9 @@ std::int32_t participant_id_clear_of_segments(std::int32_t hint, std::uint32_t d
   };
   constexpr std::int32_t kTries = 100;
   for (std::int32_t id = hint; id < hint + kTries; ++id) {
-    const std::uint32_t base = std::uint32_t{port.portBase} + port.domainIDGain * domain +
-                               port.participantIDGain * static_cast<std::uint32_t>(id);
-    if (base + port.offsetd1 > 65535 || base + port.offsetd3 > 65535) break;  // no such port
-    if (!has_segment(base + port.offsetd1) && !has_segment(base + port.offsetd3)) return id;
+    const auto [metatraffic, user] = unicast_ports(port, domain, id);
+    if (metatraffic > kLastPort || user > kLastPort) break;  // no such port
+    if (!has_segment(metatraffic) && !has_segment(user)) return id;
   }
   return hint;  // every one taken: let Fast DDS look further
 }

@@ -13,10 +13,12 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <fastdds/rtps/common/PortParameters.h>
 
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 
 namespace uavcov::wire {
 
@@ -50,6 +52,16 @@ struct BusOptions {
 // chooses) for any other identity and for UAV ids beyond kHintedUavs.
 inline constexpr int kHintedUavs = 500;
 std::int32_t participant_id_of(const std::string& identity);
+
+// The metatraffic and user unicast ports of participant `id` by the RTPS port formula (Fast DDS
+// exits when one it computes exceeds kLastPort).
+inline constexpr std::uint32_t kLastPort = 65535;
+inline std::pair<std::uint32_t, std::uint32_t> unicast_ports(
+    const eprosima::fastrtps::rtps::PortParameters& port, std::uint32_t domain, std::int32_t id) {
+  const std::uint32_t base = std::uint32_t{port.portBase} + port.domainIDGain * domain +
+                             port.participantIDGain * static_cast<std::uint32_t>(id);
+  return {base + port.offsetd1, base + port.offsetd3};
+}
 
 // The first participant id from `hint` on (at most 100 on, as Fast DDS itself tries) whose
 // two unicast ports, by the RTPS port formula with `port`, have no shared-memory port segment

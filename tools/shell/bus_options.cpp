@@ -31,7 +31,13 @@ void add_bus_options(po::options_description& options, BusCommandLine& cli, bool
        "process of a team must agree");
   // Each node process's own (not passed on by the launcher, which would give all children one).
   if (!launcher) {
-    options.add_options()("participant-id", po::value(&cli.participant_id),
+    const auto at_least_zero = [](int id) {
+      if (id < 0) {
+        throw po::validation_error(po::validation_error::invalid_option_value, "participant-id",
+                                   std::to_string(id));
+      }
+    };
+    options.add_options()("participant-id", po::value(&cli.participant_id)->notifier(at_least_zero),
                           "where this process's participant id (and so its unicast ports) starts: "
                           "by default its role's (world 0, monitor 1, uav<N> N + 1)");
   }
@@ -60,8 +66,8 @@ BusOptions to_bus_options(const BusCommandLine& cli, const std::string& identity
   o.participant_id = participant_id_of(identity);
   if (cli.participant_id >= 0) {
     // Fast DDS exits when a port it computes exceeds 65535: refuse such an id here instead.
-    constexpr int kLastPort = 65535;
-    const int user_port = 7400 + 250 * cli.domain + 10 + 2 * cli.participant_id + 1;
+    const std::uint32_t user_port =
+        unicast_ports({}, static_cast<std::uint32_t>(cli.domain), cli.participant_id).second;
     if (user_port > kLastPort) {
       throw std::invalid_argument("--participant-id " + std::to_string(cli.participant_id) +
                                   " gives port " + std::to_string(user_port) + " on domain " +

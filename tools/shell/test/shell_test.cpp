@@ -92,6 +92,14 @@ TEST(BusOptions, TeamProcessesStartOnParticipantIdsOfTheirOwn) {
   EXPECT_EQ(wire::to_bus_options(chosen, "monitor", "uavcov-monitor").participant_id, 62);
   chosen.participant_id = 63;  // Fast DDS would exit on its port: refused with a message
   EXPECT_THROW(wire::to_bus_options(chosen, "monitor", "uavcov-monitor"), std::invalid_argument);
+  // A negative id is refused on the command line, not taken for "the role's".
+  boost::program_options::options_description options;
+  wire::BusCommandLine given;
+  wire::add_bus_options(options, given);
+  const char* argv[] = {"uavcov-monitor", "--participant-id", "-3"};
+  boost::program_options::variables_map vm;
+  boost::program_options::store(boost::program_options::parse_command_line(3, argv, options), vm);
+  EXPECT_THROW(boost::program_options::notify(vm), boost::program_options::validation_error);
 }
 
 // A killed process leaves its shared-memory port segments behind; the process that replaces it
