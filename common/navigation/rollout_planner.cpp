@@ -68,8 +68,8 @@ constexpr int kPartitionPasses = 20;
 // 175.9, 162.2, 162.2, 165.8 and 166.9 s).
 constexpr double kOldAge = 55.0;  // s
 
-Vec2 rotated(const Vec2& v, double angle) {
-  const double c = std::cos(angle), s = std::sin(angle);
+// v turned by the angle of cosine c and sine s.
+Vec2 rotated(const Vec2& v, double c, double s) {
   return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
 }
 
@@ -105,9 +105,11 @@ Leg plan_leg(const Vec2& position, const Vec2& heading, const Vec2& q,
   const double angle = std::atan2(std::abs(cross(travel, a)), travel.dot(a));  // <= pi / 2
   leg.turn_time = angle / limits.umax;
   const double radius = limits.vmax / limits.umax;
-  // The chord of the Umax circle swept by the turn, at half the turn angle.
-  leg.after_turn =
-      position + 2.0 * radius * std::sin(0.5 * angle) * rotated(travel, side * 0.5 * angle);
+  // The chord of the Umax circle swept by the turn, at half the turn angle. Sine and cosine of
+  // the half angle once: the sine is odd and the cosine even to the last bit, so turning by
+  // side * half is these with the sine's sign flipped.
+  const double half = 0.5 * angle, sine = std::sin(half), cosine = std::cos(half);
+  leg.after_turn = position + 2.0 * radius * sine * rotated(travel, cosine, side * sine);
   const Vec2 rest = q - leg.after_turn;
   const double rest_norm = rest.norm();
   if (rest_norm > 0.0) leg.direction = rest / rest_norm;
@@ -199,8 +201,22 @@ class FlightMemo {
   std::unordered_map<Key, Flight, KeyHash> flights_;
 };
 
+// A lower bound of the worst age of a played-out future at `now`, when every flight still to
+// play starts at `now` or later: `worst` so far, and each target ages at least until `now`, as
+// nothing can see it sooner (and the end, no sooner than `now`, counts its age too).
+double certain_worst(const std::vector<double>& seen, double worst, double now) {
+  for (const double s : seen) worst = std::max(worst, now - s);
+  return worst;
+}
+
+// The rollout cost of `first`, or, once the played-out future is sure to cost more than `cutoff`,
+// a value above `cutoff` without playing the rest: the worst age only grows, and the mean share
+// added to it at the end is not negative, so a lower bound of the worst age above `cutoff`
+// already loses to a candidate of cost `cutoff`. The same cost to the last bit whenever it is at
+// most `cutoff`.
 double played_cost(const RolloutProblem& problem, TargetId first, const std::vector<int>& partition,
-                   FlightMemo& memo) {
+                   FlightMemo& memo,
+                   double cutoff = std::numeric_limits<double>::infinity()) {
   const RolloutLimits& limits = problem.limits;
   const double end = problem.time + limits.horizon;
   const std::size_t m = problem.targets.size();
@@ -252,6 +268,8 @@ double played_cost(const RolloutProblem& problem, TargetId first, const std::vec
       if (!uavs[i].done && (next == uavs.size() || uavs[i].time < uavs[next].time)) next = i;
     }
     if (next == uavs.size()) break;
+    const double bound = certain_worst(seen, worst, std::min(uavs[next].time, end));
+    if (bound > cutoff) return bound;
     SimUav& u = uavs[next];
     if (u.destination < 0) {
       // Base policy: the unclaimed target of the own part (any, without a part) of the largest
@@ -412,6 +430,8 @@ class TourCosts {
 
  private:
   static constexpr double kBoundMargin = 1.0 - 1e-12;
+  // Sets of up to this many targets get the exact tour.
+  static constexpr std::size_t kExactPoints = 7;
   // Far above the rounding error of a sum of a few hundred legs, relative to its size.
   static constexpr double kRoundingBound = 1e-7;
 
@@ -456,7 +476,7 @@ class TourCosts {
   double tour(const Members& points) {
     const std::size_t n = points.size();
     if (n <= 1) return 0.0;
-    if (n <= 7) return exact_tour(points);
+    if (n <= kExactPoints) return exact_tour(points);
     // Nearest neighbour, then 2-opt: reverse t[i..k] while that shortens the tour by more than
     // 1e-9. A trial tour's first i - 1 legs are the tour's, so its sum starts from theirs.
     std::vector<std::size_t> t = nearest_neighbour_tour(points);
@@ -501,31 +521,35 @@ class TourCosts {
 
   // The shortest over every order that starts at the first point, by dynamic programming over
   // the sets of points visited (Held and Karp): shortest[set][last] is the least sum, leg by
-  // leg from the first point, of a path through `set` ending at `last`. Rounding is monotone,
-  // so the least of the extended sums is the extension of the least: the same minimum, to the
-  // last bit, as summing every order.
-  double exact_tour(const Members& points) {
+  // leg from the first point, of a path through `set` ending at `last`, the least over the paths
+  // through `set` less `last` extended by their leg to it. Rounding is monotone, so the least of
+  // the extended sums is the extension of the least: the same minimum, to the last bit, as
+  // summing every order. Only the points of each set are visited, in local arrays.
+  double exact_tour(const Members& points) const {
     const std::size_t n = points.size(), free = n - 1, sets = std::size_t{1} << free;
-    constexpr double kNone = std::numeric_limits<double>::infinity();
-    shortest_.assign(sets * free, kNone);
-    for (std::size_t a = 0; a < free; ++a) {
-      shortest_[(std::size_t{1} << a) * free + a] = 0.0 + edge(points[0], points[a + 1]);
+    std::array<double, kExactPoints * kExactPoints> leg{};
+    for (std::size_t a = 0; a < n; ++a) {
+      for (std::size_t b = 0; b < n; ++b) leg[a * kExactPoints + b] = edge(points[a], points[b]);
     }
+    // Point a + 1 is bit a of a set; row 0 of `leg` is the first point.
+    const auto from = [&](std::size_t a, std::size_t b) { return leg[(a + 1) * kExactPoints + b + 1]; };
+    std::array<double, (std::size_t{1} << (kExactPoints - 1)) * (kExactPoints - 1)> shortest;
     for (std::size_t set = 1; set < sets; ++set) {
-      for (std::size_t last = 0; last < free; ++last) {
-        const double sum = shortest_[set * free + last];
-        if (sum == kNone) continue;
-        for (std::size_t next = 0; next < free; ++next) {
-          const std::size_t bit = std::size_t{1} << next;
-          if (set & bit) continue;
-          double& to = shortest_[(set | bit) * free + next];
-          to = std::min(to, sum + edge(points[last + 1], points[next + 1]));
+      for (std::size_t left = set; left != 0; left &= left - 1) {
+        const auto last = static_cast<std::size_t>(std::countr_zero(left));
+        const std::size_t rest = set ^ (std::size_t{1} << last);
+        double least = std::numeric_limits<double>::infinity();
+        if (rest == 0) least = 0.0 + leg[last + 1];
+        for (std::size_t r = rest; r != 0; r &= r - 1) {
+          const auto before = static_cast<std::size_t>(std::countr_zero(r));
+          least = std::min(least, shortest[rest * free + before] + from(before, last));
         }
+        shortest[set * free + last] = least;
       }
     }
-    double best = kNone;
+    double best = std::numeric_limits<double>::infinity();
     for (std::size_t last = 0; last < free; ++last) {
-      best = std::min(best, shortest_[(sets - 1) * free + last] + edge(points[last + 1], points[0]));
+      best = std::min(best, shortest[(sets - 1) * free + last] + leg[(last + 1) * kExactPoints]);
     }
     return best;
   }
@@ -534,7 +558,6 @@ class TourCosts {
   std::vector<double> legs_;
   std::unordered_map<Members, double, MembersHash> memo_;
   std::unordered_map<std::uint64_t, double> small_memo_;
-  std::vector<double> shortest_;  // scratch of exact_tour
 };
 
 // The per-UAV costs of a partition, largest first, compared lexicographically (the largest,
@@ -781,7 +804,7 @@ TargetId select_rollout(const RolloutProblem& problem, const std::vector<int>& g
   double best = std::numeric_limits<double>::infinity();
   FlightMemo flights;
   for (const RolloutTarget* t : candidates) {
-    const double cost = played_cost(problem, t->id, partition, flights);
+    const double cost = played_cost(problem, t->id, partition, flights, best);
     if (cost < best || (cost == best && t->id < pick)) {
       best = cost;
       pick = t->id;

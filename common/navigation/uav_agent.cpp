@@ -21,6 +21,17 @@ namespace {
 // Samples a likely search keeps: enough that a 14 m block of the share holds tens of them.
 constexpr int kLikelySamples = 500;
 
+// The ids of UavAgent::selection_problem's rows for UAV `self` (so of the rollout problem made
+// from it), in their order: without building the problem.
+std::vector<UavId> problem_ids(UavId self, const std::vector<UavState>& team) {
+  std::vector<UavId> ids{self};
+  for (const UavState& other : team) {
+    if (other.uav != self) ids.push_back(other.uav);
+  }
+  std::sort(ids.begin(), ids.end());
+  return ids;
+}
+
 const UavSpec& roster_entry(const Scenario& s, UavId id) {
   for (const UavSpec& u : s.uavs) {
     if (u.id == id) return u;
@@ -156,15 +167,14 @@ void UavAgent::agree_partition(double time, Tick tick, const std::vector<UavStat
   }
   // This UAV proposes: what it sent for this tick is what the team adopts now.
   if (state_.partition.size() == belief_.size()) partition_ = state_.partition;
+  // Between proposals the split sent last stands, unless the team is another than the one it
+  // was made for (a UAV joined or was lost, or this UAV has just become the proposer): then it
+  // splits at once. Checked before the problem is built, which most ticks do not need.
+  std::vector<UavId> ids = problem_ids(id_, team);
+  if (ids == split_team_ && !proposal_due(tick, mission_.scenario.dt)) return;
   const RolloutProblem problem =
       make_rollout_problem(mission_.scenario, belief_, state_, team,
                            selection_problem(time, team), time, vmax_, umax_);
-  std::vector<UavId> ids;
-  for (const RolloutUav& u : problem.uavs) ids.push_back(u.id);
-  // Between proposals the split sent last stands, unless the team is another than the one it
-  // was made for (a UAV joined or was lost, or this UAV has just become the proposer): then it
-  // splits at once.
-  if (ids == split_team_ && !proposal_due(tick, mission_.scenario.dt)) return;
   split_team_ = std::move(ids);
   state_.partition =
       partition_owners(propose_partition(problem, partition_rows(partition_, problem)), problem);

@@ -419,5 +419,47 @@ TEST(RolloutCost, ASpeedBoundOnlySavesWorkNeverChangesTheCost) {
   EXPECT_EQ(select_rollout(p), select_rollout(unbounded));
 }
 
+TEST(RolloutSelection, CandidatesCutShortByTheirBoundNeverChangeTheChoice) {
+  // GIVEN teams of four and twenty targets on straight lines, targets last seen over a minute
+  // WHEN a UAV chooses (select_rollout stops playing a candidate once its worst age is sure to
+  //      exceed the best cost so far)
+  // THEN it picks the candidate of the smallest full rollout_cost, ties to the smaller id.
+  for (int layout = 0; layout < 6; ++layout) {
+    RolloutProblem p;
+    p.self = 1 + layout % 4;
+    p.time = 100.0;
+    p.limits = paper_limits();
+    p.limits.horizon = 75.0;
+    for (int i = 0; i < 4; ++i) {
+      const double a = 1.3 * i + 0.4 * layout;
+      p.uavs.push_back({i + 1, Vec2(75.0 + 50.0 * std::cos(a), 75.0 + 50.0 * std::sin(a)),
+                        Vec2(std::cos(2.0 * a), std::sin(2.0 * a)), kNoTarget});
+    }
+    for (int k = 0; k < 20; ++k) {
+      const double a = 2.4 * k + layout;
+      const Vec2 from(75.0 + (10.0 + 3.0 * k) * std::cos(a), 75.0 + (10.0 + 3.0 * k) * std::sin(a));
+      const Vec2 v(0.2 * std::cos(0.7 * k + layout), 0.2 * std::sin(0.7 * k + layout));
+      RolloutTarget t = target(k + 1, 5.0 * ((k * 7 + layout) % 20), moving(from, v));
+      t.max_speed = v.norm();
+      p.targets.push_back(t);
+    }
+    const std::vector<int> partition = balanced_partition(p);
+    const int self_row = p.self - 1;
+    const bool has_own = std::count(partition.begin(), partition.end(), self_row) > 0;
+    TargetId best = kNoTarget;
+    double least = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < p.targets.size(); ++j) {
+      if (has_own && partition[j] != self_row) continue;
+      const double cost = rollout_cost(p, p.targets[j].id, partition);
+      if (cost < least) {
+        least = cost;
+        best = p.targets[j].id;
+      }
+    }
+    ASSERT_NE(best, kNoTarget);
+    EXPECT_EQ(select_rollout(p, partition), best) << "layout " << layout;
+  }
+}
+
 }  // namespace
 }  // namespace uavcov
