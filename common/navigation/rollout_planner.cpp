@@ -532,7 +532,9 @@ class TourCosts {
       for (std::size_t b = 0; b < n; ++b) leg[a * kExactPoints + b] = edge(points[a], points[b]);
     }
     // Point a + 1 is bit a of a set; row 0 of `leg` is the first point.
-    const auto from = [&](std::size_t a, std::size_t b) { return leg[(a + 1) * kExactPoints + b + 1]; };
+    const auto from = [&](std::size_t a, std::size_t b) {
+      return leg[(a + 1) * kExactPoints + b + 1];
+    };
     std::array<double, (std::size_t{1} << (kExactPoints - 1)) * (kExactPoints - 1)> shortest;
     for (std::size_t set = 1; set < sets; ++set) {
       for (std::size_t left = set; left != 0; left &= left - 1) {
