@@ -355,6 +355,10 @@ void UavAgent::update_help(double time, const SearchTeamMember& sent,
 }
 
 UavState UavAgent::step(const CameraFrame& frame, const std::vector<UavState>& team) {
+  return advance(frame, team);
+}
+
+const UavState& UavAgent::advance(const CameraFrame& frame, const std::vector<UavState>& team) {
   const Scenario& s = mission_.scenario;
   const double time = frame.time;
   const bool shares = s.algorithm != Algorithm::single_uav;
@@ -362,7 +366,8 @@ UavState UavAgent::step(const CameraFrame& frame, const std::vector<UavState>& t
   const SearchTeamMember sent{id_, state_.position, state_.mode == UavMode::searching,
                               state_.pursuit};
 
-  std::vector<const UavState*> teammates;
+  std::vector<const UavState*>& teammates = teammates_;
+  teammates.clear();
   for (const UavState& other : team) {
     if (other.uav != id_) teammates.push_back(&other);
   }
@@ -426,7 +431,8 @@ UavState UavAgent::step(const CameraFrame& frame, const std::vector<UavState>& t
   if (steering) {
     control = sliding_mode_step(state_.heading, aim - state_.position, vmax_, umax_, s.dt);
   }
-  std::vector<UavView> views;
+  std::vector<UavView>& views = views_;
+  views.clear();
   const bool keep_apart = shares && s.uav.avoidance == AvoidanceMode::keep_apart;
   // Teammates fly at the briefed limits unless a flag made this UAV faster or slower to turn.
   const double team_vmax = std::max(vmax_, s.uav.vmax), team_umax = std::min(umax_, s.uav.umax);

@@ -37,6 +37,9 @@ class UavAgent {
   // teammates (in lockstep exactly their tick-k states, which carry their frame-(k-1)
   // observations). Returns this UAV's state for tick k + 1, carrying frame k's observations.
   UavState step(const CameraFrame& frame, const std::vector<UavState>& team);
+  // The same, the new state left in place (state()): a caller that copies it into a buffer of
+  // its own (the node's loaned sample) allocates nothing for its sightings.
+  const UavState& advance(const CameraFrame& frame, const std::vector<UavState>& team);
 
   // Applies a teammate's periodic snapshot; entries measured after up_to_time are left for the
   // state channel to deliver (see Belief::merge).
@@ -132,6 +135,9 @@ class UavAgent {
   std::vector<UavId> partition_;
   // As the proposer: the team (ids, ascending) its last split was made for; empty otherwise.
   std::vector<UavId> split_team_;
+  // advance()'s scratch, kept for its capacity (two allocations a tick otherwise).
+  std::vector<const UavState*> teammates_;
+  std::vector<UavView> views_;
 };
 
 }  // namespace uavcov

@@ -198,13 +198,12 @@ void UavNode::check_id() {
   if (settled || now >= check_since_ + config_.identity_check + kIdCheckSlack) go_live();
 }
 
-void UavNode::publish(UavState state) {
+void UavNode::publish(const UavState& state) {
   // A state sent again keeps its number: only a new tick's state is a new message.
   if (state.tick != sequenced_tick_ || sequence_ == 0) {
     ++sequence_;
     sequenced_tick_ = state.tick;
   }
-  state.sequence = sequence_;
   // The pose is kept (not the sightings): what the clock relays under our id is checked against it.
   if (published_.empty() || published_[published_newest_].tick != state.tick) {
     const OwnPose pose{state.tick, state.position, state.heading};
@@ -220,7 +219,8 @@ void UavNode::publish(UavState state) {
   StateSample& sample = state_writer_->loan();
   sample.mission_id = mission_->mission_id;
   sample.session = config_.session;
-  sample.state = std::move(state);
+  sample.state = state;
+  sample.state.sequence = sequence_;
   state_writer_->write_loaned();
   last_write_ = last_state_ = time_.now();
 }
@@ -354,10 +354,11 @@ void UavNode::step(const ClockSample& clock, const CameraFrame& frame) {
   const std::vector<UavState>& modelled = inbox_->team_at(frame.tick);
   const std::vector<UavState>& team =
       inbox_->modelled() ? modelled : lockstep() ? clock.states : heard;
-  UavState next = agent_->step(frame, team);
+  // In place: publish copies it into the loaned sample, whose buffers it reuses.
+  const UavState& next = agent_->advance(frame, team);
   last_stepped_ = frame.tick;
   const bool snapshot_due = next.tick % snapshot_interval(s) == 0;
-  publish(std::move(next));
+  publish(next);
   if (snapshot_due) {
     BeliefSample snapshot{mission_->mission_id, agent_->snapshot(), dropped(), faults_};
     snapshot.snapshot.links = inbox_->receipts();

@@ -98,7 +98,7 @@ class UavNode final : public Node {
   void go_live();
   void check_id();
   void step(const ClockSample& clock, const CameraFrame& frame);
-  void publish(UavState state);
+  void publish(const UavState& state);
   void keep_alive();
   void brief_late_joiner();
   void forget_teammate(UavId id, const std::string& why);
