@@ -90,6 +90,9 @@ def run_distributed(uavcov, scenario, out, extra=()):
 
 
 def run_in_process(uavcov, scenario, out):
+    """Ticks per second of `uavcov sim`'s mission loop (its report's wall_time_s, which times
+    run_in_process to the microsecond: fig9's 5001 ticks take a few ms, which whole ms made read
+    357 214 ticks/s in every sitting)."""
     subprocess.run([str(uavcov), "sim", str(scenario), "--seed", "3", "--out", str(out), "-q",
                     "--no-plots"],
                    check=True, stdout=subprocess.DEVNULL)

@@ -324,7 +324,7 @@ std::string report_markdown(const MissionReport& report) {
     out << "\n## Counters\n\n| counter | value |\n|---|---:|\n";
     for (const auto& [name, value] : r.counters) {
       out << "| " << name << " | "
-          << fixed(value, counter_is_seconds(name) ? d::kCounterSeconds : 0) << " |\n";
+          << fixed(value, counter_decimals(name)) << " |\n";
     }
   }
   return out.str();

@@ -93,6 +93,11 @@ bool counter_is_seconds(const std::string& name) {
   return name.size() >= 2 && name.compare(name.size() - 2, 2, "_s") == 0;
 }
 
+int counter_decimals(const std::string& name) {
+  if (name == "wall_time_s") return d::kWallSeconds;
+  return counter_is_seconds(name) ? d::kCounterSeconds : 0;
+}
+
 namespace {
 
 void round_in_place(double& value, int decimals) { value = rounded(value, decimals); }
@@ -171,7 +176,7 @@ MissionReport as_written(const MissionReport& report) {
   }
   for (auto& [name, value] : r.counters) {
     // A count is an integer; anything else is seconds.
-    value = counter_is_seconds(name) ? rounded(value, d::kCounterSeconds) : rounded(value, 0);
+    value = rounded(value, counter_decimals(name));
   }
   return r;
 }

@@ -24,7 +24,10 @@ inline constexpr int kGeometry = 2;    // camera altitude, region, m
 inline constexpr int kAngle = 4;       // camera field of view, rad
 inline constexpr int kRatio = 4;        // delivery ratio of a link
 inline constexpr int kLinkSeconds = 3;  // outage and age of a link: whole ticks, of dt_s's decimals
-inline constexpr int kCounterSeconds = 3;  // counters named *_s: wall-clock and data ages, s
+inline constexpr int kCounterSeconds = 3;  // counters named *_s: data ages, s
+// counters.wall_time_s: a shipped mission runs in process in a few ms, which whole ms would tell
+// to within a tenth (bench/bench.py's in-process rate is ticks over this).
+inline constexpr int kWallSeconds = 6;
 // The CSVs, which keep every tick's instant and the recorded poses.
 inline constexpr int kCsvTime = 3;       // s
 inline constexpr int kCsvPosition = 4;   // m
@@ -47,8 +50,10 @@ MissionReport as_written(const MissionReport& report);
 // thousands of rows would cost more than a short mission): what the summaries and pages use.
 MissionReport as_written_summary(const MissionReport& report);
 
-// Counters are seconds when their name ends in "_s" (kCounterSeconds decimals), otherwise counts
-// (integers).
+// Counters are seconds when their name ends in "_s" (kCounterSeconds decimals, wall_time_s
+// kWallSeconds), otherwise counts (integers).
 bool counter_is_seconds(const std::string& name);
+// The decimals a counter is written with.
+int counter_decimals(const std::string& name);
 
 }  // namespace uavcov

@@ -246,7 +246,7 @@ std::string run_report_html(const MissionReport& report, const RunPageFiles& fil
     b << "<h2>Counters</h2>\n<table id=\"counters\">\n<tr><th>counter</th><th>value</th></tr>\n";
     for (const auto& [name, value] : r.counters) {
       b << "<tr><td>" << html_escape(name) << "</td><td>"
-        << fixed(value, counter_is_seconds(name) ? d::kCounterSeconds : 0) << "</td></tr>\n";
+        << fixed(value, counter_decimals(name)) << "</td></tr>\n";
     }
     b << "</table>\n";
   }

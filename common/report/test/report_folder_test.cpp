@@ -122,7 +122,7 @@ TEST(ReportFormat, RoundsEachKindOfNumberToWhatItMeans) {
   EXPECT_EQ(w.visits[0].end, 1.2);
   EXPECT_EQ(w.losses[0].search_time, 4.35);
   EXPECT_EQ(w.trajectories[0].position.x(), 10.1235);
-  EXPECT_EQ(w.counters.at("wall_time_s"), 0.123);
+  EXPECT_EQ(w.counters.at("wall_time_s"), 0.123457);  // to the microsecond
   EXPECT_EQ(w.counters.at("barrier_timeouts"), 3.0);
   // AND rounding twice changes nothing.
   EXPECT_EQ(as_written(w), w);
@@ -132,7 +132,7 @@ TEST(ReportFormat, JsonCarriesRoundedNumbersAndIntegerCounts) {
   const std::string json = report_json(hand_made_report());
   EXPECT_NE(json.find("\"max_revisit_s\": 63.7,"), std::string::npos) << json;
   EXPECT_NE(json.find("\"barrier_timeouts\": 3,"), std::string::npos) << json;
-  EXPECT_NE(json.find("\"wall_time_s\": 0.123,"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"wall_time_s\": 0.123457,"), std::string::npos) << json;
   EXPECT_NE(json.find("\"missed_tick_ranges\": [\n    [\n      40,\n      42\n    ],\n    [\n      77,\n      77\n"),
             std::string::npos)
       << json;
