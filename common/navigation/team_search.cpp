@@ -10,7 +10,8 @@ namespace uavcov {
 
 std::vector<SearchHelp> assign_search_help(const std::vector<SearchTeamMember>& team,
                                            const std::vector<SearchTargetView>& targets,
-                                           double help_age, double help_after) {
+                                           double help_age, double help_after,
+                                           double stale_after) {
   std::vector<SearchTeamMember> members = team;
   std::sort(members.begin(), members.end(),
             [](const SearchTeamMember& a, const SearchTeamMember& b) { return a.id < b.id; });
@@ -27,7 +28,8 @@ std::vector<SearchHelp> assign_search_help(const std::vector<SearchTeamMember>& 
     if (!m.searching || m.pursuit == 0) continue;
     const auto t = by_id.find(m.pursuit);
     if (t == by_id.end() || !lost.insert(m.pursuit).second) continue;
-    if (m.searched_for >= help_after) searches.push_back({m.id, t->second});
+    const double unseen_at_start = t->second->age - m.searched_for;
+    if (m.searched_for >= help_after || unseen_at_start >= stale_after) searches.push_back({m.id, t->second});
   }
   std::sort(searches.begin(), searches.end(), [](const Search& a, const Search& b) {
     if (a.target->age != b.target->age) return a.target->age > b.target->age;

@@ -9,6 +9,7 @@
 // tick, so near the age bound two UAVs can disagree for about a tick.)
 #include "types.hpp"
 
+#include <limits>
 #include <vector>
 
 namespace uavcov {
@@ -17,10 +18,6 @@ namespace uavcov {
 // near the prediction (median 2-4 s at Z = 20), and a helper called to those only leaves its own
 // targets (docs/results.md, "Unknown paths").
 inline constexpr double kSearchHelpAfter = 20.0;
-// The likely search (search_front.hpp) is joined at once: its samples split between searcher and
-// helper from the start, and at Z = 10 waiting left losses open for longer than 120 s (5 against
-// none on seeds 1-10, docs/results.md); at Z = 20 it costs random_walk's median tau.
-inline constexpr double kLikelySearchHelpAfter = 0.0;
 
 struct SearchTeamMember {
   UavId id = 0;
@@ -46,7 +43,9 @@ struct SearchHelp {
 };
 
 // Who helps whom. A search gets a helper once it has gone on for `help_after` seconds (most end
-// within seconds, near the prediction, and a helper would only have left its own targets).
+// within seconds, near the prediction, and a helper would only have left its own targets), or at
+// once when its target had gone unseen for `stale_after` seconds or more when the search began
+// (age - searched_for): then the prediction is too stale for the searcher alone to be near.
 // Searches are served stalest lost target first (ties: smaller searcher id);
 // each gets at most one helper, each UAV helps at most one search. A UAV can help when it is
 // not searching for a target of its own and every one of its own targets is younger than
@@ -57,6 +56,7 @@ struct SearchHelp {
 std::vector<SearchHelp> assign_search_help(const std::vector<SearchTeamMember>& team,
                                            const std::vector<SearchTargetView>& targets,
                                            double help_age,
-                                           double help_after = kSearchHelpAfter);
+                                           double help_after = kSearchHelpAfter,
+                                           double stale_after = std::numeric_limits<double>::infinity());
 
 }  // namespace uavcov

@@ -332,8 +332,15 @@ void UavAgent::update_help(double time, const SearchTeamMember& sent,
   }
   const double bound = mission_.scenario.estimation.help_age;
   const double help_age = bound > 0.0 ? bound : std::numeric_limits<double>::infinity();
-  const std::vector<SearchHelp> help = assign_search_help(
-      members, targets, help_age, likely_ ? kLikelySearchHelpAfter : kSearchHelpAfter);
+  // The likely search: a helper joins at once when the lost target had gone unseen so long that
+  // the prediction can be off (epsilon per second, the briefing's bound) by more than half the
+  // footprint, the loss rule's margin; a fresher loss is mostly found near the prediction within
+  // seconds, as with `team` (docs/results.md, "The likely search").
+  const double eps = mission_.scenario.estimation.speed_error;
+  const double stale_after = likely_ && eps > 0.0 ? 0.5 * search_radius_ / eps
+                                                  : std::numeric_limits<double>::infinity();
+  const std::vector<SearchHelp> help =
+      assign_search_help(members, targets, help_age, kSearchHelpAfter, stale_after);
   parties_.clear();
   for (const SearchHelp& h : help) parties_[h.target] = {h.searcher, h.helper};
   const auto mine = std::find_if(help.begin(), help.end(),

@@ -56,6 +56,22 @@ TEST(TeamSearch, ASearchGetsHelpOnlyOnceItHasGoneOnAWhile) {
   EXPECT_EQ(assign_search_help(team, targets, 60.0).size(), 1u);
 }
 
+TEST(TeamSearch, ASearchForAStaleTargetGetsHelpAtOnce) {
+  // GIVEN UAV 1 searching for target 1 for 1 s, target 1 unseen for 90 s (so 89 s when the
+  //       search began), and a bound on staleness of 89 s
+  // THEN UAV 2 helps at once; with the bound 1 s later, or the same target unseen only 80 s, it
+  //      waits for help_after.
+  std::vector<SearchTeamMember> team = {searcher(1, {10, 10}, 1), pursuer(2, {80, 80}, 2)};
+  team[0].searched_for = 1.0;
+  const std::vector<SearchTargetView> stale = {{1, {15, 12}, 90.0}, {2, {70, 70}, 20.0}};
+  const std::vector<SearchTargetView> fresher = {{1, {15, 12}, 80.0}, {2, {70, 70}, 20.0}};
+  const std::vector<SearchHelp> help = assign_search_help(team, stale, 1e9, kSearchHelpAfter, 89.0);
+  ASSERT_EQ(help.size(), 1u);
+  EXPECT_EQ(help[0], (SearchHelp{2, 1, 1}));
+  EXPECT_TRUE(assign_search_help(team, stale, 1e9, kSearchHelpAfter, 90.0).empty());
+  EXPECT_TRUE(assign_search_help(team, fresher, 1e9, kSearchHelpAfter, 89.0).empty());
+}
+
 TEST(TeamSearch, TwoSearchersLeaveNobodyToHelp) {
   const std::vector<SearchTeamMember> team = {searcher(1, {10, 10}, 1), searcher(2, {80, 80}, 2)};
   EXPECT_TRUE(assign_search_help(team, {{1, {15, 12}, 90.0}, {2, {70, 70}, 50.0}}, 1e9).empty());
@@ -109,9 +125,11 @@ struct TwoUavRun {
   std::vector<UavState> uav1, uav2;
   std::vector<TargetId> helping2;
 };
-TwoUavRun run_two(SearchMode mode, double help_age, double shown_for, double duration) {
+TwoUavRun run_two(SearchMode mode, double help_age, double shown_for, double duration,
+                  double speed_error = 0.1) {
   Scenario s = test::paper_scenario(Algorithm::voronoi, duration);
   s.estimation.paths_known = false;
+  s.estimation.speed_error = speed_error;
   s.estimation.search = mode;
   s.estimation.help_age = help_age;
   s.uavs = {test::uav_at(1, Vec2(40.0, 50.0)), test::uav_at(2, Vec2(20.0, 80.0))};
@@ -156,9 +174,10 @@ TEST(TeamSearch, TheTeammateWhoseTargetCanWaitJoinsAndTheSearcherKeepsItsTarget)
   EXPECT_GT((r.uav2.back().position - Vec2(20.0, 80.0)).norm(), 10.0);
 }
 
-TEST(TeamSearch, TheLikelySearchIsJoinedAtOnce) {
-  // WHEN UAV 1 loses target 1 with `search: likely`
-  const TwoUavRun r = run_two(SearchMode::likely, 0.0, 1e9, 120.0);
+TEST(TeamSearch, TheLikelySearchIsJoinedAtOnceWhenThePredictionIsStale) {
+  // WHEN UAV 1 loses target 1 with `search: likely`, about 30 s after anyone saw it, with
+  //      epsilon 0.5 m/s (so the prediction can be off by 15 m, more than R / 2 = 10 m)
+  const TwoUavRun r = run_two(SearchMode::likely, 0.0, 1e9, 120.0, 0.5);
   std::size_t lost = 0;
   while (lost < r.uav1.size() && r.uav1[lost].mode != UavMode::searching) ++lost;
   ASSERT_LT(lost + 300, r.uav1.size()) << "UAV 1 never searched";
@@ -169,6 +188,18 @@ TEST(TeamSearch, TheLikelySearchIsJoinedAtOnce) {
     ASSERT_EQ(r.helping2[k], 1u) << k;
     ASSERT_EQ(r.uav1[k].pursuit, 1u) << k;
   }
+}
+
+TEST(TeamSearch, TheLikelySearchWaitsWhenThePredictionIsFresh) {
+  // WHEN the same with epsilon 0.1 m/s (off by at most 3 m, less than R / 2)
+  const TwoUavRun r = run_two(SearchMode::likely, 0.0, 1e9, 120.0, 0.1);
+  std::size_t lost = 0;
+  while (lost < r.uav1.size() && r.uav1[lost].mode != UavMode::searching) ++lost;
+  ASSERT_LT(lost + 300, r.uav1.size()) << "UAV 1 never searched";
+  // THEN UAV 2 helps only after kSearchHelpAfter of search, as with `team`.
+  const auto help_from = lost + static_cast<std::size_t>(kSearchHelpAfter / 0.1) + 2;
+  for (std::size_t k = lost; k + 2 < help_from; ++k) ASSERT_EQ(r.helping2[k], kNoTarget) << k;
+  for (std::size_t k = help_from; k < r.uav1.size(); ++k) ASSERT_EQ(r.helping2[k], 1u) << k;
 }
 
 TEST(TeamSearch, AloneNobodyJoins) {
