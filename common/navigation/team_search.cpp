@@ -29,7 +29,9 @@ std::vector<SearchHelp> assign_search_help(const std::vector<SearchTeamMember>& 
     const auto t = by_id.find(m.pursuit);
     if (t == by_id.end() || !lost.insert(m.pursuit).second) continue;
     const double unseen_at_start = t->second->age - m.searched_for;
-    if (m.searched_for >= help_after || unseen_at_start >= stale_after) searches.push_back({m.id, t->second});
+    if (m.searched_for >= help_after || unseen_at_start >= stale_after) {
+      searches.push_back({m.id, t->second});
+    }
   }
   std::sort(searches.begin(), searches.end(), [](const Search& a, const Search& b) {
     if (a.target->age != b.target->age) return a.target->age > b.target->age;
