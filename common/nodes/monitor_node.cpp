@@ -281,6 +281,7 @@ void MonitorNode::check_end() {
   if (!finished_at_ || state_ != State::recording) return;
   if (last_recorded_ >= *finished_at_ || time_.now() >= finished_seen_ + config_.finish_grace) {
     state_ = State::finished;
+    ended_at_ = time_.now();
   }
 }
 
@@ -320,6 +321,7 @@ double MonitorNode::next_poll() const {
 void MonitorNode::stop() {
   if (state_ == State::recording) advance();
   state_ = State::finished;
+  if (!ended_at_) ended_at_ = time_.now();
   commit_checkpoint(true);
 }
 

@@ -68,6 +68,10 @@ class MonitorNode final : public Node {
   // The report of what was recorded, closed at the last complete tick; nothing when no tick was
   // complete. `wall_seconds` goes into its counters. Once: it closes the statistics.
   std::optional<MissionReport> report(double wall_seconds);
+  // The node's time when it finished (the world's end recorded, or stopped); nothing before.
+  // A recording monitor reports its wall time at this instant, which its replay sees too: the
+  // clock of a live one also moves with samples taken after it finished, which are not replayed.
+  std::optional<double> ended_at() const { return ended_at_; }
 
  private:
   struct TickClock {
@@ -135,6 +139,7 @@ class MonitorNode final : public Node {
   Tick last_recorded_ = -1;
   std::optional<Tick> finished_at_;
   double finished_seen_ = 0.0;
+  std::optional<double> ended_at_;
   std::uint64_t barrier_timeouts_ = 0;
   std::map<std::string, TopicAccount> topics_;
   TopicAccount& clock_account_ = topics_["clock"];
