@@ -183,8 +183,17 @@ int read_states(const Options& o) {
   std::string mission_id;
   long count = 0, clocks = 0;
   bool finished = false;
+  std::uint32_t writers = 0;
   while (!finished && now_s() < deadline) {
     bus.wait(0.2);
+    // Said so that a test starts the mission only once every UAV's writer is matched: a
+    // lockstep mission is over in a second, before a loaded machine's discovery may end.
+    dds_subscription_matched_status_t matched{};
+    if (dds_get_subscription_matched_status(states, &matched) == DDS_RETCODE_OK &&
+        matched.current_count != writers) {
+      writers = matched.current_count;
+      std::cout << "cyclone: " << writers << " state writers matched" << std::endl;
+    }
     take_all<uavcov_wire_Mission>(bus.mission, [&](const uavcov_wire_Mission& m) {
       mission_id = m.mission_id;
       std::cout << "cyclone: mission " << mission_id << " (" << m.scenario_name << ", "

@@ -70,6 +70,8 @@ case $case in
     start world "$bin/uavcov-world" "$fig9" --seed 3 --set duration=100 --barrier-timeout 20 \
       --monitor-wait 60 "${names[@]}"
     wait_line cyclone "^cyclone: mission fig9-" 60 || fail "Cyclone did not read the mission"
+    # and both UAVs' state writers (once only UAV 2's were read: UAV 1's matched too late)
+    wait_line cyclone "^cyclone: 2 state writers matched" 60 || fail "Cyclone did not match both UAVs' state writers"
     start monitor "$bin/uavcov-monitor" --out "$dir/report" --no-summary "${names[@]}"
     expect_exit world 150
     expect_exit cyclone 30
