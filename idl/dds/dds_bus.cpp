@@ -21,7 +21,6 @@
 #include <set>
 #include <stdexcept>
 #include <string>
-#include <utility>
 
 namespace uavcov::wire {
 
@@ -124,11 +123,6 @@ struct DdsBus::Core : dds::DataReaderListener {
         drain();
         if (bus.after_arrival_) bus.after_arrival_();
         t_on_receive_thread = false;
-        // Rung once the lock is free: rung under it, the main thread woke only to wait for the
-        // lock and was woken a second time (two more context switches a lockstep tick).
-        const bool handed = std::exchange(bus.ring_after_unlock_, false);
-        guard.unlock();
-        if (handed) bus.doorbell_.ring();
         return;
       }
     }
@@ -381,11 +375,7 @@ void DdsBus::refuse_on_receive_thread(const char* what) const {
 
 void DdsBus::hand_over_write(std::function<void()> write) {
   handed_over_.push_back(std::move(write));
-  if (t_on_receive_thread) {
-    ring_after_unlock_ = true;  // on_data_available rings once it let go of the lock
-  } else {
-    doorbell_.ring();
-  }
+  doorbell_.ring();
 }
 
 void DdsBus::run_handed_over_writes() {

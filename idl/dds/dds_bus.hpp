@@ -123,7 +123,6 @@ class DdsBus final : public bus::Bus {
   std::mutex lock_;
   std::function<void()> after_arrival_;
   std::vector<std::function<void()>> handed_over_;  // writes of on-arrival handlers, in order
-  bool ring_after_unlock_ = false;  // a handler on a receive thread handed writes over
   std::function<void(const WireSample&)> tap_;
   std::filesystem::path security_dir_;       // DDS Security (ids bound to certificates) if set
   std::map<UavId, IdentityKey> uav_keys_;    // GUID prefix heads of uav<N>'s certificate
