@@ -14,7 +14,7 @@ inline constexpr const char* kTerrain = "uavcov/terrain";
 inline constexpr const char* kClock = "uavcov/clock";
 inline constexpr const char* kUavState = "uavcov/uav_state";
 // No samples: each UAV's writer on it only asserts its liveliness, a few times a lease
-// (idl/dds/qos.hpp, kPresenceAssertions), so that the state topic carries none (dds_bus.cpp).
+// (bus::kAssertionsPerLease), so that the state topic carries none (dds_bus.cpp).
 inline constexpr const char* kUavPresence = "uavcov/uav_presence";
 inline constexpr const char* kTeamBelief = "uavcov/team_belief";
 inline constexpr const char* kTargetTruth = "uavcov/target_truth";

@@ -20,9 +20,15 @@
 namespace uavcov::bus {
 
 // How long a UAV's state writer may go unannounced before it is lost (DESIGN.md: death noticed
-// in about a second). A UAV asserts its liveliness a few times per lease while it has nothing to
-// write.
+// in about a second).
 inline constexpr double kLivelinessLease = 1.0;
+
+// How often a UAV asserts its liveliness per lease, whether it writes states (DdsBus) or has
+// nothing to write (UavNode::keep_alive): often enough that a lossy link does not lose the UAV
+// (with 30 % loss, all of a lease's 8 are lost with probability 7e-5; at 4 it was 8e-3, and a
+// UAV waiting for the start on such a link was taken for lost), rarely enough to cost nothing
+// per tick.
+inline constexpr int kAssertionsPerLease = 8;
 
 // Ticks the world may run ahead of the slowest lockstep reader before its writes wait.
 inline constexpr std::int32_t kLockstepWindow = 32;

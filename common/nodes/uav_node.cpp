@@ -557,7 +557,7 @@ void UavNode::keep_alive() {
     publish(agent_->state());
     return;
   }
-  if (now < last_write_ + bus::kLivelinessLease / 4.0) return;
+  if (now < last_write_ + bus::kLivelinessLease / bus::kAssertionsPerLease) return;
   state_writer_->assert_alive();
   last_write_ = now;
 }
@@ -658,9 +658,9 @@ double UavNode::next_poll() const {
     case State::holding:
       break;
   }
-  // Liveliness is asserted every quarter lease; until the first clock the state itself is also
-  // sent again every lease (keep_alive).
-  double next = last_write_ + bus::kLivelinessLease / 4.0;
+  // Liveliness is asserted kAssertionsPerLease times a lease; until the first clock the state
+  // itself is also sent again every lease (keep_alive).
+  double next = last_write_ + bus::kLivelinessLease / bus::kAssertionsPerLease;
   if (!last_clock_) next = std::min(next, last_state_ + bus::kLivelinessLease);
   if (newest_) next = now;
   if (left_out_since_) {

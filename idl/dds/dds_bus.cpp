@@ -326,7 +326,7 @@ class DdsWriter final : public bus::Writer<Sample> {
     presence_->assert_liveliness();
     next_presence_ = now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                std::chrono::duration<double>(bus::kLivelinessLease /
-                                                             kPresenceAssertions));
+                                                             bus::kAssertionsPerLease));
   }
 
   DdsBus& bus_;

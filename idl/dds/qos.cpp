@@ -74,7 +74,7 @@ void durable_single(dds::DataWriterQos& q) {
 // writes; in Fast DDS 2.9 each assertion cancels and restarts the participant's liveliness timer,
 // two wake-ups of its event thread: on the state topic that was 2 per UAV and tick in the world
 // (on the barrier's path) and 2 more in each UAV. On the presence topic a UAV asserts a few
-// times a lease (kPresenceAssertions), whatever the tick rate. AUTOMATIC liveliness is no
+// times a lease (bus::kAssertionsPerLease), whatever the tick rate. AUTOMATIC liveliness is no
 // cheaper: it is announced through each participant's builtin liveliness writer to every
 // participant of the domain, 4 N (N + 2) messages per second at a quarter of a 1 s lease
 // (measured at N = 32 as 46 lockstep ticks/s against 67 without them).

@@ -86,11 +86,6 @@ inline constexpr std::int32_t kRealtimeStateDepth = 2;
 // Heartbeat period of the per-tick lockstep writers (clock, truth, UAV state), s.
 inline constexpr double kLockstepHeartbeat = 0.05;
 
-// How often a state writer that writes asserts its presence, per liveliness lease (DdsBus): often
-// enough that losing a few of these messages on a lossy link does not lose the UAV (with 30 %
-// loss, all of a lease's 8 with probability 7e-5), rarely enough to cost nothing per tick.
-inline constexpr int kPresenceAssertions = 8;
-
 // The participant's lease, and how often it is announced, s (idl/dds/participant.cpp): a dead
 // process's endpoints are removed within seconds instead of Fast DDS's default 20 s.
 inline constexpr double kParticipantLease = 8.0;

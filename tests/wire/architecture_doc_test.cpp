@@ -110,7 +110,7 @@ TEST(ArchitectureDoc, PresenceCarriesTheStateWritersLiveliness) {
   EXPECT_EQ(r.liveliness().kind, dds::MANUAL_BY_TOPIC_LIVELINESS_QOS);
   EXPECT_EQ(doc[0], seconds(w.liveliness().lease_duration));
   EXPECT_EQ(doc[0], seconds(r.liveliness().lease_duration));
-  EXPECT_EQ(doc[1], kPresenceAssertions);
+  EXPECT_EQ(doc[1], bus::kAssertionsPerLease);
   // Liveliness assertions are heartbeats, which only reliable readers get.
   EXPECT_EQ(w.reliability().kind, dds::RELIABLE_RELIABILITY_QOS);
   EXPECT_EQ(r.reliability().kind, dds::RELIABLE_RELIABILITY_QOS);

@@ -99,13 +99,13 @@ TEST(Presence, AssertingWithoutWritingKeepsTheWriterAlive) {
   uav.bus.exclusive([&] { writer->write(state(1)); });
   ASSERT_TRUE(world.spin_until([&] { return !got.from.empty(); }, 5.0));
 
-  // As UavNode::keep_alive does while it has nothing to write: four times a lease.
+  // As UavNode::keep_alive does while it has nothing to write.
   auto next = Clock::now();
   world.spin_until([] { return false; }, 3.0 * bus::kLivelinessLease, [&] {
     if (Clock::now() < next) return;
     uav.bus.exclusive([&] { writer->assert_alive(); });
     next = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                              std::chrono::duration<double>(bus::kLivelinessLease / 4.0));
+                              std::chrono::duration<double>(bus::kLivelinessLease / bus::kAssertionsPerLease));
   });
   EXPECT_TRUE(got.lost.empty()) << "a writer that asserts its liveliness was taken for lost";
 }

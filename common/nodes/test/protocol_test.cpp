@@ -176,7 +176,7 @@ class Protocol : public ::testing::Test {
 
   ManualTimebase time_;
   // Half the liveliness lease of the DDS QoS: every writer must assert its liveliness with that
-  // margin to jitter (a UAV does every quarter lease), or a test loses it.
+  // margin to jitter (a UAV does kAssertionsPerLease times a lease), or a test loses it.
   bus::MemoryBus bus_{time_, 0.5 * bus::kLivelinessLease};
   SharedLog log_{time_};
   std::list<Process> processes_;
