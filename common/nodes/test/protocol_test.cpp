@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <list>
+#include <map>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -260,6 +261,76 @@ TEST_F(Protocol, AUavCutOffIsLostAndRejoinsWhenItsLinkReturns) {
   const auto report = m.report(0.0);
   ASSERT_TRUE(report);
   EXPECT_TRUE(report->ticks_missed.empty());
+}
+
+TEST_F(Protocol, SightingsOfStatesSkippedAtABarrierTimeoutRideOnceWithTheNextRelayedState) {
+  // GIVEN a lockstep mission of two UAVs whose barrier goes on without a silent UAV after 20 ms,
+  // and a participant that hears every state and clock
+  const Scenario s = fig9(100.0);
+  std::map<Tick, std::vector<Observation>> sent;  // UAV 2's sightings, by the tick of its state
+  struct Relayed {
+    Tick tick;
+    std::vector<Observation> observed;
+  };
+  std::vector<Relayed> relayed;  // UAV 2's states as the clocks carried them, in tick order
+  Tick last_clock = -1;
+  bool sees = false;  // UAV 2's newest frame has a target in it
+  const std::unique_ptr<bus::Bus> spy = bus_.join("spy");
+  const auto states = spy->read_states(
+      {}, [&](const std::shared_ptr<const StateSample>& sample, bus::WriterId) {
+        if (sample->state.uav == 2) sent[sample->state.tick] = sample->state.observed;
+      },
+      [](bus::WriterId) {});
+  const auto clocks = spy->read_clock({}, [&](const std::shared_ptr<const ClockSample>& c, bus::WriterId) {
+    if (c->tick <= last_clock) return;
+    last_clock = c->tick;
+    for (const UavState& st : c->states) {
+      if (st.uav == 2) relayed.push_back({st.tick, st.observed});
+    }
+    for (const CameraFrame& f : c->frames) {
+      if (f.uav == 2) sees = !f.seen.empty();
+    }
+  });
+  MonitorNode& m = monitor();
+  uav(1);
+  UavNode& cut = uav(2);
+  WorldConfig c;
+  c.scenario = s;
+  c.terrain = std::make_shared<FlatTerrain>();
+  c.mission_id = "skip";
+  c.mode = TimeMode::lockstep;
+  c.start_timeout = 5.0;
+  c.barrier_timeout = 0.02;
+  WorldNode& w = spawn<WorldNode>("world skip", std::move(c));
+  ASSERT_TRUE(run_until([&] { return w.tick() >= 100 && sees; }, 20.0)) << trace();
+  // WHEN UAV 2's link is down for 0.2 s, well inside its lease, while it sees a target
+  bus_.set_connected(participant_of(cut), false);
+  run_until([] { return false; }, 0.2);
+  ASSERT_EQ(w.live_uavs(), ids({1, 2})) << trace();
+  bus_.set_connected(participant_of(cut), true);
+  ASSERT_TRUE(run_to_the_end(120.0)) << trace();
+  // THEN the world went on without it, and one relayed state stood for several of UAV 2's
+  EXPECT_GT(w.barrier_timeouts(), 0);
+  EXPECT_TRUE(w.dropped().empty()) << trace();
+  ASSERT_FALSE(relayed.empty());
+  std::size_t rode_along = 0;  // sightings relayed with a state newer than their own
+  const double dt = s.time_of(1) - s.time_of(0);
+  for (const Relayed& r : relayed) {
+    for (const Observation& o : r.observed) rode_along += o.time < s.time_of(r.tick) - 1.5 * dt;
+  }
+  EXPECT_GT(rode_along, 0u) << "no skipped state carried a sighting: the case was not made";
+  // AND every sighting UAV 2 sent, up to the last state relayed, was relayed once, in order
+  std::vector<Observation> expected;
+  for (const auto& [tick, observed] : sent) {
+    if (tick > relayed.back().tick) break;
+    expected.insert(expected.end(), observed.begin(), observed.end());
+  }
+  std::vector<Observation> got;
+  for (const Relayed& r : relayed) got.insert(got.end(), r.observed.begin(), r.observed.end());
+  EXPECT_EQ(got, expected);
+  const auto report = m.report(0.0);
+  ASSERT_TRUE(report);
+  EXPECT_TRUE(report->end.complete);
 }
 
 TEST_F(Protocol, AUavWhoseProcessDiesLeavesTheTeamAndTheOthersFinish) {
