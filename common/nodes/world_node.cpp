@@ -259,17 +259,21 @@ void WorldNode::states_for(Tick tick, std::vector<UavState>& out) {
     const UavState& latest = (*std::prev(it))->state;
     if (n == out.size()) out.emplace_back();
     UavState& relayed = out[n++];
-    relayed = latest;
-    if (slot.last_relayed && *slot.last_relayed < latest.tick) {
-      relayed.observed.clear();
-      for (auto s = slot.states.begin(); s != it; ++s) {
-        if ((*s)->state.tick <= *slot.last_relayed) continue;
+    assign_pose(relayed, latest);  // the sightings below, each copied once
+    if (!slot.last_relayed || *slot.last_relayed > latest.tick) {
+      relayed.observed.assign(latest.observed.begin(), latest.observed.end());
+    } else if (*slot.last_relayed < latest.tick) {
+      // Those not relayed yet: ticks ascend, so they are the last ones up to `it` (nearly always
+      // `latest` alone), found from there rather than from the oldest of the kStatesKept.
+      auto first = it;
+      while (first != slot.states.begin() && (*std::prev(first))->state.tick > *slot.last_relayed) {
+        --first;
+      }
+      for (auto s = first; s != it; ++s) {
         relayed.observed.insert(relayed.observed.end(), (*s)->state.observed.begin(),
                                 (*s)->state.observed.end());
       }
-    } else if (slot.last_relayed && *slot.last_relayed == latest.tick) {
-      relayed.observed.clear();  // relayed already: its sightings are not news
-    }
+    }  // else relayed already: its sightings are not news
     slot.last_relayed = latest.tick;
   }
   out.resize(n);
