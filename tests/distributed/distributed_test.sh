@@ -236,20 +236,24 @@ case $case in
     wait_line run "^\[monitor\] \[INFO\] \[[0-9.]+\] \[monitor\]: t = " 60 || fail "no progress line from the monitor"
     monitor=$(pgrep -P "$pid_run" -x uavcov-monitor)
     [[ -n $monitor ]] || { fail "no uavcov-monitor child of uavcov run"; exit 1; }
-    # Every shared-memory port of the run, the killed monitor's too (the segment's inode).
-    segments_before=$(stat -c '%n %i' /dev/shm/fastrtps_port* | sort)
+    # Every shared-memory port of the run, the killed monitor's too.
+    segments_before=$(cd /dev/shm && ls -d fastrtps_port* | grep -v -e '_el$' | sort)
     t_kill=$(date +%s.%N)
     kill -KILL "$monitor"
     wait_line run "resumed from the checkpoint" 30 || fail "the monitor started again did not resume"
     t_resumed=$(date +%s.%N)
     # The new monitor listens on ports of its own: had it reopened the killed one's, Fast DDS 2.9
     # would have recreated them while the world kept writing into the old ones (participant.hpp).
-    # (The world may delete the killed one's segments: nobody listens there any more.)
-    segments_after=$(stat -c '%n %i' /dev/shm/fastrtps_port* | sort)
-    remade=$(join <(echo "$segments_before") <(echo "$segments_after") | awk '$2 != $3')
-    [[ -z $remade ]] || fail "port segments made again after the restart: $remade"
-    [[ -n $(join -v 2 <(echo "$segments_before") <(echo "$segments_after")) ]] ||
-      fail "the new monitor has no port segment of its own"
+    # A listener holds its ports' fastrtps_port<P>_el lock files open; a sender only maps the
+    # segment. (The killed one's segments may be made again by others: a live process deletes
+    # a dead listener's segment, and a UAV still sending there recreates it. That is harmless,
+    # and it failed an earlier form of this check that compared the segments' inodes.)
+    new_monitor=$(pgrep -P "$pid_run" -x uavcov-monitor)
+    listening=$(for fd in /proc/"$new_monitor"/fd/*; do readlink "$fd"; done 2>/dev/null |
+      sed -n 's|^/dev/shm/\(fastrtps_port[0-9]*\)_el$|\1|p' | sort)
+    [[ -n $listening ]] || fail "the new monitor (pid '$new_monitor') listens on no shared-memory port"
+    reopened=$(comm -12 <(echo "$segments_before") <(echo "$listening"))
+    [[ -z $reopened ]] || fail "the new monitor listens on the ports of a process before it: $reopened"
     wait_exit "$pid_run" 120; rc=$?
     grep -q "uavcov run: starting the monitor again (1 of at most 3)" "$dir/run.log" || fail "no restart said"
     report=$dir/report/report.json
