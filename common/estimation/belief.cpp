@@ -88,10 +88,6 @@ int Belief::merge(const BeliefSnapshot& snapshot, double up_to_time) {
   return changed;
 }
 
-Vec2 Belief::predict_at(std::size_t index, double time) const {
-  return entries_[index].predictor->predict(time);
-}
-
 Mat2 Belief::covariance_at(std::size_t index, double time) const {
   return entries_[index].predictor->position_covariance(time);
 }

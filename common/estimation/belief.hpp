@@ -31,7 +31,10 @@ class Belief {
   int index_of(TargetId target) const;
   TargetId id_at(std::size_t index) const { return entries_[index].entry.target; }
   double last_seen_at(std::size_t index) const { return entries_[index].entry.last_seen; }
-  Vec2 predict_at(std::size_t index, double time) const;
+  // Inline: the rollout planner calls it a million times a team4 mission.
+  Vec2 predict_at(std::size_t index, double time) const {
+    return entries_[index].predictor->predict(time);
+  }
   // How fast that prediction moves at most, m/s.
   double speed_bound_at(std::size_t index) const { return entries_[index].predictor->speed_bound(); }
   // Covariance of that prediction (zero when the paths are known), m^2.

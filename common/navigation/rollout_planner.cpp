@@ -119,10 +119,11 @@ Leg plan_leg(const Vec2& position, const Vec2& heading, const Vec2& q,
   return leg;
 }
 
-// A leg towards a moving target: the intercept time found by fixed-point iteration.
+// A leg towards a moving target: the intercept time found by fixed-point iteration. Without
+// `leg_wanted` only *point is: the leg towards the last point is not planned.
 Leg plan_leg_to(const Vec2& position, const Vec2& heading,
                 const std::function<Vec2(double)>& predict, double now,
-                const RolloutLimits& limits, Vec2* point) {
+                const RolloutLimits& limits, Vec2* point, bool leg_wanted = true) {
   Vec2 q = predict(now);
   Leg leg = plan_leg(position, heading, q, limits);
   double previous = std::numeric_limits<double>::quiet_NaN();
@@ -133,6 +134,7 @@ Leg plan_leg_to(const Vec2& position, const Vec2& heading,
     if (arrival == previous) break;
     previous = arrival;
     q = predict(arrival);
+    if (!leg_wanted && i + 1 == kInterceptIterations) break;
     leg = plan_leg(position, heading, q, limits);
   }
   if (point != nullptr) *point = q;
@@ -366,9 +368,10 @@ class TourCosts {
 
   TourCosts(const std::vector<Vec2>& points, double reach, double footprint_use)
       : m_(points.size()), legs_(m_ * m_) {
+    // Each pair once: b - a is a - b negated, of the same norm to the last bit.
     for (std::size_t a = 0; a < m_; ++a) {
-      for (std::size_t b = 0; b < m_; ++b) {
-        legs_[a * m_ + b] =
+      for (std::size_t b = a; b < m_; ++b) {
+        legs_[a * m_ + b] = legs_[b * m_ + a] =
             std::max(0.0, (points[a] - points[b]).norm() - 2.0 * reach * footprint_use) +
             kTurnAllowance;
       }
@@ -376,9 +379,11 @@ class TourCosts {
   }
 
   // The two shortest legs from each target of a set to the others of it (infinite where there
-  // are not so many): what lower_bound_adding() needs to bound a set grown by one target.
+  // are not so many), and the sum of both over the set: what lower_bound_adding() needs to bound
+  // a set grown by one target.
   struct Degrees {
     std::vector<double> first, second;  // per member, in the order of the members
+    double sum = 0.0;
   };
   Degrees degrees(const Members& points) const {
     Degrees d;
@@ -388,28 +393,68 @@ class TourCosts {
       for (std::size_t b = 0; b < points.size(); ++b) {
         if (a != b) keep_two(d.first[a], d.second[a], edge(points[a], points[b]));
       }
+      d.sum += d.first[a] + d.second[a];
     }
     return d;
   }
 
   // A lower bound of cost(points with `added`), cheap: every target of a closed tour has two
-  // legs, at least its two shortest ones (a pair's tour is its one leg twice). Below the
-  // computed cost by a margin far beyond the rounding of a sum of a few hundred legs.
+  // legs, at least its two shortest ones (a pair's tour is its one leg twice). A member's two
+  // shortest with `added` are its own two but for the second, which a shorter leg e to `added`
+  // replaces: the sum falls by second - e. Below the computed cost by a margin far beyond the
+  // rounding of a sum of a few hundred legs.
   double lower_bound_adding(const Members& points, const Degrees& d, std::uint32_t added) const {
     const std::size_t n = points.size() + 1;
     if (n <= 1) return 0.0;
     if (n == 2) return kBoundMargin * 2.0 * edge(points[0], added);
-    double twice = 0.0;
+    // Three: the tour (each member has one other, its second is infinite).
+    if (n == 3) {
+      return kBoundMargin *
+             (edge(points[0], points[1]) + edge(points[1], added) + edge(added, points[0]));
+    }
+    double fall = 0.0;
     double first = std::numeric_limits<double>::infinity(), second = first;
     for (std::size_t a = 0; a < points.size(); ++a) {
       const double e = edge(points[a], added);
       keep_two(first, second, e);
-      double f = d.first[a], g = d.second[a];
-      keep_two(f, g, e);
-      twice += f + g;
+      fall += std::max(0.0, d.second[a] - e);
     }
-    twice += first + second;
-    return kBoundMargin * 0.5 * twice;
+    return kBoundMargin * 0.5 * ((d.sum - fall) + first + second);
+  }
+
+  // A lower bound of cost(points with `added`) from `floor`, a lower bound of the shortest tour
+  // of `points` (at least two of them): the shortest tour through them and `added` enters and
+  // leaves `added` from two of them, a and b, and without it, going from a to b directly, is a
+  // tour of `points`, no shorter than theirs. So it is at least `floor` plus the least
+  // e(a, added) + e(added, b) - e(a, b) over the pairs (the legs need not obey the triangle
+  // inequality: that term can be negative). Usually far closer than lower_bound_adding(), as it
+  // starts from the set's exact tour. Less a margin far beyond the rounding of these sums.
+  double lower_bound_inserting(const Members& points, double floor, std::uint32_t added) const {
+    if (points.size() < 2) return -std::numeric_limits<double>::infinity();
+    double largest = 0.0;
+    const double least = least_insertion(points, added, points.size(), largest);
+    return floor + least - kInsertionMargin * (floor + 3.0 * largest);
+  }
+
+  // A lower bound of the shortest tour of `points`, whose Degrees are `d`: their cost when it is
+  // exact (kExactPoints or fewer); else the exact tour of kExactPoints of them plus, for each of
+  // the others put back one by one, the least it can add (as lower_bound_inserting). The one put
+  // back last is the one farthest from its nearest neighbour, which adds the most.
+  double shortest_at_least(const Members& points, const Degrees& d) {
+    if (points.size() <= kExactPoints) return cost(points);
+    Members rest = points;
+    std::vector<double> nearest = d.first;
+    double added = 0.0, largest = 0.0;
+    while (rest.size() > kExactPoints) {
+      const auto pick = static_cast<std::size_t>(
+          std::max_element(nearest.begin(), nearest.end()) - nearest.begin());
+      added += least_insertion(rest, rest[pick], pick, largest);
+      rest.erase(rest.begin() + static_cast<std::ptrdiff_t>(pick));
+      nearest.erase(nearest.begin() + static_cast<std::ptrdiff_t>(pick));
+    }
+    const double base = cost(rest);
+    const double steps = static_cast<double>(points.size() - rest.size());
+    return base + added - kInsertionMargin * (base + 3.0 * largest * steps);
   }
 
   double cost(const Members& points) {
@@ -434,6 +479,8 @@ class TourCosts {
   static constexpr std::size_t kExactPoints = 7;
   // Far above the rounding error of a sum of a few hundred legs, relative to its size.
   static constexpr double kRoundingBound = 1e-7;
+  // The margin of the insertion bounds, relative to the sizes summed: far above their rounding.
+  static constexpr double kInsertionMargin = 1e-9;
 
   struct MembersHash {
     std::size_t operator()(const Members& w) const {
@@ -444,6 +491,26 @@ class TourCosts {
   };
 
   double edge(std::size_t a, std::size_t b) const { return legs_[a * m_ + b]; }
+
+  // The least e(a, added) + e(added, b) - e(a, b) over the pairs a != b of `points` other than
+  // the one at index `skip`; `largest` grows to the largest leg looked at.
+  double least_insertion(const Members& points, std::uint32_t added, std::size_t skip,
+                         double& largest) const {
+    const std::size_t n = points.size();
+    double least = std::numeric_limits<double>::infinity();
+    for (std::size_t a = 0; a < n; ++a) {
+      if (a == skip) continue;
+      const double ea = edge(points[a], added);
+      largest = std::max(largest, ea);
+      for (std::size_t b = a + 1; b < n; ++b) {
+        if (b == skip) continue;
+        const double ab = edge(points[a], points[b]);
+        least = std::min(least, ea + edge(added, points[b]) - ab);
+        largest = std::max(largest, ab);
+      }
+    }
+    return least;
+  }
 
   static void keep_two(double& first, double& second, double e) {
     if (e < first) {
@@ -524,34 +591,52 @@ class TourCosts {
   // leg from the first point, of a path through `set` ending at `last`, the least over the paths
   // through `set` less `last` extended by their leg to it. Rounding is monotone, so the least of
   // the extended sums is the extension of the least: the same minimum, to the last bit, as
-  // summing every order. Only the points of each set are visited, in local arrays.
+  // summing every order (and a minimum does not depend on the order it is taken in). Only the
+  // points of each set are visited, in local arrays.
   double exact_tour(const Members& points) const {
-    const std::size_t n = points.size(), free = n - 1, sets = std::size_t{1} << free;
-    std::array<double, kExactPoints * kExactPoints> leg{};
-    for (std::size_t a = 0; a < n; ++a) {
-      for (std::size_t b = 0; b < n; ++b) leg[a * kExactPoints + b] = edge(points[a], points[b]);
+    static_assert(kExactPoints == 7, "one case per size below");
+    switch (points.size()) {
+      case 2: return held_karp<1>(points);
+      case 3: return held_karp<2>(points);
+      case 4: return held_karp<3>(points);
+      case 5: return held_karp<4>(points);
+      case 6: return held_karp<5>(points);
+      default: return held_karp<6>(points);
     }
-    // Point a + 1 is bit a of a set; row 0 of `leg` is the first point.
-    const auto from = [&](std::size_t a, std::size_t b) {
-      return leg[(a + 1) * kExactPoints + b + 1];
-    };
-    std::array<double, (std::size_t{1} << (kExactPoints - 1)) * (kExactPoints - 1)> shortest;
-    for (std::size_t set = 1; set < sets; ++set) {
-      for (std::size_t left = set; left != 0; left &= left - 1) {
-        const auto last = static_cast<std::size_t>(std::countr_zero(left));
-        const std::size_t rest = set ^ (std::size_t{1} << last);
-        double least = std::numeric_limits<double>::infinity();
-        if (rest == 0) least = 0.0 + leg[last + 1];
-        for (std::size_t r = rest; r != 0; r &= r - 1) {
-          const auto before = static_cast<std::size_t>(std::countr_zero(r));
-          least = std::min(least, shortest[rest * free + before] + from(before, last));
+  }
+
+  // exact_tour of `kFree` + 1 points: of a fixed size, so that each row below is a loop of a
+  // fixed width, vectorised.
+  template <std::size_t kFree>
+  double held_karp(const Members& points) const {
+    constexpr std::size_t full = (std::size_t{1} << kFree) - 1;
+    // Point a + 1 is bit a of a set. leg[before][last]: the leg between them.
+    std::array<double, kFree * kFree> leg;
+    std::array<double, kFree> out, back;  // from the first point, and back to it
+    for (std::size_t a = 0; a < kFree; ++a) {
+      out[a] = edge(points[0], points[a + 1]);
+      back[a] = edge(points[a + 1], points[0]);
+      for (std::size_t b = 0; b < kFree; ++b) leg[a * kFree + b] = edge(points[a + 1], points[b + 1]);
+    }
+    // shortest[rest][last], `last` not in `rest`: the least over the paths through `rest` ending
+    // at `last`. Each row is taken over every `last` at once, also those in `rest` (never read).
+    std::array<double, (full + 1) * kFree> shortest;
+    for (std::size_t last = 0; last < kFree; ++last) shortest[last] = 0.0 + out[last];
+    for (std::size_t rest = 1; rest < full; ++rest) {
+      double* row = &shortest[rest * kFree];
+      std::fill(row, row + kFree, std::numeric_limits<double>::infinity());
+      for (std::size_t r = rest; r != 0; r &= r - 1) {
+        const auto before = static_cast<std::size_t>(std::countr_zero(r));
+        const double to = shortest[(rest ^ (std::size_t{1} << before)) * kFree + before];
+        const double* from = &leg[before * kFree];
+        for (std::size_t last = 0; last < kFree; ++last) {
+          row[last] = std::min(row[last], to + from[last]);
         }
-        shortest[set * free + last] = least;
       }
     }
     double best = std::numeric_limits<double>::infinity();
-    for (std::size_t last = 0; last < free; ++last) {
-      best = std::min(best, shortest[(sets - 1) * free + last] + leg[(last + 1) * kExactPoints]);
+    for (std::size_t last = 0; last < kFree; ++last) {
+      best = std::min(best, shortest[(full ^ (std::size_t{1} << last)) * kFree + last] + back[last]);
     }
     return best;
   }
@@ -594,6 +679,7 @@ struct PartitionInputs {
   TourCosts tours;
   std::vector<double> way_in;  // row i: how far UAV i is from each target's footprint
   std::vector<double> age;     // per target, m: its age now at Vmax, 0 unless older than kOldAge
+  bool bounds = true;          // rule moves out by the lower bounds of their receiving cost
 
   explicit PartitionInputs(const RolloutProblem& problem)
       : q(positions(problem)),
@@ -698,10 +784,13 @@ ScoredPartition search_with(const RolloutProblem& problem, const std::vector<int
   std::vector<double> costs(n);
   std::vector<TourCosts::Degrees> degrees(n);
   std::vector<double> way_in_of(n);  // nearest(members[i], i)
+  // tours.shortest_at_least(members[i]), computed when first needed (NaN until then).
+  std::vector<double> floor_of(n);
   const auto refresh = [&](std::size_t i) {
     costs[i] = part_cost(members[i], i);
     degrees[i] = tours.degrees(members[i]);
     way_in_of[i] = nearest(members[i], i);
+    floor_of[i] = std::numeric_limits<double>::quiet_NaN();
   };
   for (std::size_t i = 0; i < n; ++i) refresh(i);
   PartitionScore current = score_of(costs);
@@ -715,11 +804,21 @@ ScoredPartition search_with(const RolloutProblem& problem, const std::vector<int
         const auto from = static_cast<std::size_t>(owner[j]);
         if (from == i) continue;
         // A move that leaves the receiving UAV costlier than both UAVs were is no better,
-        // whatever it does to the giving one: ruled out by a bound, without the tour.
-        const double bound =
-            tours.lower_bound_adding(members[i], degrees[i], target) +
-            way_in_weight * std::min(way_in_of[i], way_in[i * m + j]);
-        if (!may_improve(bound, costs[from], costs[i])) continue;
+        // whatever it does to the giving one: ruled out by a bound, without the tour. Two
+        // bounds, the cheap one first; the second rules out four in five of the moves the first
+        // leaves (team4), whose tours were computed only to be thrown away.
+        if (inputs.bounds) {
+          const double way = way_in_weight * std::min(way_in_of[i], way_in[i * m + j]);
+          const double adding = tours.lower_bound_adding(members[i], degrees[i], target);
+          if (!may_improve(adding + way, costs[from], costs[i])) continue;
+          if (members[i].size() >= 2) {
+            if (std::isnan(floor_of[i])) {
+              floor_of[i] = tours.shortest_at_least(members[i], degrees[i]);
+            }
+            const double inserting = tours.lower_bound_inserting(members[i], floor_of[i], target);
+            if (!may_improve(inserting + way, costs[from], costs[i])) continue;
+          }
+        }
         with = members[i];
         with.insert(std::lower_bound(with.begin(), with.end(), target), target);
         const double receiving = part_cost(with, i);
@@ -750,8 +849,9 @@ ScoredPartition search_with(const RolloutProblem& problem, const std::vector<int
 }  // namespace
 
 ScoredPartition search_partition(const RolloutProblem& problem, const std::vector<int>& start,
-                                 double tolerance) {
+                                 double tolerance, bool bounds) {
   PartitionInputs inputs(problem);
+  inputs.bounds = bounds;
   return search_with(problem, start, tolerance, inputs);
 }
 
@@ -830,10 +930,12 @@ RolloutLimits rollout_limits(const Scenario& scenario, double vmax, double umax)
 
 Vec2 rollout_aim(const Scenario& scenario, const Belief& belief, std::size_t index,
                  const UavState& own, double time, double vmax, double umax) {
-  return intercept(own.position, own.heading,
-                   [&belief, index](double t) { return belief.predict_at(index, t); }, time,
-                   rollout_limits(scenario, vmax, umax))
-      .point;
+  // intercept(...).point, without planning the leg to it (its time is not needed here).
+  Vec2 point = Vec2::Zero();
+  plan_leg_to(own.position, own.heading,
+              [&belief, index](double t) { return belief.predict_at(index, t); }, time,
+              rollout_limits(scenario, vmax, umax), &point, false);
+  return point;
 }
 
 RolloutProblem make_rollout_problem(const Scenario& scenario, const Belief& belief,

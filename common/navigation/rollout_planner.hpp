@@ -97,9 +97,11 @@ struct ScoredPartition {
 
 // The search of balanced_partition from `start` (rows per target; empty or with a row out of
 // range: the Voronoi cells), taking a move only when it lowers the sorted costs by more than
-// `tolerance` at the first rank where they differ by more than it.
+// `tolerance` at the first rank where they differ by more than it. It rules out most moves by
+// lower bounds of the receiving UAV's cost before computing its tour; with `bounds` false it
+// computes every one: the same result, slower (what the tests compare against).
 ScoredPartition search_partition(const RolloutProblem& problem, const std::vector<int>& start,
-                                 double tolerance);
+                                 double tolerance, bool bounds = true);
 
 // search_partition from each of `starts` in turn, sharing the work they have in common (the
 // targets' positions, the ways in, each set's tour): the same results, cheaper than one call

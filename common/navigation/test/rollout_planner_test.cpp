@@ -2,7 +2,10 @@
 // flies are in nodes/test/rollout_mission_test.cpp).
 #include "rollout_planner.hpp"
 
+#include "belief.hpp"
+#include "briefing.hpp"
 #include "pursuit_selection.hpp"
+#include "test_support.hpp"
 #include "uncertainty.hpp"
 
 #include <gtest/gtest.h>
@@ -458,6 +461,89 @@ TEST(RolloutSelection, CandidatesCutShortByTheirBoundNeverChangeTheChoice) {
     }
     ASSERT_NE(best, kNoTarget);
     EXPECT_EQ(select_rollout(p, partition), best) << "layout " << layout;
+  }
+}
+
+TEST(RolloutPartition, ItsBoundsRuleOutOnlyMovesThatCannotBeTaken) {
+  // GIVEN teams of two to five UAVs and 6-26 targets, clustered (parts of two or three targets
+  //       and of eight or more), moving, some out of view for over a minute, from the Voronoi
+  //       cells and from a split dealt round the team
+  // WHEN the partition is searched with the lower bounds that rule moves out before their tours
+  //      are computed, and again computing every move's tours
+  // THEN both searches give the same split and the same costs, to the last bit.
+  std::size_t smallest = 100, largest = 0;
+  for (int layout = 0; layout < 40; ++layout) {
+    RolloutProblem p;
+    p.self = 1;
+    p.time = 100.0;
+    p.limits = paper_limits();
+    const int uavs = 2 + layout % 4, targets = 6 + (layout * 7) % 21;
+    for (int i = 0; i < uavs; ++i) {
+      const double a = 2.1 * i + 0.7 * layout;
+      p.uavs.push_back({i + 1, Vec2(75.0 + 60.0 * std::cos(a), 75.0 + 60.0 * std::sin(a)),
+                        Vec2(std::cos(a), std::sin(a)), kNoTarget});
+    }
+    for (int k = 0; k < targets; ++k) {
+      // Up to four clusters of several sizes, about 25 m across.
+      const int cluster = (k * k + layout) % (1 + layout % 4);
+      const Vec2 centre(30.0 + 90.0 * std::abs(std::sin(1.7 * cluster + 0.3 * layout)),
+                        30.0 + 90.0 * std::abs(std::cos(2.3 * cluster + 0.5 * layout)));
+      const Vec2 from = centre + Vec2(12.0 * std::sin(3.1 * k + layout), 12.0 * std::cos(1.9 * k));
+      const Vec2 v(0.25 * std::cos(0.9 * k + layout), 0.25 * std::sin(0.9 * k + layout));
+      p.targets.push_back(target(k + 1, 10.0 * ((k * 3 + layout) % 10), moving(from, v)));
+    }
+    std::vector<int> dealt(p.targets.size());
+    for (std::size_t j = 0; j < dealt.size(); ++j) dealt[j] = static_cast<int>((j * 5 + 1) % p.uavs.size());
+    for (const std::vector<int>& start : {std::vector<int>{}, dealt}) {
+      const ScoredPartition bounded = search_partition(p, start, kPartitionTolerance);
+      const ScoredPartition every = search_partition(p, start, kPartitionTolerance, false);
+      EXPECT_EQ(bounded.owner, every.owner) << "layout " << layout;
+      EXPECT_EQ(bounded.costs, every.costs) << "layout " << layout;
+      for (int i = 0; i < uavs; ++i) {
+        const auto part = static_cast<std::size_t>(std::count(every.owner.begin(), every.owner.end(), i));
+        if (part > 0) smallest = std::min(smallest, part);
+        largest = std::max(largest, part);
+      }
+    }
+  }
+  // The layouts reach the bounds' special cases: parts of two (a three-target tour) and parts
+  // too large for the exact tour.
+  EXPECT_LE(smallest, 2u);
+  EXPECT_GE(largest, 9u);
+}
+
+TEST(RolloutAim, IsTheInterceptPointOfThePredictedPath) {
+  // GIVEN targets moving on loops, seen moving, and UAVs at several places and headings
+  // WHEN a pursuing UAV aims (rollout_aim, which does not plan the leg to the point it returns)
+  // THEN it aims at intercept()'s point, to the last bit.
+  Scenario s = test::paper_scenario(Algorithm::rollout, 300.0);
+  s.uavs = {test::uav_at(1, Vec2(10.0, 10.0))};
+  for (int k = 0; k < 4; ++k) {
+    TargetSpec t;
+    t.id = k + 1;
+    t.path.kind = PathKind::loop;
+    t.path.points = {Vec2(20.0 + 15.0 * k, 20.0), Vec2(90.0, 30.0 + 12.0 * k),
+                     Vec2(40.0, 85.0 - 5.0 * k)};
+    t.speed = 0.15 + 0.05 * k;
+    t.phase = 0.2 * k;
+    t.speed_variation = 0.0;
+    s.targets.push_back(t);
+  }
+  const Belief belief(make_mission(s));
+  const RolloutLimits limits = rollout_limits(s, 1.0, 0.2);
+  for (std::size_t j = 0; j < belief.size(); ++j) {
+    for (int place = 0; place < 6; ++place) {
+      UavState own;
+      own.position = Vec2(5.0 + 17.0 * place, 95.0 - 13.0 * place);
+      own.heading = Vec2(std::cos(1.1 * place), std::sin(1.1 * place));
+      const double time = 7.0 * place;
+      const Intercept expected =
+          intercept(own.position, own.heading,
+                    [&belief, j](double t) { return belief.predict_at(j, t); }, time, limits);
+      const Vec2 aim = rollout_aim(s, belief, j, own, time, 1.0, 0.2);
+      EXPECT_EQ(aim.x(), expected.point.x()) << j << " " << place;
+      EXPECT_EQ(aim.y(), expected.point.y()) << j << " " << place;
+    }
   }
 }
 
