@@ -13,13 +13,19 @@ fig9=$src/scenarios/fig9.yaml
 tag=ds$$                      # namespace names unique to this run
 dir=$(mktemp -d "${TMPDIR:-/tmp}/uavcov-discovery.XXXXXX")
 hosts=(ground uav1 uav2)
+set -m  # each background job in its own process group: cleanup stops the whole chain
 pids=()
 failures=0
 fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
 
 cleanup() {
-  for pid in "${pids[@]}"; do kill -TERM "$pid" 2>/dev/null; done
-  for pid in "${pids[@]}"; do timeout 10 tail --pid="$pid" -f /dev/null 2>/dev/null || kill -KILL "$pid" 2>/dev/null; done
+  # By group: a job's pid is the subshell of in_host, and the server under it (ip netns exec,
+  # unshare, sh, the fastdds wrapper and its fast-discovery-server) outlived a kill of that pid
+  # alone, still running after the suite.
+  for pid in "${pids[@]}"; do kill -TERM -- "-$pid" 2>/dev/null; done
+  for pid in "${pids[@]}"; do
+    timeout 10 tail --pid="$pid" -f /dev/null 2>/dev/null || kill -KILL -- "-$pid" 2>/dev/null
+  done
   for h in "${hosts[@]}" bridge; do ip netns del "$tag-$h" 2>/dev/null; done
   if ((failures > 0)); then
     for log in "$dir"/*.log; do echo "---- $log" >&2; tail -n 20 "$log" >&2; done
