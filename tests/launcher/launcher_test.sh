@@ -257,6 +257,16 @@ expect_rc 1
 expect_err "uavcov run: the mission was cut short before its last tick"
 expect_out "the mission was cut short before its last tick (world_stopped)"
 
+# (b1a) A UAV whose process ran to the end but that the team ended without (it never joined, or
+# was taken for lost and did not come back) is lost to the result: exit 3, naming it; one that
+# left and came back is not.
+new_case uav_absent uav_absent
+launch "$fig9" --out out
+expect_rc 3
+expect_err "uavcov run: the mission ended without UAV 2 (left at 0.0 s), out of the team"
+expect_no_err "UAV 1 (left"
+expect_out "max revisit time tau"
+
 # (b2) A UAV that flew the mission and then failed while leaving the bus (exit status 4) is a
 # warning: the mission and its report stand.
 new_case after_last_clock after_last_clock

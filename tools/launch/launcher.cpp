@@ -447,6 +447,16 @@ int Launcher::finish(const std::filesystem::path& out, const FileStamp& before) 
                    ", lost during it (exit status " + std::to_string(kExitUavLost) + ")");
     return kExitUavLost;
   }
+  // A UAV whose process ran on but that the team ended without (it never joined before the
+  // start timeout, or was taken for lost and never came back) is as lost to the result.
+  if (!summary.absent_at_end.empty()) {
+    std::string labels;
+    for (const std::string& uav : summary.absent_at_end) labels += (labels.empty() ? "" : ", ") + uav;
+    console_.error("uavcov run: the mission ended without " + labels +
+                   ", out of the team (the report's team changes; exit status " +
+                   std::to_string(kExitUavLost) + ")");
+    return kExitUavLost;
+  }
   return kExitOk;
 }
 

@@ -44,6 +44,9 @@ struct RunSummary {
   std::string text;
   bool complete = true;
   std::size_t ticks_missed = 0;  // ticks of the world's clock the report lacks
+  // The UAVs the team ended without (a team change never followed by a return), as
+  // "UAV 2 (left at 12.5 s)": whether or not their processes still ran.
+  std::vector<std::string> absent_at_end;
 };
 
 struct Child;
