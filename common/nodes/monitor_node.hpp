@@ -68,10 +68,10 @@ class MonitorNode final : public Node {
   // The report of what was recorded, closed at the last complete tick; nothing when no tick was
   // complete. `wall_seconds` goes into its counters. Once: it closes the statistics.
   std::optional<MissionReport> report(double wall_seconds);
-  // The node's time when it finished (the world's end recorded, or stopped); nothing before.
-  // A recording monitor reports its wall time at this instant, which its replay sees too: the
-  // clock of a live one also moves with samples taken after it finished, which are not replayed.
-  std::optional<double> ended_at() const { return ended_at_; }
+  // The node's time when it finished (the world's end recorded, or stopped); its time now until
+  // then. A recording monitor reports its wall time at this instant, which its replay sees too:
+  // the clock of a live one also moves with samples taken after it finished, not replayed.
+  double ended_at() const { return ended_at_.value_or(time_.now()); }
 
  private:
   struct TickClock {

@@ -140,7 +140,7 @@ int main(int argc, char** argv) {
         recorded = false;
       }
     }
-    auto report = node.report(node.ended_at().value_or(time.now()));
+    auto report = node.report(node.ended_at());
     if (!report) {
       log.error("no complete tick was received: nothing to report");
       return uavcov::kExitFailure;

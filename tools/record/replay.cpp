@@ -278,7 +278,7 @@ ReplayResult replay_recording(const std::filesystem::path& file, nodes::Log& log
   }
   if (!node->done()) node->stop();  // a recording cut short: the report of what it holds
   if (node->mission() != nullptr) result.mission_id = node->mission()->mission_id;
-  result.report = node->report(node->ended_at().value_or(time.now()));
+  result.report = node->report(node->ended_at());
   return result;
 }
 
