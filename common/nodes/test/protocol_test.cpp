@@ -79,7 +79,7 @@ class Protocol : public ::testing::Test {
   }
 
   WorldNode& world(const Scenario& s, const std::string& id, TimeMode mode, double start_timeout,
-                   double monitor_wait = 30.0) {
+                   double monitor_wait = 30.0, double barrier_timeout = WorldConfig{}.barrier_timeout) {
     WorldConfig c;
     c.scenario = s;
     c.terrain = std::make_shared<FlatTerrain>();
@@ -88,6 +88,7 @@ class Protocol : public ::testing::Test {
     c.rate = 1.0;
     c.start_timeout = start_timeout;
     c.monitor_wait = monitor_wait;
+    c.barrier_timeout = barrier_timeout;
     return spawn<WorldNode>("world " + id, std::move(c));
   }
 
@@ -294,14 +295,7 @@ TEST_F(Protocol, SightingsOfStatesSkippedAtABarrierTimeoutRideOnceWithTheNextRel
   MonitorNode& m = monitor();
   uav(1);
   UavNode& cut = uav(2);
-  WorldConfig c;
-  c.scenario = s;
-  c.terrain = std::make_shared<FlatTerrain>();
-  c.mission_id = "skip";
-  c.mode = TimeMode::lockstep;
-  c.start_timeout = 5.0;
-  c.barrier_timeout = 0.02;
-  WorldNode& w = spawn<WorldNode>("world skip", std::move(c));
+  WorldNode& w = world(s, "skip", TimeMode::lockstep, 5.0, 30.0, 0.02);
   ASSERT_TRUE(run_until([&] { return w.tick() >= 100 && sees; }, 20.0)) << trace();
   // WHEN UAV 2's link is down for 0.2 s, well inside its lease, while it sees a target
   bus_.set_connected(participant_of(cut), false);
